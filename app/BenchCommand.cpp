@@ -1,0 +1,269 @@
+#include "app/BenchCommand.h"
+
+#include "app/BestKnown.h"
+#include "app/ProgressLine.h"
+#include "app/Protocols.h"
+#include "app/Svg.h"
+#include "solver/Ails.h"
+#include "solver/CvrplibReader.h"
+#include "solver/InputError.h"
+#include "solver/SolutionChecker.h"
+#include "solver/SolutionIo.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <unistd.h>
+
+namespace ails::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  std::string name, path;
+  unsigned seed = 1;
+  int n = 0;
+  double budgetSeconds = 0;  // estimate for ordering and time left
+  std::optional<double> bks;
+  // Results
+  bool done = false, feasible = false;
+  std::string error;
+  double cost = 0, seconds = 0, secondsToBest = 0;
+  long long iterations = 0;
+  std::vector<TracePoint> trace;
+};
+
+std::string defaultInstancesDir() {
+  if (const char* env = std::getenv("AILS_INSTANCES")) return env;
+  for (const char* candidate : {"../shared/instances", "../../shared/instances", "instances"})
+    if (fs::exists(fs::path(candidate) / "bks.csv") || fs::exists(fs::path(candidate) / "X")) return candidate;
+  return "../shared/instances";
+}
+
+std::string findInstance(const std::string& dir, const std::string& name) {
+  for (const fs::path& p : {fs::path(dir) / "X" / (name + ".vrp"), fs::path(dir) / "AGS" / (name + ".vrp"),
+                            fs::path(dir) / (name + ".vrp"), fs::path(name)})
+    if (fs::exists(p)) return p.string();
+  throw solver::InputError("instance " + name + " not found under " + dir + " (set --instances-dir)");
+}
+
+std::string clock(double seconds) {
+  char buf[32];
+  const long s = std::lround(std::max(0.0, seconds));
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+void execute(Run& run, const BenchArgs& a) {
+  try {
+    const solver::Instance instance = solver::readCvrplib(run.path, a.search.readOptions());
+    const auto ruins = makeRuins(a.search.ruins);
+    solver::NeighbourLists neighbours(instance, std::max(a.search.params.knnSize, a.search.params.varphi));
+    solver::Ails ails(instance, neighbours, a.search.params, borrow(ruins), run.seed);
+    solver::StopRule stop;
+    if (a.iterations) stop.iterations = a.iterations;
+    else stop.seconds = run.budgetSeconds;
+    ProgressLine recorder(false, run.bks);
+    const solver::SearchResult result = ails.run(stop, &recorder);
+    const solver::CheckReport check = solver::checkSolution(instance, result.best, result.cost);
+    run.feasible = check.feasible;
+    if (!check.feasible) run.error = check.violations.front();
+    run.cost = check.cost;
+    run.seconds = result.seconds;
+    run.secondsToBest = result.secondsToBest;
+    run.iterations = result.iterations;
+    run.trace = recorder.trace();
+  } catch (const std::exception& e) {
+    run.error = e.what();
+  }
+}
+
+std::string table(const std::vector<Run>& runs, const std::string& title) {
+  std::ostringstream out;
+  out << "### " << title << "\n\n"
+      << "| instance | n | seed | BKS | cost | gap % | time to best (s) | iterations | it/s |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+  double gapSum = 0, ttbSum = 0;
+  int gapCount = 0, failures = 0;
+  char line[400];
+  for (const Run& r : runs) {
+    if (!r.feasible) {
+      ++failures;
+      out << "| " << r.name << " | " << r.n << " | " << r.seed << " | | FAILED: " << r.error << " | | | | |\n";
+      continue;
+    }
+    std::string gap = "";
+    if (r.bks) {
+      const double g = gapPercent(r.cost, *r.bks);
+      gapSum += g, ++gapCount;
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.3f", g);
+      gap = buf;
+    }
+    ttbSum += r.secondsToBest;
+    std::snprintf(line, sizeof line, "| %s | %d | %u | %s | %s | %s | %.1f | %lld | %.0f |\n", r.name.c_str(), r.n,
+                  r.seed, r.bks ? solver::formatCost(*r.bks).c_str() : "", solver::formatCost(r.cost).c_str(),
+                  gap.c_str(), r.secondsToBest, r.iterations, r.seconds > 0 ? r.iterations / r.seconds : 0.0);
+    out << line;
+  }
+  const int ok = static_cast<int>(runs.size()) - failures;
+  std::snprintf(line, sizeof line, "| **average** | | | | | **%.3f** | %.1f | | |\n",
+                gapCount ? gapSum / gapCount : 0.0, ok ? ttbSum / ok : 0.0);
+  out << line << "\n" << ok << " of " << runs.size() << " runs feasible and checked";
+  if (failures) out << "; " << failures << " FAILED";
+  out << ".\n";
+  return out.str();
+}
+
+}  // namespace
+
+CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
+  CLI::App* cmd = app.add_subcommand("bench", "Run a benchmark protocol of docs/BENCHMARK.md and print a table");
+  cmd->add_option("--protocol,-p", a.protocol, "Q11, Q3, TRAIN10, X100, AGS or L1")->capture_default_str();
+  cmd->add_option("--instance", a.instances, "Instance names or .vrp paths (instead of the protocol's list)");
+  cmd->add_option("--instances-dir", a.instancesDir,
+                  "Folder with X/, AGS/ and bks.csv (default: $AILS_INSTANCES or ../shared/instances)");
+  cmd->add_option("--factor", a.factor, "Seconds per unit of n (default: the protocol's, 0.1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--iterations", a.iterations, "An iteration budget per run instead of time")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seeds", a.seeds, "Seeds (default: 1..the protocol's seed count)")->delimiter(',');
+  cmd->add_option("--jobs,-j", a.jobs, "Parallel runs (default: one per core)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--csv", a.csv, "Write one line per run as CSV");
+  cmd->add_option("--markdown", a.markdown, "Also write the table to this file");
+  cmd->add_option("--svg-dir", a.svgDir, "Draw each instance's convergence (gap vs time) as SVG here");
+  cmd->add_flag("--list", a.list, "List the protocols and exit");
+  addSearchOptions(*cmd, a.search);
+  return cmd;
+}
+
+int runBench(const BenchArgs& a) {
+  if (a.list) {
+    for (const auto& p : protocols())
+      std::cout << p.name << ": " << p.instances.size() << " instances, " << p.timeFactor << " x n s, "
+                << p.seeds << " seed(s) - " << p.use << '\n';
+    return 0;
+  }
+  const auto protocol = findProtocol(a.protocol);
+  if (!protocol && a.instances.empty()) throw solver::InputError("--protocol " + a.protocol + ": unknown protocol");
+  makeRuins(a.search.ruins);  // reject unknown heuristics before starting
+  const std::string dir = a.instancesDir.empty() ? defaultInstancesDir() : a.instancesDir;
+  const double factor = a.factor.value_or(protocol ? protocol->timeFactor : 0.1);
+  std::vector<unsigned> seeds = a.seeds;
+  if (seeds.empty())
+    for (int s = 1; s <= (protocol ? protocol->seeds : 1); ++s) seeds.push_back(s);
+  const auto& names = a.instances.empty() ? protocol->instances : a.instances;
+
+  std::vector<Run> runs;
+  for (const auto& name : names) {
+    const std::string path = findInstance(dir, name);
+    const std::string stem = fs::path(path).stem().string();
+    int customers = 0;
+    {
+      // Only the header is needed here; a full read happens in the run.
+      std::ifstream in(path);
+      std::string line;
+      while (std::getline(in, line))
+        if (line.rfind("DIMENSION", 0) == 0) customers = std::atoi(line.substr(line.find(':') + 1).c_str()) - 1;
+    }
+    for (unsigned seed : seeds) {
+      Run r;
+      r.name = stem, r.path = path, r.seed = seed;
+      r.n = protocolSize(stem, customers);
+      r.budgetSeconds = factor * r.n;
+      r.bks = lookUpBestKnown(path, stem);
+      runs.push_back(r);
+    }
+  }
+  // Longest runs first, so that the parallel runs end together.
+  std::vector<std::size_t> order(runs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](auto x, auto y) { return runs[x].budgetSeconds > runs[y].budgetSeconds; });
+
+  const int jobs = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> finished{0};
+  std::mutex mutex;
+  double remainingBudget = 0;
+  for (const auto& r : runs) remainingBudget += a.iterations ? 0 : r.budgetSeconds;
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+
+  std::vector<std::thread> workers;
+  for (int w = 0; w < jobs; ++w)
+    workers.emplace_back([&] {
+      for (std::size_t k; (k = next.fetch_add(1)) < order.size();) {
+        execute(runs[order[k]], a);
+        std::lock_guard lock(mutex);
+        runs[order[k]].done = true;
+        remainingBudget -= a.iterations ? 0 : runs[order[k]].budgetSeconds;
+        ++finished;
+      }
+    });
+  std::fprintf(stderr, "bench %s: %zu runs on %d jobs, instances from %s\n",
+               a.instances.empty() ? a.protocol.c_str() : "(custom)", runs.size(), jobs, dir.c_str());
+  const bool terminal = isatty(2);
+  double lastPrint = -100;
+  while (finished.load() < static_cast<int>(runs.size())) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const double t = elapsed();
+    if (!terminal && t - lastPrint < 30) continue;
+    lastPrint = t;
+    std::lock_guard lock(mutex);
+    std::fprintf(stderr, "%s  %d of %zu runs done, elapsed %s, about %s left%s", terminal ? "\r" : "",
+                 finished.load(), runs.size(), clock(t).c_str(),
+                 a.iterations ? "?" : clock(remainingBudget / jobs).c_str(), terminal ? "\x1b[K" : "\n");
+  }
+  for (auto& w : workers) w.join();
+  std::fprintf(stderr, "%sdone in %s\n", terminal ? "\n" : "", clock(elapsed()).c_str());
+
+  std::ostringstream title;
+  title << (a.instances.empty() ? a.protocol : std::string("custom")) << ": ";
+  if (a.iterations) title << *a.iterations << " iterations";
+  else title << factor << " x n s";
+  title << ", seeds";
+  for (unsigned s : seeds) title << ' ' << s;
+  title << ", ruin";
+  for (const auto& r : a.search.ruins) title << ' ' << r;
+  const std::string markdown = table(runs, title.str());
+  std::cout << markdown;
+  if (!a.markdown.empty()) std::ofstream(a.markdown) << markdown;
+  if (!a.csv.empty()) {
+    std::ofstream csv(a.csv);
+    if (!csv) throw solver::InputError(a.csv + ": cannot open for writing");
+    csv << "instance,n,seed,bks,cost,gap_percent,seconds,time_to_best,iterations,feasible\n";
+    for (const Run& r : runs)
+      csv << r.name << ',' << r.n << ',' << r.seed << ',' << (r.bks ? solver::formatCost(*r.bks) : "") << ','
+          << solver::formatCost(r.cost) << ',' << (r.bks && r.feasible ? std::to_string(gapPercent(r.cost, *r.bks)) : "")
+          << ',' << r.seconds << ',' << r.secondsToBest << ',' << r.iterations << ',' << (r.feasible ? 1 : 0) << '\n';
+  }
+  if (!a.svgDir.empty()) {
+    fs::create_directories(a.svgDir);
+    std::map<std::string, std::vector<Curve>> byInstance;
+    for (const Run& r : runs) {
+      Curve c{"seed " + std::to_string(r.seed), {}};
+      for (const auto& t : r.trace) c.points.emplace_back(t.seconds, r.bks ? gapPercent(t.bestCost, *r.bks) : t.bestCost);
+      byInstance[r.name].push_back(c);
+    }
+    for (const auto& [name, curves] : byInstance)
+      writeCurves((fs::path(a.svgDir) / (name + ".svg")).string(), curves, name + ": best solution over time",
+                  "seconds", runs.front().bks ? "gap to BKS (%)" : "cost");
+  }
+  const bool allFeasible = std::all_of(runs.begin(), runs.end(), [](const Run& r) { return r.feasible; });
+  return allFeasible ? 0 : 1;
+}
+
+}  // namespace ails::app

@@ -1,0 +1,51 @@
+#include "app/SearchOptions.h"
+
+#include "solver/BuiltinRuins.h"
+#include "solver/InputError.h"
+
+namespace ails::app {
+
+void addSearchOptions(CLI::App& command, SearchOptions& o) {
+  command.add_option("--ruin", o.ruins,
+                     "Ruin heuristic, repeatable: concentric, sequential (default: both, as AILS-II)")
+      ->group("Search");
+  command.add_flag("--no-round", o.noRound, "Real-valued EUC_2D distances instead of CVRPLIB's rounding")
+      ->group("Search");
+  auto& p = o.params;
+  command.add_option("--varphi", p.varphi, "Granular neighbourhood size")->capture_default_str()
+      ->check(CLI::Range(1, 1000))->group("AILS parameters");
+  command.add_option("--knn", p.knnSize, "Stored neighbour-list length (concentric ruin range)")
+      ->capture_default_str()->check(CLI::Range(1, 5000))->group("AILS parameters");
+  command.add_option("--gamma", p.gamma, "Iterations between omega and eta updates")->capture_default_str()
+      ->check(CLI::Range(1, 1000000))->group("AILS parameters");
+  command.add_option("--dmin", p.dMin, "Final reference distance")->capture_default_str()
+      ->check(CLI::PositiveNumber)->group("AILS parameters");
+  command.add_option("--dmax", p.dMax, "Initial reference distance and initial omega")->capture_default_str()
+      ->check(CLI::PositiveNumber)->group("AILS parameters");
+  command.add_option("--eta-min", p.etaMin, "Final acceptance weight eta")->capture_default_str()
+      ->check(CLI::Range(1e-9, 1.0))->group("AILS parameters");
+  command.add_option("--eta-max", p.etaMax, "Initial acceptance weight eta")->capture_default_str()
+      ->check(CLI::Range(1e-9, 1.0))->group("AILS parameters");
+  command.add_option("--epsilon", p.epsilon, "Least improvement that counts as a new best")
+      ->capture_default_str()->check(CLI::NonNegativeNumber)->group("AILS parameters");
+}
+
+std::vector<std::unique_ptr<solver::RuinHeuristic>> makeRuins(const std::vector<std::string>& names) {
+  std::vector<std::unique_ptr<solver::RuinHeuristic>> ruins;
+  for (const auto& name : names) {
+    auto ruin = solver::makeBuiltinRuin(name);
+    if (!ruin)
+      throw solver::InputError("--ruin " + name + ": unknown ruin heuristic (built-ins: concentric, sequential)");
+    ruins.push_back(std::move(ruin));
+  }
+  if (ruins.empty()) throw solver::InputError("--ruin: at least one ruin heuristic is needed");
+  return ruins;
+}
+
+std::vector<solver::RuinHeuristic*> borrow(const std::vector<std::unique_ptr<solver::RuinHeuristic>>& owned) {
+  std::vector<solver::RuinHeuristic*> out;
+  for (const auto& r : owned) out.push_back(r.get());
+  return out;
+}
+
+}  // namespace ails::app

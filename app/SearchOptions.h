@@ -1,0 +1,30 @@
+#pragma once
+// The options `solve` and `bench` share: AILS parameters, ruin heuristics,
+// distance rounding.
+
+#include "solver/AilsParams.h"
+#include "solver/CvrplibReader.h"
+#include "solver/RuinHeuristic.h"
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ails::app {
+
+struct SearchOptions {
+  solver::AilsParams params;
+  std::vector<std::string> ruins{"concentric", "sequential"};
+  bool noRound = false;
+  solver::ReadOptions readOptions() const { return {!noRound}; }
+};
+
+void addSearchOptions(CLI::App& command, SearchOptions& options);
+
+// One heuristic per --ruin value; throws InputError for an unknown name.
+std::vector<std::unique_ptr<solver::RuinHeuristic>> makeRuins(const std::vector<std::string>& names);
+std::vector<solver::RuinHeuristic*> borrow(const std::vector<std::unique_ptr<solver::RuinHeuristic>>& owned);
+
+}  // namespace ails::app

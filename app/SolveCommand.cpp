@@ -1,0 +1,112 @@
+#include "app/SolveCommand.h"
+
+#include "app/BestKnown.h"
+#include "app/ProgressLine.h"
+#include "app/Svg.h"
+#include "solver/Ails.h"
+#include "solver/CvrplibReader.h"
+#include "solver/SolutionChecker.h"
+#include "solver/SolutionIo.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+namespace ails::app {
+
+double defaultSeconds(int numNodes) { return std::max(5.0, 0.1 * numNodes); }
+
+CLI::App* addSolveCommand(CLI::App& app, SolveArgs& a) {
+  CLI::App* cmd = app.add_subcommand("solve", "Solve a CVRPLIB instance with AILS");
+  cmd->add_option("instance", a.instance, "CVRPLIB .vrp file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--time", a.seconds, "Stop after this many seconds")->check(CLI::PositiveNumber)->group("Stopping");
+  cmd->add_option("--iterations", a.iterations, "Stop after this many iterations (reproducible)")
+      ->check(CLI::PositiveNumber)->group("Stopping");
+  cmd->add_option("--target", a.target, "Stop once the cost is at or below this")->group("Stopping");
+  cmd->footer(
+      "With no --time or --iterations the run lasts n/10 seconds (n nodes), at least 5 s.\n"
+      "The same --seed and --iterations give the identical solution.");
+  cmd->add_option("--seed", a.seed, "Random seed")->capture_default_str();
+  cmd->add_option("--bks", a.bestKnown,
+                  "Best-known cost for gaps (default: bks.csv or a .sol beside the instance)");
+  cmd->add_option("--out", a.out, "Write the solution as CVRPLIB .sol (default: print it on stdout)")->group("Output");
+  cmd->add_option("--trace", a.trace, "Write (seconds, iteration, best cost) at each improvement as CSV")->group("Output");
+  cmd->add_option("--svg", a.svg, "Draw the routes of the best solution as SVG")->group("Output");
+  cmd->add_flag("--json", a.json, "Print a JSON summary (with the routes) on stdout")->group("Output");
+  cmd->add_flag("--quiet,-q", a.quiet, "No progress line")->group("Output");
+  addSearchOptions(*cmd, a.search);
+  return cmd;
+}
+
+int runSolve(const SolveArgs& a) {
+  const solver::Instance instance = solver::readCvrplib(a.instance, a.search.readOptions());
+  const auto ruins = makeRuins(a.search.ruins);
+  const std::optional<double> bks = a.bestKnown ? a.bestKnown : lookUpBestKnown(a.instance, instance.name());
+
+  solver::StopRule stop;
+  stop.seconds = a.seconds;
+  stop.iterations = a.iterations;
+  stop.targetCost = a.target;
+  if (!stop.seconds && !stop.iterations) stop.seconds = defaultSeconds(instance.numNodes());
+
+  solver::NeighbourLists neighbours(instance, std::max(a.search.params.knnSize, a.search.params.varphi));
+  solver::Ails ails(instance, neighbours, a.search.params, borrow(ruins), a.seed);
+  ProgressLine progress(!a.quiet, bks);
+  const solver::SearchResult result = ails.run(stop, &progress);
+  progress.finish();
+
+  const solver::CheckReport check = solver::checkSolution(instance, result.best, result.cost);
+  if (!check.feasible) {
+    std::cerr << "internal error: the checker rejects the solution found:\n";
+    for (const auto& v : check.violations) std::cerr << "  " << v << '\n';
+    return 3;
+  }
+  if (!a.out.empty()) solver::writeSolution(a.out, result.best, check.cost);
+  if (!a.trace.empty()) writeTraceCsv(a.trace, progress.trace());
+  if (!a.svg.empty()) {
+    char title[160];
+    std::snprintf(title, sizeof title, "%s  cost %s  %d routes", instance.name().c_str(),
+                  solver::formatCost(check.cost).c_str(), check.routes);
+    writeRouteMap(a.svg, instance, result.best, title);
+  }
+
+  const double ips = result.seconds > 0 ? result.iterations / result.seconds : 0;
+  if (a.json) {
+    nlohmann::json j;
+    j["instance"] = instance.name();
+    j["cost"] = check.cost;
+    j["feasible"] = check.feasible;
+    j["bks"] = bks ? nlohmann::json(*bks) : nlohmann::json(nullptr);
+    j["gap_percent"] = bks ? nlohmann::json(gapPercent(check.cost, *bks)) : nlohmann::json(nullptr);
+    j["iterations"] = result.iterations;
+    j["seconds"] = result.seconds;
+    j["iterations_per_second"] = ips;
+    j["time_to_best"] = result.secondsToBest;
+    j["iteration_of_best"] = result.iterationOfBest;
+    j["first_solution_seconds"] = result.secondsToFirstSolution;
+    j["initial_cost"] = result.initialCost;
+    j["seed"] = a.seed;
+    j["num_routes"] = check.routes;
+    j["routes"] = result.best.routes;
+    for (const auto& r : result.ruins)
+      j["ruins"].push_back({{"name", r.name},
+                            {"uses", r.uses},
+                            {"improvements", r.improvements},
+                            {"final_omega", r.finalOmega},
+                            {"invalid_ids", r.faults.invalidIds},
+                            {"underfilled_calls", r.faults.underfilled}});
+    std::cout << j.dump(2) << '\n';
+  } else {
+    if (a.out.empty()) std::cout << solver::formatSolution(result.best, check.cost);
+    if (!a.quiet) {
+      std::fprintf(stderr, "%s: cost %s", instance.name().c_str(), solver::formatCost(check.cost).c_str());
+      if (bks) std::fprintf(stderr, "  gap %.3f%% (BKS %s)", gapPercent(check.cost, *bks), solver::formatCost(*bks).c_str());
+      std::fprintf(stderr, "  routes %d  iterations %lld (%.0f/s)  time to best %.2fs of %.2fs  checked feasible\n",
+                   check.routes, result.iterations, ips, result.secondsToBest, result.seconds);
+    }
+  }
+  return 0;
+}
+
+}  // namespace ails::app

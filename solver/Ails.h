@@ -1,0 +1,82 @@
+#pragma once
+// The AILS loop (paper, section "AILS"; AILS-II's AILSII.java): greedy start,
+// then ruin, recreate, feasibility phase and local search from the reference
+// solution, with omega, d_r and the acceptance threshold adapted as it runs.
+
+#include "solver/AdaptiveControl.h"
+#include "solver/AilsParams.h"
+#include "solver/LocalSearch.h"
+#include "solver/NeighbourLists.h"
+#include "solver/Recreate.h"
+#include "solver/RuinHeuristic.h"
+#include "solver/RuinHost.h"
+#include "solver/Solution.h"
+#include "solver/WorkingSolution.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ails::solver {
+
+struct StopRule {
+  std::optional<double> seconds;
+  std::optional<long long> iterations;
+  std::optional<double> targetCost;  // stop once the best cost is at or below
+};
+
+struct SearchProgress {
+  double seconds = 0;
+  long long iteration = 0;
+  double bestCost = 0;
+  double currentCost = 0;
+  std::vector<double> omegas;  // one per ruin heuristic
+  double eta = 0;
+};
+
+class SearchObserver {
+ public:
+  virtual ~SearchObserver() = default;
+  virtual void onImprovement(const SearchProgress&) {}
+  virtual void onTick(const SearchProgress&) {}  // about twice a second
+};
+
+struct RuinUsage {
+  std::string name;
+  long long uses = 0;
+  long long improvements = 0;  // new bests found after this heuristic's ruin
+  double finalOmega = 0;
+  RuinStats faults;
+};
+
+struct SearchResult {
+  Solution best;
+  double cost = 0;
+  long long iterations = 0;
+  double seconds = 0;
+  double secondsToBest = 0;
+  long long iterationOfBest = 0;
+  double initialCost = 0;
+  double secondsToFirstSolution = 0;
+  std::vector<RuinUsage> ruins;
+  LocalSearchStats moves;
+};
+
+class Ails {
+ public:
+  // `ruins` are borrowed and must outlive run(); at least one.
+  Ails(const Instance& instance, const NeighbourLists& neighbours, const AilsParams& params,
+       std::vector<RuinHeuristic*> ruins, std::uint64_t seed);
+
+  SearchResult run(const StopRule& stop, SearchObserver* observer = nullptr);
+
+ private:
+  const Instance& instance_;
+  const NeighbourLists& neighbours_;
+  AilsParams params_;
+  std::vector<RuinHeuristic*> ruins_;
+  Random random_;
+};
+
+}  // namespace ails::solver

@@ -1,0 +1,229 @@
+#include "solver/LocalSearch.h"
+
+#include "solver/Recreate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ails::solver {
+namespace {
+constexpr double kEps = 1e-7;
+constexpr double kNoMove = std::numeric_limits<double>::infinity();
+}  // namespace
+
+LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi)
+    : instance_(&instance),
+      neighbours_(&neighbours),
+      varphi_(std::min(varphi, neighbours.k())),
+      capacity_(instance.capacity()),
+      nodeTested_(instance.numNodes(), 0),
+      polarAngle_(instance.numNodes(), 0),
+      bestInsertion_(instance.numNodes()) {
+  // One unit of excess must outweigh any distance a move can save (at most
+  // six edges change, none longer than twice the farthest customer).
+  double farthest = 0;
+  for (int i = 1; i < instance.numNodes(); ++i) farthest = std::max(farthest, instance.dist(0, i));
+  excessWeight_ = 20.0 * farthest + 1.0;
+  if (instance.hasCoordinates()) {
+    for (int i = 1; i < instance.numNodes(); ++i) {
+      const double a = std::atan2(instance.y(i) - instance.y(0), instance.x(i) - instance.x(0));
+      polarAngle_[i] = static_cast<int>(std::lround(32768.0 * a / M_PI)) & 65535;
+    }
+  }
+}
+
+double LocalSearch::objective(const WorkingSolution& s) const {
+  return s.cost() + excessWeight_ * static_cast<double>(s.excess());
+}
+
+void LocalSearch::attach(WorkingSolution& solution) {
+  s_ = &solution;
+  routeStamp_.assign(solution.numRoutes(), 0);
+  routeSwapStarTested_.assign(solution.numRoutes(), 0);
+  for (int r = 0; r < solution.numRoutes(); ++r) routeStamp_[r] = solution.touched()[r] ? 1 : 0;
+  std::fill(nodeTested_.begin(), nodeTested_.end(), 0);
+  clock_ = 1;
+}
+
+void LocalSearch::stamp(int r) {
+  routeStamp_[r] = ++clock_;
+}
+
+void LocalSearch::run(WorkingSolution& solution, Random& random) {
+  bool hasEmpty = false;
+  for (int r = 0; r < solution.numRoutes(); ++r) hasEmpty |= solution.routeSize(r) == 0;
+  if (!hasEmpty) solution.addEmptyRoute();
+  attach(solution);
+
+  order_.clear();
+  for (int u = 1; u < instance_->numNodes(); ++u)
+    if (solution.contains(u)) order_.push_back(u);
+  shuffle(order_, random);
+
+  for (;;) {
+    bool improved = false;
+    for (int u : order_) {
+      const std::int64_t lastTested = nodeTested_[u];
+      nodeTested_[u] = clock_;
+      const int* ring = neighbours_->of(u);
+      for (int k = 0; k < varphi_; ++k) {
+        const int v = ring[k];
+        if (routeStamp_[s_->routeOf(u)] <= lastTested && routeStamp_[s_->routeOf(v)] <= lastTested) continue;
+        const int ru = s_->routeOf(u), rv = s_->routeOf(v);
+        if (relocateDelta(u, v, rv) < -kEps) {
+          applyRelocate(u, v, rv);
+        } else if (s_->pred(v) == 0 && relocateDelta(u, 0, rv) < -kEps) {
+          applyRelocate(u, 0, rv);
+        } else if (swapDelta(u, v) < -kEps) {
+          applySwap(u, v);
+        } else if (ru == rv) {
+          if (twoOptDelta(u, v) < -kEps) applyTwoOpt(u, v);
+          else continue;
+        } else if (twoOptStarDelta(u, v, rv, false) < -kEps) {
+          applyTwoOptStar(u, v, rv, false);
+        } else if (twoOptStarDelta(u, v, rv, true) < -kEps) {
+          applyTwoOptStar(u, v, rv, true);
+        } else if (s_->pred(v) == 0 && twoOptStarDelta(u, 0, rv, false) < -kEps) {
+          applyTwoOptStar(u, 0, rv, false);
+        } else if (s_->pred(v) == 0 && twoOptStarDelta(u, 0, rv, true) < -kEps) {
+          applyTwoOptStar(u, 0, rv, true);
+        } else {
+          continue;
+        }
+        improved = true;
+      }
+      if (s_->routeLoad(s_->routeOf(u)) > capacity_ && tryRelocateToEmptyRoute(u)) improved = true;
+    }
+    if (swapStarPhase()) improved = true;
+    if (!improved) break;
+  }
+  solution.removeEmptyRoutes();
+  solution.clearTouched();
+}
+
+bool LocalSearch::tryRelocateToEmptyRoute(int u) {
+  int empty = -1;
+  for (int r = s_->numRoutes() - 1; r >= 0 && empty < 0; --r)
+    if (s_->routeSize(r) == 0) empty = r;
+  if (empty < 0 || relocateDelta(u, 0, empty) >= -kEps) return false;
+  applyRelocate(u, 0, empty);
+  s_->addEmptyRoute();
+  routeStamp_.push_back(++clock_);
+  routeSwapStarTested_.push_back(0);
+  return true;
+}
+
+double LocalSearch::relocateDelta(int u, int v, int rv) const {
+  const int ru = s_->routeOf(u), pu = s_->pred(u), x = s_->succ(u);
+  const int y = v ? s_->succ(v) : firstOf(rv);
+  if (v == u || y == u || (ru == rv && v == pu)) return kNoMove;
+  double delta = d(pu, x) - d(pu, u) - d(u, x) + d(v, u) + d(u, y) - d(v, y);
+  if (ru != rv) {
+    const int q = instance_->demand(u), lu = s_->routeLoad(ru), lv = s_->routeLoad(rv);
+    delta += penalty(lu - q) - penalty(lu) + penalty(lv + q) - penalty(lv);
+  }
+  return delta;
+}
+
+void LocalSearch::applyRelocate(int u, int v, int rv) {
+  const int ru = s_->routeOf(u);
+  s_->remove(u);
+  s_->insertAt(u, rv, v ? s_->position(v) + 1 : 0);
+  stamp(ru);
+  stamp(rv);
+  ++stats_.relocate;
+}
+
+double LocalSearch::swapDelta(int u, int v) const {
+  if (u == v) return kNoMove;
+  const int ru = s_->routeOf(u), rv = s_->routeOf(v);
+  const int pu = s_->pred(u), x = s_->succ(u), pv = s_->pred(v), y = s_->succ(v);
+  if (ru == rv && x == v) return d(pu, v) + d(v, u) + d(u, y) - d(pu, u) - d(u, v) - d(v, y);
+  if (ru == rv && y == u) return d(pv, u) + d(u, v) + d(v, x) - d(pv, v) - d(v, u) - d(u, x);
+  double delta = d(pu, v) + d(v, x) + d(pv, u) + d(u, y) - d(pu, u) - d(u, x) - d(pv, v) - d(v, y);
+  if (ru != rv) {
+    const int qu = instance_->demand(u), qv = instance_->demand(v);
+    const int lu = s_->routeLoad(ru), lv = s_->routeLoad(rv);
+    delta += penalty(lu - qu + qv) - penalty(lu) + penalty(lv - qv + qu) - penalty(lv);
+  }
+  return delta;
+}
+
+void LocalSearch::applySwap(int u, int v) {
+  const int ru = s_->routeOf(u), rv = s_->routeOf(v);
+  const int pu = s_->position(u), pv = s_->position(v);
+  s_->mutableRoute(ru)[pu] = v;
+  s_->mutableRoute(rv)[pv] = u;
+  s_->refreshRoute(ru);
+  if (rv != ru) s_->refreshRoute(rv);
+  stamp(ru);
+  stamp(rv);
+  ++stats_.swap;
+}
+
+double LocalSearch::twoOptDelta(int u, int v) const {
+  if (u == v || s_->routeOf(u) != s_->routeOf(v)) return kNoMove;
+  const int a = s_->position(u) < s_->position(v) ? u : v;
+  const int b = a == u ? v : u;
+  const int x = s_->succ(a), y = s_->succ(b);
+  if (x == b) return kNoMove;
+  return d(a, b) + d(x, y) - d(a, x) - d(b, y);
+}
+
+void LocalSearch::applyTwoOpt(int u, int v) {
+  const int r = s_->routeOf(u);
+  const int from = std::min(s_->position(u), s_->position(v)) + 1;
+  const int to = std::max(s_->position(u), s_->position(v));
+  auto& nodes = s_->mutableRoute(r);
+  std::reverse(nodes.begin() + from, nodes.begin() + to + 1);
+  s_->refreshRoute(r);
+  stamp(r);
+  ++stats_.twoOpt;
+}
+
+double LocalSearch::twoOptStarDelta(int u, int v, int rv, bool reversed) const {
+  const int ru = s_->routeOf(u);
+  if (ru == rv) return kNoMove;
+  const int x = s_->succ(u), y = v ? s_->succ(v) : firstOf(rv);
+  const int cu = s_->loadThrough(u), cv = v ? s_->loadThrough(v) : 0;
+  const int l1 = s_->routeLoad(ru), l2 = s_->routeLoad(rv);
+  double delta;
+  int n1, n2;
+  if (!reversed) {
+    delta = d(u, y) + d(v, x) - d(u, x) - d(v, y);
+    n1 = cu + l2 - cv;
+    n2 = cv + l1 - cu;
+  } else {
+    delta = d(u, v) + d(x, y) - d(u, x) - d(v, y);
+    n1 = cu + cv;
+    n2 = l1 - cu + l2 - cv;
+  }
+  return delta + penalty(n1) + penalty(n2) - penalty(l1) - penalty(l2);
+}
+
+void LocalSearch::applyTwoOptStar(int u, int v, int rv, bool reversed) {
+  const int ru = s_->routeOf(u);
+  const auto& r1 = s_->route(ru);
+  const auto& r2 = s_->route(rv);
+  const int cut1 = s_->position(u) + 1, cut2 = v ? s_->position(v) + 1 : 0;
+  std::vector<int> head1(r1.begin(), r1.begin() + cut1), tail1(r1.begin() + cut1, r1.end());
+  std::vector<int> head2(r2.begin(), r2.begin() + cut2), tail2(r2.begin() + cut2, r2.end());
+  if (!reversed) {
+    head1.insert(head1.end(), tail2.begin(), tail2.end());
+    head2.insert(head2.end(), tail1.begin(), tail1.end());
+    s_->setRoute(ru, std::move(head1));
+    s_->setRoute(rv, std::move(head2));
+  } else {
+    head1.insert(head1.end(), head2.rbegin(), head2.rend());
+    std::vector<int> second(tail1.rbegin(), tail1.rend());
+    second.insert(second.end(), tail2.begin(), tail2.end());
+    s_->setRoute(ru, std::move(head1));
+    s_->setRoute(rv, std::move(second));
+  }
+  stamp(ru);
+  stamp(rv);
+  ++stats_.twoOptStar;
+}
+
+}  // namespace ails::solver

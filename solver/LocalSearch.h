@@ -1,0 +1,93 @@
+#pragma once
+// Granular local search of AILS (intra-route shift, swap, 2-opt; inter-route
+// shift, swap, 2-opt*, SWAP*), each move evaluated in O(1) from the per-node
+// arrays, restricted to the varphi nearest neighbours, first improvement.
+//
+// The feasibility phase and the local search run as one descent on a
+// lexicographic objective: capacity excess (weighted by a constant larger than
+// any distance change one move can make) first, distance second. So an
+// infeasible solution is repaired first by the moves that reduce excess, and
+// a feasible one never becomes infeasible. An empty route is kept available so
+// that a repair always exists.
+//
+// Timestamps (as in HGS-CVRP) skip the pairs whose routes have not changed
+// since the pair was last examined: after ruin and recreate only the touched
+// routes are searched again.
+
+#include "solver/NeighbourLists.h"
+#include "solver/Random.h"
+#include "solver/WorkingSolution.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace ails::solver {
+
+struct LocalSearchStats {
+  long long relocate = 0, swap = 0, twoOpt = 0, twoOptStar = 0, swapStar = 0;
+};
+
+class LocalSearch {
+ public:
+  LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi);
+
+  // Improves `solution` to a local optimum; the result is feasible.
+  void run(WorkingSolution& solution, Random& random);
+
+  // Move evaluations, exposed for the delta tests: each returns the change of
+  // the penalised objective that applying the move would make.
+  double relocateDelta(int u, int v, int routeOfV) const;  // u after v (v = 0: at the start of routeOfV)
+  double swapDelta(int u, int v) const;
+  double twoOptDelta(int u, int v) const;                    // same route
+  double twoOptStarDelta(int u, int v, int routeOfV, bool reversed) const;
+  void applyRelocate(int u, int v, int routeOfV);
+  void applySwap(int u, int v);
+  void applyTwoOpt(int u, int v);
+  void applyTwoOptStar(int u, int v, int routeOfV, bool reversed);
+  // Applies the best SWAP* (or relocation) between two routes if it improves
+  // and returns the change it predicted (0 when no move improves).
+  double swapStarMove(int r1, int r2);
+  // SWAP* is tried only between routes whose polar sectors overlap.
+  void computeSectors();
+  bool sectorsOverlap(int r1, int r2) const;
+  void attach(WorkingSolution& solution);
+
+  // Penalised objective of a solution: cost + weight * excess.
+  double objective(const WorkingSolution& solution) const;
+  double excessWeight() const { return excessWeight_; }
+  const LocalSearchStats& stats() const { return stats_; }
+
+ private:
+  struct Insertion {
+    double cost;
+    int after;  // node after which to insert (0: route start)
+  };
+  using BestThree = std::array<Insertion, 3>;
+
+  double penalty(int load) const { return load > capacity_ ? excessWeight_ * (load - capacity_) : 0.0; }
+  double d(int i, int j) const { return instance_->dist(i, j); }
+  int firstOf(int r) const { return s_->routeSize(r) ? s_->route(r).front() : 0; }
+  void stamp(int r);
+  bool tryRelocateToEmptyRoute(int u);
+  bool swapStarPhase();
+  void preprocessInsertions(int from, int to);
+  Insertion bestInsertionWithout(int u, int removed) const;
+  void computeSector(int r);
+
+  const Instance* instance_;
+  const NeighbourLists* neighbours_;
+  int varphi_;
+  int capacity_;
+  double excessWeight_;
+  WorkingSolution* s_ = nullptr;
+  std::int64_t clock_ = 0;
+  std::vector<std::int64_t> routeStamp_, routeSwapStarTested_, nodeTested_;
+  std::vector<int> order_;
+  std::vector<int> polarAngle_;                   // per customer, in [0, 65536)
+  std::vector<std::pair<int, int>> sector_;       // per route: start angle, extent
+  std::vector<BestThree> bestInsertion_;          // per customer, into the other route of the pair
+  LocalSearchStats stats_;
+};
+
+}  // namespace ails::solver

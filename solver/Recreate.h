@@ -1,0 +1,32 @@
+#pragma once
+// Recreate of AILS-II: removed customers, in random order, go back at the
+// cheapest position next to their nearest routed neighbours, ignoring capacity
+// (the feasibility phase repairs it). Distance-based insertion looks at the
+// nearest routed neighbour only; cost-based at the varphi nearest.
+
+#include "solver/NeighbourLists.h"
+#include "solver/Random.h"
+#include "solver/WorkingSolution.h"
+
+#include <vector>
+
+namespace ails::solver {
+
+enum class InsertionRule { Distance, Cost };
+
+class Recreate {
+ public:
+  Recreate(const NeighbourLists& neighbours, int varphi);
+  // Shuffles `customers` and inserts them all.
+  void insertAll(WorkingSolution& solution, std::vector<int>& customers, InsertionRule rule, Random& random);
+
+ private:
+  void insertOne(WorkingSolution& solution, int u, int limit);
+  const NeighbourLists* neighbours_;
+  int varphi_;
+};
+
+// Fisher-Yates with our platform-independent stream.
+void shuffle(std::vector<int>& items, Random& random);
+
+}  // namespace ails::solver

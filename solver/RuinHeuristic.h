@@ -1,0 +1,39 @@
+#pragma once
+// The ruin-heuristic interface: (solution view, omega, random stream) in,
+// customers to remove out. The built-ins and the DSL (interpreted or
+// JIT-compiled) implement it; RuinHost validates what comes back.
+
+#include "solver/Instance.h"
+#include "solver/NeighbourLists.h"
+#include "solver/Random.h"
+
+#include <string>
+#include <vector>
+
+namespace ails::solver {
+
+// Read-only flat arrays of the current solution (all customers are routed
+// when a ruin heuristic runs). pred/succ 0 is the depot; indices are nodes
+// 1..numCustomers or routes 0..numRoutes-1.
+struct SolutionView {
+  const Instance* instance;
+  const NeighbourLists* neighbours;
+  const int* pred;
+  const int* succ;
+  const int* routeOf;
+  const int* routeLoad;
+  const int* routeSize;
+  const int* routeFirst;
+  int numRoutes;
+  int numCustomers;
+};
+
+class RuinHeuristic {
+ public:
+  virtual ~RuinHeuristic() = default;
+  virtual std::string name() const = 0;
+  // Appends up to omega distinct customers to `selected` (which arrives empty).
+  virtual void select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) = 0;
+};
+
+}  // namespace ails::solver

@@ -1,0 +1,33 @@
+#pragma once
+// Runs a ruin heuristic and validates what it returns: ids in range, no depot,
+// no duplicates, at most omega. A short selection is completed with random
+// customers and counted, never hidden.
+
+#include "solver/RuinHeuristic.h"
+#include "solver/WorkingSolution.h"
+
+#include <vector>
+
+namespace ails::solver {
+
+struct RuinStats {
+  long long calls = 0;
+  long long invalidIds = 0;     // out of range, depot or duplicate entries dropped
+  long long underfilled = 0;    // calls completed by the fallback
+  long long fallbackCustomers = 0;
+};
+
+class RuinHost {
+ public:
+  explicit RuinHost(const NeighbourLists& neighbours);
+  // The validated selection of exactly min(omega, n) customers.
+  const std::vector<int>& select(RuinHeuristic& heuristic, const WorkingSolution& solution, int omega,
+                                 Random& random, RuinStats& stats);
+
+ private:
+  const NeighbourLists* neighbours_;
+  std::vector<int> raw_, selection_;
+  std::vector<char> chosen_;
+};
+
+}  // namespace ails::solver

@@ -1,0 +1,78 @@
+#pragma once
+// The solution the search mutates: routes as customer vectors plus flat
+// per-node arrays (route, position, predecessor, successor, load prefix) that
+// make every local-search move evaluation O(1). Node 0, the depot, has no
+// entries of its own: a predecessor or successor of 0 means "the depot".
+
+#include "solver/Instance.h"
+#include "solver/Solution.h"
+
+#include <vector>
+
+namespace ails::solver {
+
+class WorkingSolution {
+ public:
+  explicit WorkingSolution(const Instance& instance);
+
+  const Instance& instance() const { return *instance_; }
+  int numRoutes() const { return static_cast<int>(routes_.size()); }
+  int numNonEmptyRoutes() const;
+  const std::vector<int>& route(int r) const { return routes_[r]; }
+  int routeLoad(int r) const { return routeLoad_[r]; }
+  double routeCost(int r) const { return routeCost_[r]; }
+  int routeSize(int r) const { return static_cast<int>(routes_[r].size()); }
+
+  bool contains(int u) const { return routeOf_[u] >= 0; }
+  int routeOf(int u) const { return routeOf_[u]; }
+  int position(int u) const { return position_[u]; }
+  int pred(int u) const { return pred_[u]; }
+  int succ(int u) const { return succ_[u]; }
+  // Load of u's route from its start through u.
+  int loadThrough(int u) const { return loadThrough_[u]; }
+
+  // Flat arrays for the ruin-heuristic view (index by node or route).
+  const int* predArray() const { return pred_.data(); }
+  const int* succArray() const { return succ_.data(); }
+  const int* routeOfArray() const { return routeOf_.data(); }
+  const int* routeLoadArray() const { return routeLoad_.data(); }
+  const int* routeSizeArray() const { return routeSize_.data(); }
+  const int* routeFirstArray() const { return routeFirst_.data(); }
+
+  double cost() const;
+  // Total load over capacity, summed over routes.
+  long long excess() const;
+  bool isFeasible() const { return excess() == 0 && unroutedCount() == 0; }
+  int unroutedCount() const;
+
+  // Mutations keep the per-node arrays of the touched routes up to date and
+  // mark those routes as touched (read and cleared by the local search).
+  void remove(int u);
+  void insertAt(int u, int r, int position);
+  void insertAfter(int u, int v) { insertAt(u, routeOf_[v], position_[v] + 1); }
+  int addEmptyRoute();
+  void removeEmptyRoutes();
+  void setRoute(int r, std::vector<int> nodes);
+  std::vector<int>& mutableRoute(int r) { return routes_[r]; }
+  void refreshRoute(int r);  // after editing mutableRoute(r)
+
+  const std::vector<char>& touched() const { return touched_; }
+  void markAllTouched();
+  void clearTouched();
+
+  Solution toSolution() const;
+  void assign(const Solution& solution);
+
+  // |E(this) \ E(other)|, AILS's edge distance between two solutions.
+  int edgeDistance(const WorkingSolution& other) const;
+
+ private:
+  const Instance* instance_;
+  std::vector<std::vector<int>> routes_;
+  std::vector<int> routeLoad_, routeSize_, routeFirst_;
+  std::vector<double> routeCost_;
+  std::vector<char> touched_;
+  std::vector<int> routeOf_, position_, pred_, succ_, loadThrough_;
+};
+
+}  // namespace ails::solver

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(solver_tests
+  CheckerTest.cpp
+  ConstructionTest.cpp
+  DeterminismTest.cpp
+  EndToEndTest.cpp
+  LocalSearchDeltaTest.cpp
+  ReaderTest.cpp
+  RuinHostTest.cpp
+  SolutionIoTest.cpp
+  TestData.cpp
+)
+target_link_libraries(solver_tests PRIVATE ails_solver GTest::gtest GTest::gtest_main)
+target_compile_definitions(solver_tests PRIVATE AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances")
+gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
+
+# The command line end to end: solve, then the independent checker on the written file.
+set(X101 ${PROJECT_SOURCE_DIR}/instances/X-n101-k25.vrp)
+add_test(NAME cli.solve_writes_checked_solution
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DINSTANCE=${X101} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_solve_and_check.cmake)
+add_test(NAME cli.check_solution_rejects_bad_file
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DINSTANCE=${X101} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check_rejects.cmake)
+add_test(NAME cli.bad_instance_is_a_clear_error
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_instance.cmake)
+add_test(NAME cli.bench_runs_and_checks
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench.cmake)

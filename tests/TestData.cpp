@@ -1,0 +1,40 @@
+#include "TestData.h"
+
+#include "solver/CvrplibReader.h"
+#include "solver/Recreate.h"
+
+#include <numeric>
+#include <sstream>
+
+namespace ails::test {
+
+std::string instancePath(const std::string& file) { return std::string(AILS_INSTANCES_DIR) + "/" + file; }
+
+const solver::Instance& x101() {
+  static const solver::Instance instance = solver::readCvrplib(instancePath("X-n101-k25.vrp"));
+  return instance;
+}
+
+solver::Solution randomSolution(const solver::Instance& instance, int routes, solver::Random& random) {
+  std::vector<int> customers(instance.numCustomers());
+  std::iota(customers.begin(), customers.end(), 1);
+  solver::shuffle(customers, random);
+  solver::Solution s;
+  s.routes.resize(routes);
+  for (int c : customers) s.routes[random.below(routes)].push_back(c);
+  return s;
+}
+
+std::string randomInstanceText(int customers, int capacity, std::uint64_t seed) {
+  solver::Random random(seed);
+  std::ostringstream out;
+  out << "NAME : random" << seed << "\nTYPE : CVRP\nDIMENSION : " << customers + 1
+      << "\nEDGE_WEIGHT_TYPE : EUC_2D\nCAPACITY : " << capacity << "\nNODE_COORD_SECTION\n";
+  for (int i = 1; i <= customers + 1; ++i) out << i << ' ' << random.below(1000) << ' ' << random.below(1000) << '\n';
+  out << "DEMAND_SECTION\n1 0\n";
+  for (int i = 2; i <= customers + 1; ++i) out << i << ' ' << 1 + random.below(capacity / 3) << '\n';
+  out << "DEPOT_SECTION\n1\n-1\nEOF\n";
+  return out.str();
+}
+
+}  // namespace ails::test

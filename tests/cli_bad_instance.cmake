@@ -1,0 +1,5 @@
+file(WRITE ${WORK}/bad.vrp "NAME : bad\nTYPE : CVRP\nDIMENSION : 3\nEDGE_WEIGHT_TYPE : EUC_2D\nCAPACITY : 10\nNODE_COORD_SECTION\n1 0 0\n2 1 x\n")
+execute_process(COMMAND ${AILS} solve ${WORK}/bad.vrp --time 1 RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "bad.vrp:8: expected a y coordinate")
+  message(FATAL_ERROR "expected a located error, got ${rc}: ${err}")
+endif()

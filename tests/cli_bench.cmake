@@ -1,0 +1,9 @@
+execute_process(COMMAND ${AILS} bench --instance X-n101-k25 --instance X-n148-k46 --instances-dir ${DIR}
+                        --iterations 100 --seeds 1,2 --jobs 2 --csv ${WORK}/bench.csv --svg-dir ${WORK}/curves
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "4 of 4 runs feasible and checked" OR NOT out MATCHES "\\*\\*average\\*\\*")
+  message(FATAL_ERROR "bench exited ${rc}: ${out}")
+endif()
+if(NOT EXISTS ${WORK}/curves/X-n148-k46.svg)
+  message(FATAL_ERROR "no convergence plot")
+endif()
