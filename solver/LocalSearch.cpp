@@ -19,7 +19,19 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
       capacity_(instance.capacity()),
       nodeTested_(instance.numNodes(), 0),
       polarAngle_(instance.numNodes(), 0),
+      rank_(instance.numNodes(), 0),
+      candidateMark_(instance.numNodes(), 0),
       bestInsertion_(instance.numNodes()) {
+  // Reverse granular neighbourhoods, in compressed rows.
+  reverseStart_.assign(instance.numNodes() + 1, 0);
+  for (int u = 1; u < instance.numNodes(); ++u)
+    for (int k = 0; k < varphi_; ++k) ++reverseStart_[neighbours.of(u)[k] + 1];
+  for (int v = 0; v < instance.numNodes(); ++v) reverseStart_[v + 1] += reverseStart_[v];
+  reverse_.resize(reverseStart_.back());
+  std::vector<int> fill(reverseStart_.begin(), reverseStart_.end() - 1);
+  for (int u = 1; u < instance.numNodes(); ++u)
+    for (int k = 0; k < varphi_; ++k) reverse_[fill[neighbours.of(u)[k]]++] = u;
+
   // One unit of excess must outweigh any distance a move can save (at most
   // six edges change, none longer than twice the farthest customer).
   double farthest = 0;
@@ -60,46 +72,75 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
   for (int u = 1; u < instance_->numNodes(); ++u)
     if (solution.contains(u)) order_.push_back(u);
   shuffle(order_, random);
+  for (int i = 0; i < static_cast<int>(order_.size()); ++i) rank_[order_[i]] = i;
 
+  // Node moves until none improves, then SWAP*; again while SWAP* improves.
+  std::int64_t passStart = 0;
   for (;;) {
+    collectCandidates(passStart);
+    passStart = clock_;
     bool improved = false;
-    for (int u : order_) {
-      const std::int64_t lastTested = nodeTested_[u];
-      nodeTested_[u] = clock_;
-      const int* ring = neighbours_->of(u);
-      for (int k = 0; k < varphi_; ++k) {
-        const int v = ring[k];
-        if (routeStamp_[s_->routeOf(u)] <= lastTested && routeStamp_[s_->routeOf(v)] <= lastTested) continue;
-        const int ru = s_->routeOf(u), rv = s_->routeOf(v);
-        if (relocateDelta(u, v, rv) < -kEps) {
-          applyRelocate(u, v, rv);
-        } else if (s_->pred(v) == 0 && relocateDelta(u, 0, rv) < -kEps) {
-          applyRelocate(u, 0, rv);
-        } else if (swapDelta(u, v) < -kEps) {
-          applySwap(u, v);
-        } else if (ru == rv) {
-          if (twoOptDelta(u, v) < -kEps) applyTwoOpt(u, v);
-          else continue;
-        } else if (twoOptStarDelta(u, v, rv, false) < -kEps) {
-          applyTwoOptStar(u, v, rv, false);
-        } else if (twoOptStarDelta(u, v, rv, true) < -kEps) {
-          applyTwoOptStar(u, v, rv, true);
-        } else if (s_->pred(v) == 0 && twoOptStarDelta(u, 0, rv, false) < -kEps) {
-          applyTwoOptStar(u, 0, rv, false);
-        } else if (s_->pred(v) == 0 && twoOptStarDelta(u, 0, rv, true) < -kEps) {
-          applyTwoOptStar(u, 0, rv, true);
-        } else {
-          continue;
-        }
-        improved = true;
-      }
-      if (s_->routeLoad(s_->routeOf(u)) > capacity_ && tryRelocateToEmptyRoute(u)) improved = true;
-    }
-    if (swapStarPhase()) improved = true;
-    if (!improved) break;
+    for (int u : candidates_) improved |= improveNode(u);
+    if (improved) continue;
+    if (!swapStarPhase()) break;
   }
   solution.removeEmptyRoutes();
   solution.clearTouched();
+}
+
+// The customers of routes changed since `since` and those that have one of
+// them among their varphi nearest: nobody else can have an improving move.
+void LocalSearch::collectCandidates(std::int64_t since) {
+  candidates_.clear();
+  ++candidateEpoch_;
+  auto add = [&](int w) {
+    if (candidateMark_[w] == candidateEpoch_) return;
+    candidateMark_[w] = candidateEpoch_;
+    candidates_.push_back(w);
+  };
+  for (int r = 0; r < s_->numRoutes(); ++r) {
+    if (routeStamp_[r] <= since) continue;
+    for (int w : s_->route(r)) {
+      add(w);
+      for (int i = reverseStart_[w]; i < reverseStart_[w + 1]; ++i) add(reverse_[i]);
+    }
+  }
+  std::sort(candidates_.begin(), candidates_.end(), [&](int a, int b) { return rank_[a] < rank_[b]; });
+}
+
+bool LocalSearch::improveNode(int u) {
+  const std::int64_t lastTested = nodeTested_[u];
+  nodeTested_[u] = clock_;
+  bool improved = false;
+  const int* ring = neighbours_->of(u);
+  for (int k = 0; k < varphi_; ++k) {
+    const int v = ring[k];
+    const int ru = s_->routeOf(u), rv = s_->routeOf(v);
+    if (routeStamp_[ru] <= lastTested && routeStamp_[rv] <= lastTested) continue;
+    if (relocateDelta(u, v, rv) < -kEps) {
+      applyRelocate(u, v, rv);
+    } else if (s_->pred(v) == 0 && relocateDelta(u, 0, rv) < -kEps) {
+      applyRelocate(u, 0, rv);
+    } else if (swapDelta(u, v) < -kEps) {
+      applySwap(u, v);
+    } else if (ru == rv) {
+      if (twoOptDelta(u, v) >= -kEps) continue;
+      applyTwoOpt(u, v);
+    } else if (twoOptStarDelta(u, v, rv, false) < -kEps) {
+      applyTwoOptStar(u, v, rv, false);
+    } else if (twoOptStarDelta(u, v, rv, true) < -kEps) {
+      applyTwoOptStar(u, v, rv, true);
+    } else if (s_->pred(v) == 0 && twoOptStarDelta(u, 0, rv, false) < -kEps) {
+      applyTwoOptStar(u, 0, rv, false);
+    } else if (s_->pred(v) == 0 && twoOptStarDelta(u, 0, rv, true) < -kEps) {
+      applyTwoOptStar(u, 0, rv, true);
+    } else {
+      continue;
+    }
+    improved = true;
+  }
+  if (s_->routeLoad(s_->routeOf(u)) > capacity_ && tryRelocateToEmptyRoute(u)) improved = true;
+  return improved;
 }
 
 bool LocalSearch::tryRelocateToEmptyRoute(int u) {

@@ -69,6 +69,8 @@ class LocalSearch {
   double d(int i, int j) const { return instance_->dist(i, j); }
   int firstOf(int r) const { return s_->routeSize(r) ? s_->route(r).front() : 0; }
   void stamp(int r);
+  void collectCandidates(std::int64_t since);
+  bool improveNode(int u);
   bool tryRelocateToEmptyRoute(int u);
   bool swapStarPhase();
   void preprocessInsertions(int from, int to);
@@ -83,7 +85,11 @@ class LocalSearch {
   WorkingSolution* s_ = nullptr;
   std::int64_t clock_ = 0;
   std::vector<std::int64_t> routeStamp_, routeSwapStarTested_, nodeTested_;
-  std::vector<int> order_;
+  std::vector<int> order_, rank_;                 // random order of the customers and each one's place in it
+  std::vector<int> candidates_;
+  std::vector<std::int64_t> candidateMark_;
+  std::int64_t candidateEpoch_ = 0;
+  std::vector<int> reverseStart_, reverse_;       // who has v among its varphi nearest
   std::vector<int> polarAngle_;                   // per customer, in [0, 65536)
   std::vector<std::pair<int, int>> sector_;       // per route: start angle, extent
   std::vector<BestThree> bestInsertion_;          // per customer, into the other route of the pair
