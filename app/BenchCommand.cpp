@@ -197,19 +197,28 @@ int runBench(const BenchArgs& a) {
   std::atomic<std::size_t> next{0};
   std::atomic<int> finished{0};
   std::mutex mutex;
-  double remainingBudget = 0;
-  for (const auto& r : runs) remainingBudget += a.iterations ? 0 : r.budgetSeconds;
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::vector<double> startedAt(runs.size(), -1);
+  // Budget still to spend: runs not started in full, running ones in part.
+  auto timeLeft = [&](double now) {
+    double left = 0;
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      if (!runs[i].done) left += std::max(0.0, runs[i].budgetSeconds - (startedAt[i] < 0 ? 0 : now - startedAt[i]));
+    return left / jobs;
+  };
 
   std::vector<std::thread> workers;
   for (int w = 0; w < jobs; ++w)
     workers.emplace_back([&] {
       for (std::size_t k; (k = next.fetch_add(1)) < order.size();) {
+        {
+          std::lock_guard lock(mutex);
+          startedAt[order[k]] = elapsed();
+        }
         execute(runs[order[k]], a);
         std::lock_guard lock(mutex);
         runs[order[k]].done = true;
-        remainingBudget -= a.iterations ? 0 : runs[order[k]].budgetSeconds;
         ++finished;
       }
     });
@@ -225,7 +234,7 @@ int runBench(const BenchArgs& a) {
     std::lock_guard lock(mutex);
     std::fprintf(stderr, "%s  %d of %zu runs done, elapsed %s, about %s left%s", terminal ? "\r" : "",
                  finished.load(), runs.size(), clock(t).c_str(),
-                 a.iterations ? "?" : clock(remainingBudget / jobs).c_str(), terminal ? "\x1b[K" : "\n");
+                 a.iterations ? "?" : clock(timeLeft(t)).c_str(), terminal ? "\x1b[K" : "\n");
   }
   for (auto& w : workers) w.join();
   std::fprintf(stderr, "%sdone in %s\n", terminal ? "\n" : "", clock(elapsed()).c_str());

@@ -36,7 +36,18 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
   // six edges change, none longer than twice the farthest customer).
   double farthest = 0;
   for (int i = 1; i < instance.numNodes(); ++i) farthest = std::max(farthest, instance.dist(0, i));
-  excessWeight_ = 20.0 * farthest + 1.0;
+  lexicographicWeight_ = 20.0 * farthest + 1.0;
+  excessWeight_ = lexicographicWeight_;
+  // The repair starts with HGS-CVRP's initial penalty, the longest distance per
+  // unit of the largest demand, so that over-capacity is first removed where
+  // it is cheap; the weight then grows tenfold while excess remains.
+  int largestDemand = 1;
+  double longest = 0;
+  for (int i = 1; i < instance.numNodes(); ++i) {
+    largestDemand = std::max(largestDemand, instance.demand(i));
+    for (int k = 0; k < neighbours.k(); ++k) longest = std::max(longest, instance.dist(i, neighbours.of(i)[k]));
+  }
+  initialWeight_ = std::clamp(std::max(longest, farthest) / largestDemand, 0.1, lexicographicWeight_);
   if (instance.hasCoordinates()) {
     for (int i = 1; i < instance.numNodes(); ++i) {
       const double a = std::atan2(instance.y(i) - instance.y(0), instance.x(i) - instance.x(0));
@@ -56,6 +67,7 @@ void LocalSearch::attach(WorkingSolution& solution) {
   for (int r = 0; r < solution.numRoutes(); ++r) routeStamp_[r] = solution.touched()[r] ? 1 : 0;
   std::fill(nodeTested_.begin(), nodeTested_.end(), 0);
   clock_ = 1;
+  excessWeight_ = lexicographicWeight_;
 }
 
 void LocalSearch::stamp(int r) {
@@ -67,6 +79,7 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
   for (int r = 0; r < solution.numRoutes(); ++r) hasEmpty |= solution.routeSize(r) == 0;
   if (!hasEmpty) solution.addEmptyRoute();
   attach(solution);
+  if (solution.excess() > 0) excessWeight_ = initialWeight_;
 
   order_.clear();
   for (int u = 1; u < instance_->numNodes(); ++u)
@@ -74,15 +87,24 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
   shuffle(order_, random);
   for (int i = 0; i < static_cast<int>(order_.size()); ++i) rank_[order_[i]] = i;
 
-  // Node moves until none improves, then SWAP*; again while SWAP* improves.
+  // Node moves until none improves, then SWAP*; a new route only when the
+  // solution is still over capacity after both (as AILS-II's feasibility
+  // phase does), since opening one reshapes much of the solution.
   std::int64_t passStart = 0;
   for (;;) {
     collectCandidates(passStart);
     passStart = clock_;
     bool improved = false;
     for (int u : candidates_) improved |= improveNode(u);
-    if (improved) continue;
-    if (!swapStarPhase()) break;
+    if (improved || swapStarPhase()) continue;
+    if (s_->excess() == 0) break;
+    if (excessWeight_ < lexicographicWeight_) {
+      excessWeight_ = std::min(lexicographicWeight_, 100 * excessWeight_);
+      for (int r = 0; r < s_->numRoutes(); ++r)
+        if (s_->routeLoad(r) > capacity_) stamp(r);
+      continue;
+    }
+    if (!openRouteForExcess()) break;
   }
   solution.removeEmptyRoutes();
   solution.clearTouched();
@@ -139,16 +161,26 @@ bool LocalSearch::improveNode(int u) {
     }
     improved = true;
   }
-  if (s_->routeLoad(s_->routeOf(u)) > capacity_ && tryRelocateToEmptyRoute(u)) improved = true;
   return improved;
 }
 
-bool LocalSearch::tryRelocateToEmptyRoute(int u) {
+// Moves the customer of an overloaded route whose move to an empty route is cheapest.
+bool LocalSearch::openRouteForExcess() {
   int empty = -1;
   for (int r = s_->numRoutes() - 1; r >= 0 && empty < 0; --r)
     if (s_->routeSize(r) == 0) empty = r;
-  if (empty < 0 || relocateDelta(u, 0, empty) >= -kEps) return false;
-  applyRelocate(u, 0, empty);
+  if (empty < 0) return false;
+  double bestDelta = -kEps;
+  int best = 0;
+  for (int r = 0; r < s_->numRoutes(); ++r) {
+    if (s_->routeLoad(r) <= capacity_) continue;
+    for (int u : s_->route(r)) {
+      const double delta = relocateDelta(u, 0, empty);
+      if (delta < bestDelta) bestDelta = delta, best = u;
+    }
+  }
+  if (best == 0) return false;
+  applyRelocate(best, 0, empty);
   s_->addEmptyRoute();
   routeStamp_.push_back(++clock_);
   routeSwapStarTested_.push_back(0);

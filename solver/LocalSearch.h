@@ -3,12 +3,13 @@
 // shift, swap, 2-opt*, SWAP*), each move evaluated in O(1) from the per-node
 // arrays, restricted to the varphi nearest neighbours, first improvement.
 //
-// The feasibility phase and the local search run as one descent on a
-// lexicographic objective: capacity excess (weighted by a constant larger than
-// any distance change one move can make) first, distance second. So an
-// infeasible solution is repaired first by the moves that reduce excess, and
-// a feasible one never becomes infeasible. An empty route is kept available so
-// that a repair always exists.
+// The feasibility phase and the local search run as one descent on distance
+// plus a weighted capacity excess. The weight starts moderate, so that excess
+// is removed where that is cheap, and grows tenfold whenever the descent stops
+// with excess left, up to a weight larger than any distance change one move
+// can make (a lexicographic objective). Only then is a new route opened: an
+// empty route is kept available so that a repair always exists. The result is
+// feasible and a local optimum for every move that keeps it feasible.
 //
 // Timestamps (as in HGS-CVRP) skip the pairs whose routes have not changed
 // since the pair was last examined: after ruin and recreate only the touched
@@ -71,7 +72,7 @@ class LocalSearch {
   void stamp(int r);
   void collectCandidates(std::int64_t since);
   bool improveNode(int u);
-  bool tryRelocateToEmptyRoute(int u);
+  bool openRouteForExcess();
   bool swapStarPhase();
   void preprocessInsertions(int from, int to);
   Insertion bestInsertionWithout(int u, int removed) const;
@@ -81,7 +82,7 @@ class LocalSearch {
   const NeighbourLists* neighbours_;
   int varphi_;
   int capacity_;
-  double excessWeight_;
+  double excessWeight_, initialWeight_, lexicographicWeight_;
   WorkingSolution* s_ = nullptr;
   std::int64_t clock_ = 0;
   std::vector<std::int64_t> routeStamp_, routeSwapStarTested_, nodeTested_;
