@@ -21,6 +21,7 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
       polarAngle_(instance.numNodes(), 0),
       rank_(instance.numNodes(), 0),
       candidateMark_(instance.numNodes(), 0),
+      moverMark_(instance.numNodes(), 0),
       bestInsertion_(instance.numNodes()) {
   // Reverse granular neighbourhoods, in compressed rows.
   reverseStart_.assign(instance.numNodes() + 1, 0);
@@ -32,6 +33,13 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
   for (int u = 1; u < instance.numNodes(); ++u)
     for (int k = 0; k < varphi_; ++k) reverse_[fill[neighbours.of(u)[k]]++] = u;
 
+  if (instance.hasCoordinates()) {
+    for (int i = 1; i < instance.numNodes(); ++i) {
+      const double a = std::atan2(instance.y(i) - instance.y(0), instance.x(i) - instance.x(0));
+      polarAngle_[i] = static_cast<int>(std::lround(32768.0 * a / M_PI)) & 65535;
+    }
+  }
+
   // One unit of excess must outweigh any distance a move can save (at most
   // six edges change, none longer than twice the farthest customer).
   double farthest = 0;
@@ -40,7 +48,7 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
   excessWeight_ = lexicographicWeight_;
   // The repair starts with HGS-CVRP's initial penalty, the longest distance per
   // unit of the largest demand, so that over-capacity is first removed where
-  // it is cheap; the weight then grows tenfold while excess remains.
+  // it is cheap; the weight then grows a hundredfold while excess remains.
   int largestDemand = 1;
   double longest = 0;
   for (int i = 1; i < instance.numNodes(); ++i) {
@@ -48,12 +56,6 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
     for (int k = 0; k < neighbours.k(); ++k) longest = std::max(longest, instance.dist(i, neighbours.of(i)[k]));
   }
   initialWeight_ = std::clamp(std::max(longest, farthest) / largestDemand, 0.1, lexicographicWeight_);
-  if (instance.hasCoordinates()) {
-    for (int i = 1; i < instance.numNodes(); ++i) {
-      const double a = std::atan2(instance.y(i) - instance.y(0), instance.x(i) - instance.x(0));
-      polarAngle_[i] = static_cast<int>(std::lround(32768.0 * a / M_PI)) & 65535;
-    }
-  }
 }
 
 double LocalSearch::objective(const WorkingSolution& s) const {
@@ -135,33 +137,53 @@ bool LocalSearch::improveNode(int u) {
   nodeTested_[u] = clock_;
   bool improved = false;
   const int* ring = neighbours_->of(u);
+  Endpoint U = endpoint(u);
   for (int k = 0; k < varphi_; ++k) {
     const int v = ring[k];
-    const int ru = s_->routeOf(u), rv = s_->routeOf(v);
-    if (routeStamp_[ru] <= lastTested && routeStamp_[rv] <= lastTested) continue;
-    if (relocateDelta(u, v, rv) < -kEps) {
-      applyRelocate(u, v, rv);
-    } else if (s_->pred(v) == 0 && relocateDelta(u, 0, rv) < -kEps) {
-      applyRelocate(u, 0, rv);
-    } else if (swapDelta(u, v) < -kEps) {
+    if (routeStamp_[U.route] <= lastTested && routeStamp_[s_->routeOf(v)] <= lastTested) continue;
+    const Endpoint V = endpoint(v);
+    const Gap afterV{v, V.succ, V.route, V.loadThrough, V.toSucc};
+    const bool vFirst = V.pred == 0;
+    const Gap start = vFirst ? Gap{0, v, V.route, 0, V.toPred} : Gap{};
+    if (relocateCost(U, afterV) < -kEps) {
+      applyRelocate(u, v, V.route);
+    } else if (vFirst && relocateCost(U, start) < -kEps) {
+      applyRelocate(u, 0, V.route);
+    } else if (swapCost(U, V) < -kEps) {
       applySwap(u, v);
-    } else if (ru == rv) {
-      if (twoOptDelta(u, v) >= -kEps) continue;
+    } else if (U.route == V.route) {
+      if (twoOptCost(U, V) >= -kEps) continue;
       applyTwoOpt(u, v);
-    } else if (twoOptStarDelta(u, v, rv, false) < -kEps) {
-      applyTwoOptStar(u, v, rv, false);
-    } else if (twoOptStarDelta(u, v, rv, true) < -kEps) {
-      applyTwoOptStar(u, v, rv, true);
-    } else if (s_->pred(v) == 0 && twoOptStarDelta(u, 0, rv, false) < -kEps) {
-      applyTwoOptStar(u, 0, rv, false);
-    } else if (s_->pred(v) == 0 && twoOptStarDelta(u, 0, rv, true) < -kEps) {
-      applyTwoOptStar(u, 0, rv, true);
+    } else if (twoOptStarCost(U, afterV, false) < -kEps) {
+      applyTwoOptStar(u, v, V.route, false);
+    } else if (twoOptStarCost(U, afterV, true) < -kEps) {
+      applyTwoOptStar(u, v, V.route, true);
+    } else if (vFirst && twoOptStarCost(U, start, false) < -kEps) {
+      applyTwoOptStar(u, 0, V.route, false);
+    } else if (vFirst && twoOptStarCost(U, start, true) < -kEps) {
+      applyTwoOptStar(u, 0, V.route, true);
     } else {
       continue;
     }
     improved = true;
+    U = endpoint(u);
   }
   return improved;
+}
+
+LocalSearch::Endpoint LocalSearch::endpoint(int u) const {
+  const int p = s_->pred(u), x = s_->succ(u);
+  return {u, s_->routeOf(u), p, x, s_->loadThrough(u), d(p, u), d(u, x), d(p, x)};
+}
+
+LocalSearch::Gap LocalSearch::gapAfter(int v) const {
+  const int y = s_->succ(v);
+  return {v, y, s_->routeOf(v), s_->loadThrough(v), d(v, y)};
+}
+
+LocalSearch::Gap LocalSearch::routeStart(int r) const {
+  const int y = firstOf(r);
+  return {0, y, r, 0, d(0, y)};
 }
 
 // Moves the customer of an overloaded route whose move to an empty route is cheapest.
@@ -188,12 +210,15 @@ bool LocalSearch::openRouteForExcess() {
 }
 
 double LocalSearch::relocateDelta(int u, int v, int rv) const {
-  const int ru = s_->routeOf(u), pu = s_->pred(u), x = s_->succ(u);
-  const int y = v ? s_->succ(v) : firstOf(rv);
-  if (v == u || y == u || (ru == rv && v == pu)) return kNoMove;
-  double delta = d(pu, x) - d(pu, u) - d(u, x) + d(v, u) + d(u, y) - d(v, y);
-  if (ru != rv) {
-    const int q = instance_->demand(u), lu = s_->routeLoad(ru), lv = s_->routeLoad(rv);
+  return relocateCost(endpoint(u), v ? gapAfter(v) : routeStart(rv));
+}
+
+double LocalSearch::relocateCost(const Endpoint& U, const Gap& g) const {
+  const int u = U.node;
+  if (g.after == u || g.before == u || (U.route == g.route && g.after == U.pred)) return kNoMove;
+  double delta = U.bypass - U.toPred - U.toSucc + d(g.after, u) + d(u, g.before) - g.length;
+  if (U.route != g.route) {
+    const int q = instance_->demand(u), lu = s_->routeLoad(U.route), lv = s_->routeLoad(g.route);
     delta += penalty(lu - q) - penalty(lu) + penalty(lv + q) - penalty(lv);
   }
   return delta;
@@ -208,16 +233,19 @@ void LocalSearch::applyRelocate(int u, int v, int rv) {
   ++stats_.relocate;
 }
 
-double LocalSearch::swapDelta(int u, int v) const {
+double LocalSearch::swapDelta(int u, int v) const { return swapCost(endpoint(u), endpoint(v)); }
+
+double LocalSearch::swapCost(const Endpoint& U, const Endpoint& V) const {
+  const int u = U.node, v = V.node;
   if (u == v) return kNoMove;
-  const int ru = s_->routeOf(u), rv = s_->routeOf(v);
-  const int pu = s_->pred(u), x = s_->succ(u), pv = s_->pred(v), y = s_->succ(v);
-  if (ru == rv && x == v) return d(pu, v) + d(v, u) + d(u, y) - d(pu, u) - d(u, v) - d(v, y);
-  if (ru == rv && y == u) return d(pv, u) + d(u, v) + d(v, x) - d(pv, v) - d(v, u) - d(u, x);
-  double delta = d(pu, v) + d(v, x) + d(pv, u) + d(u, y) - d(pu, u) - d(u, x) - d(pv, v) - d(v, y);
-  if (ru != rv) {
+  if (U.succ == v && U.route == V.route)
+    return d(U.pred, v) + d(v, u) + d(u, V.succ) - U.toPred - U.toSucc - V.toSucc;
+  if (V.succ == u && U.route == V.route)
+    return d(V.pred, u) + d(u, v) + d(v, U.succ) - V.toPred - V.toSucc - U.toSucc;
+  double delta = d(U.pred, v) + d(v, U.succ) + d(V.pred, u) + d(u, V.succ) - U.toPred - U.toSucc - V.toPred - V.toSucc;
+  if (U.route != V.route) {
     const int qu = instance_->demand(u), qv = instance_->demand(v);
-    const int lu = s_->routeLoad(ru), lv = s_->routeLoad(rv);
+    const int lu = s_->routeLoad(U.route), lv = s_->routeLoad(V.route);
     delta += penalty(lu - qu + qv) - penalty(lu) + penalty(lv - qv + qu) - penalty(lv);
   }
   return delta;
@@ -235,13 +263,15 @@ void LocalSearch::applySwap(int u, int v) {
   ++stats_.swap;
 }
 
-double LocalSearch::twoOptDelta(int u, int v) const {
-  if (u == v || s_->routeOf(u) != s_->routeOf(v)) return kNoMove;
-  const int a = s_->position(u) < s_->position(v) ? u : v;
-  const int b = a == u ? v : u;
-  const int x = s_->succ(a), y = s_->succ(b);
-  if (x == b) return kNoMove;
-  return d(a, b) + d(x, y) - d(a, x) - d(b, y);
+double LocalSearch::twoOptDelta(int u, int v) const { return twoOptCost(endpoint(u), endpoint(v)); }
+
+double LocalSearch::twoOptCost(const Endpoint& U, const Endpoint& V) const {
+  if (U.node == V.node || U.route != V.route) return kNoMove;
+  const bool uFirst = s_->position(U.node) < s_->position(V.node);
+  const Endpoint& a = uFirst ? U : V;
+  const Endpoint& b = uFirst ? V : U;
+  if (a.succ == b.node) return kNoMove;
+  return d(a.node, b.node) + d(a.succ, b.succ) - a.toSucc - b.toSucc;
 }
 
 void LocalSearch::applyTwoOpt(int u, int v) {
@@ -256,19 +286,22 @@ void LocalSearch::applyTwoOpt(int u, int v) {
 }
 
 double LocalSearch::twoOptStarDelta(int u, int v, int rv, bool reversed) const {
-  const int ru = s_->routeOf(u);
-  if (ru == rv) return kNoMove;
-  const int x = s_->succ(u), y = v ? s_->succ(v) : firstOf(rv);
-  const int cu = s_->loadThrough(u), cv = v ? s_->loadThrough(v) : 0;
-  const int l1 = s_->routeLoad(ru), l2 = s_->routeLoad(rv);
+  return twoOptStarCost(endpoint(u), v ? gapAfter(v) : routeStart(rv), reversed);
+}
+
+double LocalSearch::twoOptStarCost(const Endpoint& U, const Gap& g, bool reversed) const {
+  if (U.route == g.route) return kNoMove;
+  const int u = U.node, x = U.succ, v = g.after, y = g.before;
+  const int cu = U.loadThrough, cv = g.loadThrough;
+  const int l1 = s_->routeLoad(U.route), l2 = s_->routeLoad(g.route);
   double delta;
   int n1, n2;
   if (!reversed) {
-    delta = d(u, y) + d(v, x) - d(u, x) - d(v, y);
+    delta = d(u, y) + d(v, x) - U.toSucc - g.length;
     n1 = cu + l2 - cv;
     n2 = cv + l1 - cu;
   } else {
-    delta = d(u, v) + d(x, y) - d(u, x) - d(v, y);
+    delta = d(u, v) + d(x, y) - U.toSucc - g.length;
     n1 = cu + cv;
     n2 = l1 - cu + l2 - cv;
   }

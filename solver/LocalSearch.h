@@ -5,7 +5,7 @@
 //
 // The feasibility phase and the local search run as one descent on distance
 // plus a weighted capacity excess. The weight starts moderate, so that excess
-// is removed where that is cheap, and grows tenfold whenever the descent stops
+// is removed where that is cheap, and grows a hundredfold whenever the descent stops
 // with excess left, up to a weight larger than any distance change one move
 // can make (a lexicographic objective). Only then is a new route opened: an
 // empty route is kept available so that a repair always exists. The result is
@@ -66,6 +66,24 @@ class LocalSearch {
   };
   using BestThree = std::array<Insertion, 3>;
 
+  // A customer's place in its route, read once and shared by the evaluations.
+  struct Endpoint {
+    int node, route, pred, succ, loadThrough;
+    double toPred, toSucc, bypass;  // d(pred, node), d(node, succ), d(pred, succ)
+  };
+  // An edge of a route into which a customer can go: after `after` (0: the depot).
+  struct Gap {
+    int after, before, route, loadThrough;
+    double length;
+  };
+  Endpoint endpoint(int u) const;
+  Gap gapAfter(int v) const;
+  Gap routeStart(int r) const;
+  double relocateCost(const Endpoint& u, const Gap& g) const;
+  double swapCost(const Endpoint& u, const Endpoint& v) const;
+  double twoOptCost(const Endpoint& u, const Endpoint& v) const;
+  double twoOptStarCost(const Endpoint& u, const Gap& g, bool reversed) const;
+
   double penalty(int load) const { return load > capacity_ ? excessWeight_ * (load - capacity_) : 0.0; }
   double d(int i, int j) const { return instance_->dist(i, j); }
   int firstOf(int r) const { return s_->routeSize(r) ? s_->route(r).front() : 0; }
@@ -74,9 +92,9 @@ class LocalSearch {
   bool improveNode(int u);
   bool openRouteForExcess();
   bool swapStarPhase();
-  void preprocessInsertions(int from, int to);
-  Insertion bestInsertionWithout(int u, int removed) const;
+  void preprocessInsertions(const std::vector<int>& movers, int to, bool everywhere);
   void computeSector(int r);
+  Insertion bestInsertionWithout(int u, int removed) const;
 
   const Instance* instance_;
   const NeighbourLists* neighbours_;
@@ -86,13 +104,16 @@ class LocalSearch {
   WorkingSolution* s_ = nullptr;
   std::int64_t clock_ = 0;
   std::vector<std::int64_t> routeStamp_, routeSwapStarTested_, nodeTested_;
+  std::vector<int> polarAngle_;                   // per customer, in [0, 65536)
+  std::vector<std::pair<int, int>> sector_;       // per route: start and end angle
   std::vector<int> order_, rank_;                 // random order of the customers and each one's place in it
   std::vector<int> candidates_;
   std::vector<std::int64_t> candidateMark_;
   std::int64_t candidateEpoch_ = 0;
   std::vector<int> reverseStart_, reverse_;       // who has v among its varphi nearest
-  std::vector<int> polarAngle_;                   // per customer, in [0, 65536)
-  std::vector<std::pair<int, int>> sector_;       // per route: start angle, extent
+  std::vector<int> movers1_, movers2_, linkedRoutes_;
+  std::vector<std::int64_t> routeMark_, moverMark_;
+  std::int64_t routeEpoch_ = 0, moverEpoch_ = 0;
   std::vector<BestThree> bestInsertion_;          // per customer, into the other route of the pair
   LocalSearchStats stats_;
 };

@@ -1,8 +1,13 @@
 // SWAP* (Vidal 2022): exchange u of one route with v of another, each going to
 // its best position in the other route rather than the other's old place.
-// The three best insertion positions of every customer into the other route
-// are cached, so each (u, v) pair costs O(1); only route pairs whose polar
-// sectors around the depot overlap are tried.
+// The three best insertions of each customer into the other route are cached,
+// so each (u, v) pair costs O(1). Route pairs are those linked by a neighbour
+// whose polar sectors around the depot overlap. Short routes get the exact
+// SWAP*; long ones (where L1 L2 exceeds varphi (L1 + L2)) a granular one, so
+// that AGS-size routes stay cheap: only customers with one of their varphi
+// nearest in the other route take part, inserted only next to those
+// neighbours, and u and v must be such neighbours themselves (as AILS-II's
+// SWAP* restricts to the k nearest).
 
 #include "solver/LocalSearch.h"
 
@@ -21,7 +26,7 @@ void LocalSearch::computeSectors() {
   for (int r = 0; r < s_->numRoutes(); ++r) computeSector(r);
 }
 
-// The smallest arc (start, end) from the depot that holds all of the route's customers.
+// The smallest arc (start, end) around the depot that holds all of the route's customers.
 void LocalSearch::computeSector(int r) {
   const auto& nodes = s_->route(r);
   if (nodes.empty()) return;
@@ -42,23 +47,32 @@ bool LocalSearch::sectorsOverlap(int r1, int r2) const {
   return positiveMod(s2 - s1) <= positiveMod(e1 - s1) || positiveMod(s1 - s2) <= positiveMod(e2 - s2);
 }
 
-void LocalSearch::preprocessInsertions(int from, int to) {
-  const auto& target = s_->route(to);
-  for (int u : s_->route(from)) {
+void LocalSearch::preprocessInsertions(const std::vector<int>& movers, int to, bool everywhere) {
+  for (int u : movers) {
     BestThree& best = bestInsertion_[u];
     best.fill({kInfinity, -1});
-    auto offer = [&](double cost, int after) {
+    auto offer = [&](int after) {
+      for (const Insertion& b : best)
+        if (b.after == after) return;
+      const int before = after ? s_->succ(after) : firstOf(to);
+      const double cost = d(after, u) + d(u, before) - d(after, before);
       if (cost >= best[2].cost) return;
       best[2] = {cost, after};
       if (best[2].cost < best[1].cost) std::swap(best[1], best[2]);
       if (best[1].cost < best[0].cost) std::swap(best[0], best[1]);
     };
-    int previous = 0;
-    for (int p : target) {
-      offer(d(previous, u) + d(u, p) - d(previous, p), previous);
-      previous = p;
+    if (everywhere) {
+      offer(0);
+      for (int w : s_->route(to)) offer(w);
+      continue;
     }
-    offer(d(previous, u) + d(u, 0) - d(previous, 0), previous);
+    const int* ring = neighbours_->of(u);
+    for (int k = 0; k < varphi_; ++k) {
+      const int w = ring[k];
+      if (s_->routeOf(w) != to) continue;
+      offer(w);
+      offer(s_->pred(w));
+    }
   }
 }
 
@@ -78,11 +92,23 @@ LocalSearch::Insertion LocalSearch::bestInsertionWithout(int u, int removed) con
 bool LocalSearch::swapStarPhase() {
   computeSectors();
   bool improved = false;
+  if (routeMark_.size() < static_cast<std::size_t>(s_->numRoutes())) routeMark_.resize(s_->numRoutes(), 0);
   for (int r1 = 0; r1 < s_->numRoutes(); ++r1) {
     const std::int64_t lastTested = routeSwapStarTested_[r1];
     routeSwapStarTested_[r1] = clock_;
-    for (int r2 = r1 + 1; r2 < s_->numRoutes(); ++r2) {
-      if (s_->routeSize(r1) == 0 || s_->routeSize(r2) == 0) continue;
+    // The routes that hold a neighbour of one of r1's customers.
+    linkedRoutes_.clear();
+    ++routeEpoch_;
+    for (int u : s_->route(r1)) {
+      const int* ring = neighbours_->of(u);
+      for (int k = 0; k < varphi_; ++k) {
+        const int r2 = s_->routeOf(ring[k]);
+        if (r2 == r1 || routeMark_[r2] == routeEpoch_) continue;
+        routeMark_[r2] = routeEpoch_;
+        linkedRoutes_.push_back(r2);
+      }
+    }
+    for (int r2 : linkedRoutes_) {
       if (routeStamp_[r1] <= lastTested && routeStamp_[r2] <= lastTested) continue;
       if (!sectorsOverlap(r1, r2)) continue;
       if (swapStarMove(r1, r2) < 0) {
@@ -96,8 +122,40 @@ bool LocalSearch::swapStarPhase() {
 }
 
 double LocalSearch::swapStarMove(int r1, int r2) {
-  preprocessInsertions(r1, r2);
-  preprocessInsertions(r2, r1);
+  if (r1 == r2) return 0.0;
+  // Short routes: every customer, every position, every pair (exact SWAP*).
+  // Long routes: movers are the customers with a neighbour in the other route
+  // and those that are a neighbour of a customer of the other.
+  const int n1 = s_->routeSize(r1), n2 = s_->routeSize(r2);
+  const bool exact = n1 * n2 <= varphi_ * (n1 + n2);
+  movers1_.clear();
+  movers2_.clear();
+  ++moverEpoch_;
+  auto addMover = [&](std::vector<int>& movers, int w) {
+    if (moverMark_[w] == moverEpoch_) return;
+    moverMark_[w] = moverEpoch_;
+    movers.push_back(w);
+  };
+  for (int side = 0; side < 2; ++side) {
+    const int from = side ? r2 : r1, to = side ? r1 : r2;
+    auto& own = side ? movers2_ : movers1_;
+    auto& other = side ? movers1_ : movers2_;
+    for (int w : s_->route(from)) {
+      if (exact) {
+        own.push_back(w);
+        continue;
+      }
+      const int* ring = neighbours_->of(w);
+      for (int k = 0; k < varphi_; ++k)
+        if (s_->routeOf(ring[k]) == to) {
+          addMover(own, w);
+          addMover(other, ring[k]);
+        }
+    }
+  }
+  if (movers1_.empty() && movers2_.empty()) return 0.0;
+  preprocessInsertions(movers1_, r2, exact);
+  preprocessInsertions(movers2_, r1, exact);
   const int l1 = s_->routeLoad(r1), l2 = s_->routeLoad(r2);
   const double basePenalty = penalty(l1) + penalty(l2);
   auto removalGain = [&](int w) { return d(s_->pred(w), s_->succ(w)) - d(s_->pred(w), w) - d(w, s_->succ(w)); };
@@ -105,24 +163,35 @@ double LocalSearch::swapStarMove(int r1, int r2) {
   double bestDelta = -kEps;
   int bestU = 0, bestV = 0;
   Insertion insU{0, -1}, insV{0, -1};
-  for (int u : s_->route(r1)) {
-    const int qu = instance_->demand(u);
-    const double gainU = removalGain(u);
-    for (int v : s_->route(r2)) {
-      const int qv = instance_->demand(v);
-      const double pen = penalty(l1 - qu + qv) + penalty(l2 - qv + qu) - basePenalty;
-      const double partial = pen + gainU + removalGain(v);
-      if (partial >= bestDelta) continue;  // insertions cost at least zero (triangle inequality)
-      const Insertion iu = bestInsertionWithout(u, v), iv = bestInsertionWithout(v, u);
-      const double delta = partial + iu.cost + iv.cost;
-      if (delta < bestDelta) bestDelta = delta, bestU = u, bestV = v, insU = iu, insV = iv;
-    }
+  // Pairs linked by the granular neighbourhood (either way round).
+  auto tryPair = [&](int u, int v) {
+    const int qu = instance_->demand(u), qv = instance_->demand(v);
+    const double pen = penalty(l1 - qu + qv) + penalty(l2 - qv + qu) - basePenalty;
+    const double partial = pen + removalGain(u) + removalGain(v);
+    if (partial >= bestDelta) return;  // insertions cost at least zero (triangle inequality)
+    const Insertion iu = bestInsertionWithout(u, v), iv = bestInsertionWithout(v, u);
+    const double delta = partial + iu.cost + iv.cost;
+    if (delta < bestDelta) bestDelta = delta, bestU = u, bestV = v, insU = iu, insV = iv;
+  };
+  if (exact) {
+    for (int u : movers1_)
+      for (int v : movers2_) tryPair(u, v);
   }
+  for (int side = 0; side < 2 && !exact; ++side)
+    for (int w : side ? movers2_ : movers1_) {
+      const int* ring = neighbours_->of(w);
+      for (int k = 0; k < varphi_; ++k) {
+        const int z = ring[k];
+        if (s_->routeOf(z) != (side ? r1 : r2)) continue;
+        if (side) tryPair(z, w);
+        else tryPair(w, z);
+      }
+    }
   // Plain relocations between the two routes, at the cached best position.
   for (int side = 0; side < 2; ++side) {
     const int from = side ? r2 : r1, to = side ? r1 : r2;
     const int lf = s_->routeLoad(from), lt = s_->routeLoad(to);
-    for (int w : s_->route(from)) {
+    for (int w : side ? movers2_ : movers1_) {
       const int q = instance_->demand(w);
       const Insertion& ins = bestInsertion_[w][0];
       if (ins.after < 0) continue;

@@ -144,7 +144,9 @@ TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
           WorkingSolution copy = s;
           ls.attach(copy);
           ls.computeSectors();
-          if (ls.sectorsOverlap(r1, r2)) EXPECT_GE(ls.swapStarMove(r1, r2), -1e-6) << "SWAP* still improves";
+          if (ls.sectorsOverlap(r1, r2)) {
+            EXPECT_GE(ls.swapStarMove(r1, r2), -1e-6) << "SWAP* still improves";
+          }
         }
     }
   }
