@@ -65,7 +65,7 @@ double LocalSearch::objective(const WorkingSolution& s) const {
 void LocalSearch::attach(WorkingSolution& solution) {
   s_ = &solution;
   routeStamp_.assign(solution.numRoutes(), 0);
-  routeSwapStarTested_.assign(solution.numRoutes(), 0);
+  lastSwapStarPhase_ = 0;
   for (int r = 0; r < solution.numRoutes(); ++r) routeStamp_[r] = solution.touched()[r] ? 1 : 0;
   std::fill(nodeTested_.begin(), nodeTested_.end(), 0);
   clock_ = 1;
@@ -205,7 +205,6 @@ bool LocalSearch::openRouteForExcess() {
   applyRelocate(best, 0, empty);
   s_->addEmptyRoute();
   routeStamp_.push_back(++clock_);
-  routeSwapStarTested_.push_back(0);
   return true;
 }
 

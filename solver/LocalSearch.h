@@ -103,7 +103,8 @@ class LocalSearch {
   double excessWeight_, initialWeight_, lexicographicWeight_;
   WorkingSolution* s_ = nullptr;
   std::int64_t clock_ = 0;
-  std::vector<std::int64_t> routeStamp_, routeSwapStarTested_, nodeTested_;
+  std::vector<std::int64_t> routeStamp_, nodeTested_;
+  std::int64_t lastSwapStarPhase_ = 0;
   std::vector<int> polarAngle_;                   // per customer, in [0, 65536)
   std::vector<std::pair<int, int>> sector_;       // per route: start and end angle
   std::vector<int> order_, rank_;                 // random order of the customers and each one's place in it

@@ -89,14 +89,16 @@ LocalSearch::Insertion LocalSearch::bestInsertionWithout(int u, int removed) con
   return best;
 }
 
+// Tries the routes changed since the previous phase against the routes they
+// are linked to by a neighbour; true if some move improved.
 bool LocalSearch::swapStarPhase() {
   computeSectors();
+  const std::int64_t since = lastSwapStarPhase_;
+  lastSwapStarPhase_ = clock_;
   bool improved = false;
   if (routeMark_.size() < static_cast<std::size_t>(s_->numRoutes())) routeMark_.resize(s_->numRoutes(), 0);
   for (int r1 = 0; r1 < s_->numRoutes(); ++r1) {
-    const std::int64_t lastTested = routeSwapStarTested_[r1];
-    routeSwapStarTested_[r1] = clock_;
-    // The routes that hold a neighbour of one of r1's customers.
+    if (routeStamp_[r1] <= since) continue;
     linkedRoutes_.clear();
     ++routeEpoch_;
     for (int u : s_->route(r1)) {
@@ -109,7 +111,7 @@ bool LocalSearch::swapStarPhase() {
       }
     }
     for (int r2 : linkedRoutes_) {
-      if (routeStamp_[r1] <= lastTested && routeStamp_[r2] <= lastTested) continue;
+      if (r2 < r1 && routeStamp_[r2] > since) continue;  // done from r2's side
       if (!sectorsOverlap(r1, r2)) continue;
       if (swapStarMove(r1, r2) < 0) {
         improved = true;
