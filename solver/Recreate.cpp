@@ -1,6 +1,5 @@
 #include "solver/Recreate.h"
 
-#include <limits>
 
 namespace ails::solver {
 
@@ -17,34 +16,30 @@ void Recreate::insertAll(WorkingSolution& solution, std::vector<int>& customers,
   for (int u : customers) insertOne(solution, u, limit);
 }
 
-void Recreate::insertOne(WorkingSolution& s, int u, int limit) {
+void offerInsertionsAround(const WorkingSolution& s, int u, int v, InsertionChoice& best) {
   const Instance& inst = s.instance();
-  double bestCost = std::numeric_limits<double>::infinity();
-  int bestRoute = -1, bestPosition = 0;
-  auto consider = [&](int v) {
-    // After v, or before v (after its predecessor, possibly the depot).
-    const int next = s.succ(v), prev = s.pred(v);
-    const double after = inst.dist(v, u) + inst.dist(u, next) - inst.dist(v, next);
-    const double before = inst.dist(prev, u) + inst.dist(u, v) - inst.dist(prev, v);
-    if (after < bestCost) bestCost = after, bestRoute = s.routeOf(v), bestPosition = s.position(v) + 1;
-    if (before < bestCost) bestCost = before, bestRoute = s.routeOf(v), bestPosition = s.position(v);
-  };
+  const int next = s.succ(v), prev = s.pred(v);
+  const double after = inst.dist(v, u) + inst.dist(u, next) - inst.dist(v, next);
+  const double before = inst.dist(prev, u) + inst.dist(u, v) - inst.dist(prev, v);
+  if (after < best.cost) best = {after, s.routeOf(v), s.position(v) + 1};
+  if (before < best.cost) best = {before, s.routeOf(v), s.position(v)};
+}
+
+void Recreate::insertOne(WorkingSolution& s, int u, int limit) {
+  InsertionChoice best;
   const int* ring = neighbours_->of(u);
   int found = 0;
   for (int i = 0; i < neighbours_->k() && found < limit; ++i) {
     if (!s.contains(ring[i])) continue;
-    consider(ring[i]);
+    offerInsertionsAround(s, u, ring[i], best);
     ++found;
   }
   if (found == 0) {
     for (int r = 0; r < s.numRoutes(); ++r)
-      for (int v : s.route(r)) consider(v);
+      for (int v : s.route(r)) offerInsertionsAround(s, u, v, best);
   }
-  if (bestRoute < 0) {  // nothing is routed: open a route
-    bestRoute = s.addEmptyRoute();
-    bestPosition = 0;
-  }
-  s.insertAt(u, bestRoute, bestPosition);
+  if (best.route < 0) best = {0, s.addEmptyRoute(), 0};  // nothing is routed: open a route
+  s.insertAt(u, best.route, best.position);
 }
 
 }  // namespace ails::solver

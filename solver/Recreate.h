@@ -8,11 +8,21 @@
 #include "solver/Random.h"
 #include "solver/WorkingSolution.h"
 
+#include <limits>
 #include <vector>
 
 namespace ails::solver {
 
 enum class InsertionRule { Distance, Cost };
+
+struct InsertionChoice {
+  double cost = std::numeric_limits<double>::infinity();
+  int route = -1, position = 0;
+};
+
+// Keeps in `best` the cheaper of inserting u right after or right before the
+// routed customer v (before the first customer means after the depot).
+void offerInsertionsAround(const WorkingSolution& solution, int u, int v, InsertionChoice& best);
 
 class Recreate {
  public:
