@@ -5,6 +5,7 @@
 #include "app/Svg.h"
 #include "solver/Ails.h"
 #include "solver/CvrplibReader.h"
+#include "solver/InputError.h"
 #include "solver/SolutionChecker.h"
 #include "solver/SolutionIo.h"
 
@@ -62,15 +63,6 @@ int runSolve(const SolveArgs& a) {
     for (const auto& v : check.violations) std::cerr << "  " << v << '\n';
     return 3;
   }
-  if (!a.out.empty()) solver::writeSolution(a.out, result.best, check.cost);
-  if (!a.trace.empty()) writeTraceCsv(a.trace, progress.trace());
-  if (!a.svg.empty()) {
-    char title[160];
-    std::snprintf(title, sizeof title, "%s  cost %s  %d routes", instance.name().c_str(),
-                  solver::formatCost(check.cost).c_str(), check.routes);
-    writeRouteMap(a.svg, instance, result.best, title);
-  }
-
   const double ips = result.seconds > 0 ? result.iterations / result.seconds : 0;
   if (a.json) {
     nlohmann::json j;
@@ -96,15 +88,33 @@ int runSolve(const SolveArgs& a) {
                             {"final_omega", r.finalOmega},
                             {"invalid_ids", r.faults.invalidIds},
                             {"underfilled_calls", r.faults.underfilled}});
-    std::cout << j.dump(2) << '\n';
-  } else {
-    if (a.out.empty()) std::cout << solver::formatSolution(result.best, check.cost);
-    if (!a.quiet) {
-      std::fprintf(stderr, "%s: cost %s", instance.name().c_str(), solver::formatCost(check.cost).c_str());
-      if (bks) std::fprintf(stderr, "  gap %.3f%% (BKS %s)", gapPercent(check.cost, *bks), solver::formatCost(*bks).c_str());
-      std::fprintf(stderr, "  routes %d  iterations %lld (%.0f/s)  time to best %.2fs of %.2fs  checked feasible\n",
-                   check.routes, result.iterations, ips, result.secondsToBest, result.seconds);
+    std::cout << j.dump() << '\n';
+  } else if (a.out.empty()) {
+    std::cout << solver::formatSolution(result.best, check.cost);
+  }
+  std::cout.flush();
+  // The solution is out before anything else that could fail; if --out
+  // cannot be written it goes to stdout rather than being lost.
+  if (!a.out.empty()) {
+    try {
+      solver::writeSolution(a.out, result.best, check.cost);
+    } catch (const solver::InputError&) {
+      if (!a.json) std::cout << solver::formatSolution(result.best, check.cost);
+      throw;
     }
+  }
+  if (!a.quiet) {
+    std::fprintf(stderr, "%s: cost %s", instance.name().c_str(), solver::formatCost(check.cost).c_str());
+    if (bks) std::fprintf(stderr, "  gap %.3f%% (BKS %s)", gapPercent(check.cost, *bks), solver::formatCost(*bks).c_str());
+    std::fprintf(stderr, "  routes %d  iterations %lld (%.0f/s)  time to best %.2fs of %.2fs  checked feasible\n",
+                 check.routes, result.iterations, ips, result.secondsToBest, result.seconds);
+  }
+  if (!a.trace.empty()) writeTraceCsv(a.trace, progress.trace());
+  if (!a.svg.empty()) {
+    char title[160];
+    std::snprintf(title, sizeof title, "%s  cost %s  %d routes", instance.name().c_str(),
+                  solver::formatCost(check.cost).c_str(), check.routes);
+    writeRouteMap(a.svg, instance, result.best, title);
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -26,6 +27,12 @@ std::string escape(const std::string& text) {
     else out += c;
   }
   return out;
+}
+
+std::string tick(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", value);
+  return buf;
 }
 
 void save(const std::string& path, const std::string& body) {
@@ -95,8 +102,9 @@ void writeCurves(const std::string& path, const std::vector<Curve>& curves, cons
       << "' y2='" << height - bottom << "' stroke='black'/>\n";
   for (int t = 0; t <= 4; ++t) {
     const double x = minX + (maxX - minX) * t / 4, y = minY + (maxY - minY) * t / 4;
-    svg << "<text x='" << px(x) << "' y='" << height - bottom + 16 << "' text-anchor='middle'>" << x << "</text>\n"
-        << "<text x='" << left - 6 << "' y='" << py(y) + 4 << "' text-anchor='end'>" << y << "</text>\n"
+    svg << "<text x='" << px(x) << "' y='" << height - bottom + 16 << "' text-anchor='middle'>" << tick(x)
+        << "</text>\n<text x='" << left - 6 << "' y='" << py(y) + 4 << "' text-anchor='end'>" << tick(y)
+        << "</text>\n"
         << "<line x1='" << left << "' y1='" << py(y) << "' x2='" << width - right << "' y2='" << py(y)
         << "' stroke='#ddd'/>\n";
   }

@@ -20,6 +20,8 @@
 
 namespace ails::solver {
 
+// The first limit reached stops the run; with none set it stops at once, and
+// with only a target it runs until the target is reached.
 struct StopRule {
   std::optional<double> seconds;
   std::optional<long long> iterations;

@@ -37,7 +37,6 @@ class Instance {
   DistanceRule rule() const { return rule_; }
   // The node's id in the input file (the depot need not be node 1 there).
   int fileId(int node) const { return fileIds_[node]; }
-  bool isDenseStored() const { return !dense_.empty(); }
 
   double dist(int i, int j) const {
     if (!dense_.empty()) return dense_[static_cast<std::size_t>(i) * numNodes() + j];

@@ -56,7 +56,6 @@ class LocalSearch {
 
   // Penalised objective of a solution: cost + weight * excess.
   double objective(const WorkingSolution& solution) const;
-  double excessWeight() const { return excessWeight_; }
   const LocalSearchStats& stats() const { return stats_; }
 
  private:

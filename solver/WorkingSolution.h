@@ -20,7 +20,6 @@ class WorkingSolution {
   int numNonEmptyRoutes() const;
   const std::vector<int>& route(int r) const { return routes_[r]; }
   int routeLoad(int r) const { return routeLoad_[r]; }
-  double routeCost(int r) const { return routeCost_[r]; }
   int routeSize(int r) const { return static_cast<int>(routes_[r].size()); }
 
   bool contains(int u) const { return routeOf_[u] >= 0; }
@@ -42,7 +41,6 @@ class WorkingSolution {
   double cost() const;
   // Total load over capacity, summed over routes.
   long long excess() const;
-  bool isFeasible() const { return excess() == 0 && unroutedCount() == 0; }
   int unroutedCount() const;
 
   // Mutations keep the per-node arrays of the touched routes up to date and
