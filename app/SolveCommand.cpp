@@ -88,6 +88,9 @@ int runSolve(const SolveArgs& a) {
                             {"final_omega", r.finalOmega},
                             {"invalid_ids", r.faults.invalidIds},
                             {"underfilled_calls", r.faults.underfilled}});
+    const auto& m = result.moves;
+    j["moves"] = {{"relocate", m.relocate}, {"swap", m.swap},          {"two_opt", m.twoOpt},
+                  {"two_opt_star", m.twoOptStar}, {"swap_star", m.swapStar}};
     std::cout << j.dump() << '\n';
   } else if (a.out.empty()) {
     std::cout << solver::formatSolution(result.best, check.cost);

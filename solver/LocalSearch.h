@@ -1,7 +1,8 @@
 #pragma once
 // Granular local search of AILS (intra-route shift, swap, 2-opt; inter-route
 // shift, swap, 2-opt*, SWAP*), each move evaluated in O(1) from the per-node
-// arrays, restricted to the varphi nearest neighbours, first improvement.
+// arrays, restricted to the varphi nearest neighbours, first improvement in a
+// random order.
 //
 // The feasibility phase and the local search run as one descent on distance
 // plus a weighted capacity excess. The weight starts moderate, so that excess
@@ -12,8 +13,9 @@
 // feasible and a local optimum for every move that keeps it feasible.
 //
 // Timestamps (as in HGS-CVRP) skip the pairs whose routes have not changed
-// since the pair was last examined: after ruin and recreate only the touched
-// routes are searched again.
+// since the pair was last examined, and each pass visits only the customers of
+// changed routes and those that have one of them among their varphi nearest:
+// after ruin and recreate only the touched part of the solution is searched.
 
 #include "solver/NeighbourLists.h"
 #include "solver/Random.h"
@@ -52,6 +54,7 @@ class LocalSearch {
   // SWAP* is tried only between routes whose polar sectors overlap.
   void computeSectors();
   bool sectorsOverlap(int r1, int r2) const;
+  // Binds a solution without searching it (run() does this itself).
   void attach(WorkingSolution& solution);
 
   // Penalised objective of a solution: cost + weight * excess.
