@@ -17,6 +17,9 @@
 namespace ails::solver {
 namespace {
 
+constexpr long long kMaxDimension = 100'001;
+constexpr int kMaxExplicitDimension = 10'000;  // two n x n double matrices while reading
+
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 std::string_view trim(std::string_view s) {
@@ -235,8 +238,10 @@ class Parser {
         throw cur_.error(lineNo, "TYPE " + shown(value) + " is not supported (only CVRP)");
     } else if (key == "DIMENSION") {
       long long d = parseInteger(cur_, valueToken, "DIMENSION");
-      if (d < 2 || d > 2'000'000)
-        throw cur_.error(lineNo, "DIMENSION " + std::to_string(d) + " out of range (2 to 2,000,000)");
+      // The neighbour lists cost O(n^2) distance evaluations: beyond this they take minutes.
+      if (d < 2 || d > kMaxDimension)
+        throw cur_.error(lineNo, "DIMENSION " + std::to_string(d) + " out of range (2 to " +
+                                     std::to_string(kMaxDimension) + ")");
       dimension_ = static_cast<int>(d);
     } else if (key == "CAPACITY") {
       long long c = parseInteger(cur_, valueToken, "CAPACITY");
@@ -338,7 +343,9 @@ class Parser {
       requireDimension(section, lineNo);
       if (edgeWeightFormat_.empty()) throw cur_.error(lineNo, "EDGE_WEIGHT_SECTION before EDGE_WEIGHT_FORMAT");
       const int n = dimension_;
-      if (n > 50'000) throw cur_.error(lineNo, "an explicit matrix over 50,000 nodes is too large");
+      if (n > kMaxExplicitDimension)
+        throw cur_.error(lineNo, "an explicit matrix of " + std::to_string(n) + " nodes is too large (at most " +
+                                     std::to_string(kMaxExplicitDimension) + ", 0.8 GB)");
       matrix_.assign(static_cast<std::size_t>(n) * n, std::numeric_limits<double>::quiet_NaN());
       long long done = 0;
       const long long total = matrixEntries(edgeWeightFormat_, n);

@@ -150,6 +150,10 @@ TEST(Reader, ErrorsNameTheFileAndLine) {
               {"no DEMAND_SECTION"});
   expectError("NAME : x\nDIMENSION : 4\nCAPACITY : 10\nEDGE_WEIGHT_TYPE : EUC_2D\nNODE_COORD_SECTION\n1 0 nan\n",
               {"bad.vrp:6:", "finite number"});
+  expectError("NAME : x\nDIMENSION : 2000000\n", {"bad.vrp:2:", "out of range (2 to 100001)"});
+  expectError("NAME : x\nDIMENSION : 20000\nCAPACITY : 10\nEDGE_WEIGHT_TYPE : EXPLICIT\n"
+              "EDGE_WEIGHT_FORMAT : FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n",
+              {"bad.vrp:6:", "explicit matrix of 20000 nodes is too large"});
   EXPECT_THROW(readCvrplib("/nonexistent/file.vrp"), InputError);
 }
 
