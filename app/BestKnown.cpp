@@ -4,7 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cctype>
 #include <sstream>
 
 namespace ails::app {
@@ -52,9 +52,11 @@ std::optional<double> lookUpBestKnown(const std::string& instancePath, const std
 }
 
 int protocolSize(const std::string& instanceName, int numCustomers) {
-  std::smatch m;
-  static const std::regex pattern("-n([0-9]+)");
-  if (std::regex_search(instanceName, m, pattern)) return std::stoi(m[1]);
+  for (std::size_t at = instanceName.find("-n"); at != std::string::npos; at = instanceName.find("-n", at + 1)) {
+    std::size_t end = at + 2;
+    while (end < instanceName.size() && std::isdigit(static_cast<unsigned char>(instanceName[end]))) ++end;
+    if (end > at + 2 && end - at < 10) return std::stoi(instanceName.substr(at + 2, end - at - 2));
+  }
   return numCustomers;
 }
 

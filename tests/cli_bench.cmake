@@ -1,7 +1,8 @@
 execute_process(COMMAND ${AILS} bench --instance X-n101-k25 --instance X-n148-k46 --instances-dir ${DIR}
                         --iterations 100 --seeds 1,2 --jobs 2 --csv ${WORK}/bench.csv --svg-dir ${WORK}/curves
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "4 of 4 runs feasible and checked" OR NOT out MATCHES "\\*\\*average\\*\\*")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "4 of 4 runs feasible and checked" OR NOT out MATCHES "\\*\\*average\\*\\*"
+   OR NOT out MATCHES "\\| X-n101-k25 \\| 101 \\| 1 \\| 27591 \\|")
   message(FATAL_ERROR "bench exited ${rc}: ${out}")
 endif()
 if(NOT EXISTS ${WORK}/curves/X-n148-k46.svg)
