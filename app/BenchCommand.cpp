@@ -1,9 +1,9 @@
 #include "app/BenchCommand.h"
 
+#include "app/BenchReport.h"
 #include "app/BestKnown.h"
 #include "app/ProgressLine.h"
 #include "app/Protocols.h"
-#include "app/Svg.h"
 #include "solver/Ails.h"
 #include "solver/CvrplibReader.h"
 #include "solver/InputError.h"
@@ -19,7 +19,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -30,20 +29,6 @@ namespace ails::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Run {
-  std::string name, path;
-  unsigned seed = 1;
-  int n = 0;
-  double budgetSeconds = 0;  // estimate for ordering and time left
-  std::optional<double> bks;
-  // Results
-  bool done = false, feasible = false;
-  std::string error;
-  double cost = 0, seconds = 0, secondsToBest = 0;
-  long long iterations = 0;
-  std::vector<TracePoint> trace;
-};
 
 std::string defaultInstancesDir() {
   if (const char* env = std::getenv("AILS_INSTANCES")) return env;
@@ -66,7 +51,7 @@ std::string clock(double seconds) {
   return buf;
 }
 
-void execute(Run& run, const BenchArgs& a) {
+void execute(BenchRun& run, const BenchArgs& a) {
   try {
     const solver::Instance instance = solver::readCvrplib(run.path, a.search.readOptions());
     const auto ruins = makeRuins(a.search.ruins);
@@ -88,43 +73,6 @@ void execute(Run& run, const BenchArgs& a) {
   } catch (const std::exception& e) {
     run.error = e.what();
   }
-}
-
-std::string table(const std::vector<Run>& runs, const std::string& title) {
-  std::ostringstream out;
-  out << "### " << title << "\n\n"
-      << "| instance | n | seed | BKS | cost | gap % | time to best (s) | iterations | it/s |\n"
-      << "|---|---|---|---|---|---|---|---|---|\n";
-  double gapSum = 0, ttbSum = 0;
-  int gapCount = 0, failures = 0;
-  char line[400];
-  for (const Run& r : runs) {
-    if (!r.feasible) {
-      ++failures;
-      out << "| " << r.name << " | " << r.n << " | " << r.seed << " | | FAILED: " << r.error << " | | | | |\n";
-      continue;
-    }
-    std::string gap = "";
-    if (r.bks) {
-      const double g = gapPercent(r.cost, *r.bks);
-      gapSum += g, ++gapCount;
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.3f", g);
-      gap = buf;
-    }
-    ttbSum += r.secondsToBest;
-    std::snprintf(line, sizeof line, "| %s | %d | %u | %s | %s | %s | %.1f | %lld | %.0f |\n", r.name.c_str(), r.n,
-                  r.seed, r.bks ? solver::formatCost(*r.bks).c_str() : "", solver::formatCost(r.cost).c_str(),
-                  gap.c_str(), r.secondsToBest, r.iterations, r.seconds > 0 ? r.iterations / r.seconds : 0.0);
-    out << line;
-  }
-  const int ok = static_cast<int>(runs.size()) - failures;
-  std::snprintf(line, sizeof line, "| **average** | | | | | **%.3f** | %.1f | | |\n",
-                gapCount ? gapSum / gapCount : 0.0, ok ? ttbSum / ok : 0.0);
-  out << line << "\n" << ok << " of " << runs.size() << " runs feasible and checked";
-  if (failures) out << "; " << failures << " FAILED";
-  out << ".\n";
-  return out.str();
 }
 
 }  // namespace
@@ -166,7 +114,7 @@ int runBench(const BenchArgs& a) {
     for (int s = 1; s <= (protocol ? protocol->seeds : 1); ++s) seeds.push_back(s);
   const auto& names = a.instances.empty() ? protocol->instances : a.instances;
 
-  std::vector<Run> runs;
+  std::vector<BenchRun> runs;
   for (const auto& name : names) {
     const std::string path = findInstance(dir, name);
     const std::string stem = fs::path(path).stem().string();
@@ -179,7 +127,7 @@ int runBench(const BenchArgs& a) {
         if (line.rfind("DIMENSION", 0) == 0) customers = std::atoi(line.substr(line.find(':') + 1).c_str()) - 1;
     }
     for (unsigned seed : seeds) {
-      Run r;
+      BenchRun r;
       r.name = stem, r.path = path, r.seed = seed;
       r.n = protocolSize(stem, customers);
       r.budgetSeconds = factor * r.n;
@@ -247,31 +195,12 @@ int runBench(const BenchArgs& a) {
   for (unsigned s : seeds) title << ' ' << s;
   title << ", ruin";
   for (const auto& r : a.search.ruins) title << ' ' << r;
-  const std::string markdown = table(runs, title.str());
+  const std::string markdown = benchTable(runs, title.str());
   std::cout << markdown;
   if (!a.markdown.empty()) std::ofstream(a.markdown) << markdown;
-  if (!a.csv.empty()) {
-    std::ofstream csv(a.csv);
-    if (!csv) throw solver::InputError(a.csv + ": cannot open for writing");
-    csv << "instance,n,seed,bks,cost,gap_percent,seconds,time_to_best,iterations,feasible\n";
-    for (const Run& r : runs)
-      csv << r.name << ',' << r.n << ',' << r.seed << ',' << (r.bks ? solver::formatCost(*r.bks) : "") << ','
-          << solver::formatCost(r.cost) << ',' << (r.bks && r.feasible ? std::to_string(gapPercent(r.cost, *r.bks)) : "")
-          << ',' << r.seconds << ',' << r.secondsToBest << ',' << r.iterations << ',' << (r.feasible ? 1 : 0) << '\n';
-  }
-  if (!a.svgDir.empty()) {
-    fs::create_directories(a.svgDir);
-    std::map<std::string, std::vector<Curve>> byInstance;
-    for (const Run& r : runs) {
-      Curve c{"seed " + std::to_string(r.seed), {}};
-      for (const auto& t : r.trace) c.points.emplace_back(t.seconds, r.bks ? gapPercent(t.bestCost, *r.bks) : t.bestCost);
-      byInstance[r.name].push_back(c);
-    }
-    for (const auto& [name, curves] : byInstance)
-      writeCurves((fs::path(a.svgDir) / (name + ".svg")).string(), curves, name + ": best solution over time",
-                  "seconds", runs.front().bks ? "gap to BKS (%)" : "cost");
-  }
-  const bool allFeasible = std::all_of(runs.begin(), runs.end(), [](const Run& r) { return r.feasible; });
+  if (!a.csv.empty()) writeBenchCsv(a.csv, runs);
+  if (!a.svgDir.empty()) drawBenchCurves(a.svgDir, runs);
+  const bool allFeasible = std::all_of(runs.begin(), runs.end(), [](const BenchRun& r) { return r.feasible; });
   return allFeasible ? 0 : 1;
 }
 

@@ -1,5 +1,6 @@
 add_executable(ails
   BenchCommand.cpp
+  BenchReport.cpp
   BestKnown.cpp
   CheckSolutionCommand.cpp
   ProgressLine.cpp
