@@ -23,7 +23,23 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The JIT back end needs LLVM 16; without it the interpreter runs every heuristic.
+option(AILS_WITH_JIT "Build the LLVM ORC JIT back end" ON)
+if(AILS_WITH_JIT)
+  find_package(LLVM 16 CONFIG PATHS /usr/lib/llvm-16/lib/cmake/llvm NO_DEFAULT_PATH)
+  if(NOT LLVM_FOUND)
+    message(WARNING "LLVM 16 not found: building without the JIT (heuristics run in the interpreter)")
+    set(AILS_WITH_JIT OFF)
+  else()
+    separate_arguments(LLVM_DEFINITIONS_LIST NATIVE_COMMAND ${LLVM_DEFINITIONS})
+  endif()
+endif()
+
 add_subdirectory(solver)
+add_subdirectory(dsl)
+if(AILS_WITH_JIT)
+  add_subdirectory(jit)
+endif()
 add_subdirectory(app)
 
 if(AILS_BUILD_TESTS)

@@ -54,7 +54,7 @@ std::string clock(double seconds) {
 void execute(BenchRun& run, const BenchArgs& a) {
   try {
     const solver::Instance instance = solver::readCvrplib(run.path, a.search.readOptions());
-    const auto ruins = makeRuins(a.search.ruins);
+    const auto ruins = makeRuins(a.search);
     solver::NeighbourLists neighbours(instance, std::max(a.search.params.knnSize, a.search.params.varphi));
     solver::Ails ails(instance, neighbours, a.search.params, borrow(ruins), run.seed);
     solver::StopRule stop;
@@ -106,7 +106,7 @@ int runBench(const BenchArgs& a) {
   }
   const auto protocol = findProtocol(a.protocol);
   if (!protocol && a.instances.empty()) throw solver::InputError("--protocol " + a.protocol + ": unknown protocol");
-  makeRuins(a.search.ruins);  // reject unknown heuristics before starting
+  makeRuins(a.search);  // reject unknown heuristics before starting
   const std::string dir = a.instancesDir.empty() ? defaultInstancesDir() : a.instancesDir;
   const double factor = a.factor.value_or(protocol ? protocol->timeFactor : 0.1);
   std::vector<unsigned> seeds = a.seeds;

@@ -1,5 +1,6 @@
 #include "app/SearchOptions.h"
 
+#include "app/HeuristicLoader.h"
 #include "solver/BuiltinRuins.h"
 #include "solver/InputError.h"
 
@@ -7,8 +8,13 @@ namespace ails::app {
 
 void addSearchOptions(CLI::App& command, SearchOptions& o) {
   command.add_option("--ruin", o.ruins,
-                     "Ruin heuristic, repeatable: concentric, sequential (default: both, as AILS-II)")
+                     "Ruin heuristic, repeatable: a built-in (concentric, sequential; default: both, as AILS-II) "
+                     "or a .rh file, with parameter settings as FILE.rh:name=value,name=value")
       ->group("Search");
+  command.add_option("--backend", o.backend, "How .rh heuristics run: jit or interp")->capture_default_str()
+      ->group("Search");
+  command.add_option("--fuel", o.fuel, "Loop iterations a .rh heuristic may run per call")->capture_default_str()
+      ->check(CLI::Range(1LL, 1LL << 50))->group("Search");
   command.add_flag("--no-round", o.noRound, "Real-valued EUC_2D distances instead of CVRPLIB's rounding")
       ->group("Search");
   auto& p = o.params;
@@ -30,12 +36,18 @@ void addSearchOptions(CLI::App& command, SearchOptions& o) {
       ->capture_default_str()->check(CLI::NonNegativeNumber)->group("AILS parameters");
 }
 
-std::vector<std::unique_ptr<solver::RuinHeuristic>> makeRuins(const std::vector<std::string>& names) {
+std::vector<std::unique_ptr<solver::RuinHeuristic>> makeRuins(const SearchOptions& options) {
   std::vector<std::unique_ptr<solver::RuinHeuristic>> ruins;
-  for (const auto& name : names) {
+  const Backend backend = parseBackend(options.backend);
+  for (const auto& name : options.ruins) {
+    if (isDslRuin(name)) {
+      ruins.push_back(loadDslRuin(name, backend, options.fuel));
+      continue;
+    }
     auto ruin = solver::makeBuiltinRuin(name);
     if (!ruin)
-      throw solver::InputError("--ruin " + name + ": unknown ruin heuristic (built-ins: concentric, sequential)");
+      throw solver::InputError("--ruin " + name +
+                               ": unknown ruin heuristic (built-ins: concentric, sequential; or a FILE.rh)");
     ruins.push_back(std::move(ruin));
   }
   if (ruins.empty()) throw solver::InputError("--ruin: at least one ruin heuristic is needed");

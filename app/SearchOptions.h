@@ -17,14 +17,17 @@ namespace ails::app {
 struct SearchOptions {
   solver::AilsParams params;
   std::vector<std::string> ruins{"concentric", "sequential"};
+  std::string backend = "jit";
+  long long fuel = 50'000'000;
   bool noRound = false;
   solver::ReadOptions readOptions() const { return {!noRound}; }
 };
 
 void addSearchOptions(CLI::App& command, SearchOptions& options);
 
-// One heuristic per --ruin value; throws InputError for an unknown name.
-std::vector<std::unique_ptr<solver::RuinHeuristic>> makeRuins(const std::vector<std::string>& names);
+// One heuristic per --ruin value (a built-in name or a .rh file with optional
+// settings); throws InputError for an unknown name or a bad file.
+std::vector<std::unique_ptr<solver::RuinHeuristic>> makeRuins(const SearchOptions& options);
 std::vector<solver::RuinHeuristic*> borrow(const std::vector<std::unique_ptr<solver::RuinHeuristic>>& owned);
 
 }  // namespace ails::app

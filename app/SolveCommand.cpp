@@ -42,7 +42,7 @@ CLI::App* addSolveCommand(CLI::App& app, SolveArgs& a) {
 
 int runSolve(const SolveArgs& a) {
   const solver::Instance instance = solver::readCvrplib(a.instance, a.search.readOptions());
-  const auto ruins = makeRuins(a.search.ruins);
+  const auto ruins = makeRuins(a.search);
   const std::optional<double> bks = a.bestKnown ? a.bestKnown : lookUpBestKnown(a.instance, instance.name());
 
   solver::StopRule stop;
@@ -87,7 +87,9 @@ int runSolve(const SolveArgs& a) {
                             {"improvements", r.improvements},
                             {"final_omega", r.finalOmega},
                             {"invalid_ids", r.faults.invalidIds},
-                            {"underfilled_calls", r.faults.underfilled}});
+                            {"underfilled_calls", r.faults.underfilled},
+                            {"faulted_calls", r.faults.faultedCalls},
+                            {"last_fault", r.lastFault}});
     const auto& m = result.moves;
     j["moves"] = {{"relocate", m.relocate}, {"swap", m.swap},          {"two_opt", m.twoOpt},
                   {"two_opt_star", m.twoOptStar}, {"swap_star", m.swapStar}};

@@ -5,4 +5,5 @@ export DEBIAN_FRONTEND=noninteractive
 apt-get update
 apt-get install -y --no-install-recommends \
     cmake ninja-build g++ pkg-config \
-    libcli11-dev libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev time
+    libcli11-dev libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev time \
+    llvm-16-dev libzstd-dev clang-14 libclang-rt-14-dev

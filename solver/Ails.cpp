@@ -36,7 +36,7 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
   std::vector<OmegaControl> omegas;
   for (std::size_t h = 0; h < ruins_.size(); ++h) {
     omegas.emplace_back(params_.dMax, params_.gamma, n);
-    result.ruins.push_back({ruins_[h]->name(), 0, 0, 0, {}});
+    result.ruins.push_back({ruins_[h]->name(), 0, 0, 0, {}, {}});
   }
   GeometricDecay referenceDistance(params_.dMax, params_.dMin);
   AcceptanceCriterion acceptance(params_.etaMin, params_.etaMax, params_.gamma);
@@ -103,7 +103,10 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
   }
   result.iterations = iteration;
   result.seconds = elapsed();
-  for (std::size_t h = 0; h < ruins_.size(); ++h) result.ruins[h].finalOmega = omegas[h].value();
+  for (std::size_t h = 0; h < ruins_.size(); ++h) {
+    result.ruins[h].finalOmega = omegas[h].value();
+    result.ruins[h].lastFault = ruins_[h]->lastFault();
+  }
   result.moves = localSearch.stats();
   return result;
 }

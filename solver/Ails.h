@@ -50,6 +50,7 @@ struct RuinUsage {
   long long improvements = 0;  // new bests found after this heuristic's ruin
   double finalOmega = 0;
   RuinStats faults;
+  std::string lastFault;  // the heuristic's own account of its last runtime fault
 };
 
 struct SearchResult {

@@ -4,15 +4,16 @@
 
 namespace ails::solver {
 
-void ConcentricRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
+int ConcentricRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
   const int centre = 1 + random.below(view.numCustomers);
   selected.push_back(centre);
   const int* ring = view.neighbours->of(centre);
   const int k = view.neighbours->k();
   for (int i = 0; i < k && static_cast<int>(selected.size()) < omega; ++i) selected.push_back(ring[i]);
+  return 0;
 }
 
-void SequentialRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
+int SequentialRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
   taken_.assign(view.numCustomers + 1, 0);
   omega = std::min(omega, view.numCustomers);
   while (static_cast<int>(selected.size()) < omega) {
@@ -35,6 +36,7 @@ void SequentialRuin::select(const SolutionView& view, int omega, Random& random,
       selected.push_back(start);
     }
   }
+  return 0;
 }
 
 std::unique_ptr<RuinHeuristic> makeBuiltinRuin(const std::string& name) {

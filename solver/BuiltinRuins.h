@@ -11,7 +11,7 @@ namespace ails::solver {
 class ConcentricRuin : public RuinHeuristic {
  public:
   std::string name() const override { return "concentric"; }
-  void select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) override;
+  int select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) override;
 };
 
 // Strings of consecutive customers along routes, each starting after a random
@@ -19,7 +19,7 @@ class ConcentricRuin : public RuinHeuristic {
 class SequentialRuin : public RuinHeuristic {
  public:
   std::string name() const override { return "sequential"; }
-  void select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) override;
+  int select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) override;
 
  private:
   std::vector<char> taken_;

@@ -43,6 +43,12 @@ class Instance {
     return computedDistance(i, j);
   }
 
+  // The row-major numNodes^2 matrix, or null when distances are computed.
+  const double* denseDistances() const { return dense_.empty() ? nullptr : dense_.data(); }
+  // The coordinate columns, or null without coordinates.
+  const double* xs() const { return hasCoordinates() ? coords_.data() : nullptr; }
+  const double* ys() const { return hasCoordinates() ? coords_.data() + coords_.rows() : nullptr; }
+
   // Dense storage is used up to this many nodes for coordinate rules (134 MB).
   static constexpr int kMaxDenseNodes = 4096;
 

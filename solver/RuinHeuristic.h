@@ -33,7 +33,11 @@ class RuinHeuristic {
   virtual ~RuinHeuristic() = default;
   virtual std::string name() const = 0;
   // Appends up to omega distinct customers to `selected` (which arrives empty).
-  virtual void select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) = 0;
+  // Returns 0, or a non-zero fault status when the heuristic failed part way
+  // (what it selected before the fault stands).
+  virtual int select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) = 0;
+  // What the last fault was and where, for reports; empty when there was none.
+  virtual std::string lastFault() const { return {}; }
 };
 
 }  // namespace ails::solver

@@ -4,19 +4,23 @@
 
 namespace ails::solver {
 
+SolutionView makeSolutionView(const WorkingSolution& solution, const NeighbourLists& neighbours) {
+  return {&solution.instance(),      &neighbours,
+          solution.predArray(),      solution.succArray(),
+          solution.routeOfArray(),   solution.routeLoadArray(),
+          solution.routeSizeArray(), solution.routeFirstArray(),
+          solution.numRoutes(),      solution.instance().numCustomers()};
+}
+
 RuinHost::RuinHost(const NeighbourLists& neighbours) : neighbours_(&neighbours) {}
 
 const std::vector<int>& RuinHost::select(RuinHeuristic& heuristic, const WorkingSolution& solution, int omega,
                                          Random& random, RuinStats& stats) {
   const int n = solution.instance().numCustomers();
   omega = std::clamp(omega, 1, n);
-  SolutionView view{&solution.instance(),        neighbours_,
-                    solution.predArray(),        solution.succArray(),
-                    solution.routeOfArray(),     solution.routeLoadArray(),
-                    solution.routeSizeArray(),   solution.routeFirstArray(),
-                    solution.numRoutes(),        n};
+  const SolutionView view = makeSolutionView(solution, *neighbours_);
   raw_.clear();
-  heuristic.select(view, omega, random, raw_);
+  if (heuristic.select(view, omega, random, raw_) != 0) ++stats.faultedCalls;
   ++stats.calls;
 
   chosen_.assign(n + 1, 0);

@@ -15,7 +15,11 @@ struct RuinStats {
   long long invalidIds = 0;     // out of range, depot or duplicate entries dropped
   long long underfilled = 0;    // calls completed by the fallback
   long long fallbackCustomers = 0;
+  long long faultedCalls = 0;   // calls that ended with a runtime fault
 };
+
+// The read-only view a ruin heuristic sees of `solution`.
+SolutionView makeSolutionView(const WorkingSolution& solution, const NeighbourLists& neighbours);
 
 class RuinHost {
  public:

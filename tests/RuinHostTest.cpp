@@ -16,8 +16,9 @@ class ScriptedRuin : public RuinHeuristic {
  public:
   explicit ScriptedRuin(std::vector<int> output) : output_(std::move(output)) {}
   std::string name() const override { return "scripted"; }
-  void select(const SolutionView&, int, Random&, std::vector<int>& selected) override {
+  int select(const SolutionView&, int, Random&, std::vector<int>& selected) override {
     selected.insert(selected.end(), output_.begin(), output_.end());
+    return 0;
   }
 
  private:

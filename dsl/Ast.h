@@ -1,0 +1,91 @@
+#pragma once
+// The syntax tree of a .rh program. The parser fills the syntactic fields; the
+// checker resolves names into slots and built-ins, sets every expression's
+// type, makes int-to-float promotions explicit (Kind::ToFloat) and numbers the
+// runtime checks (sites), so that both back ends see one fully typed tree.
+
+#include "dsl/Source.h"
+#include "dsl/Token.h"
+#include "dsl/Types.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ails::dsl {
+
+enum class BuiltinId : std::uint8_t;
+
+struct Expr;
+using ExprPtr = std::unique_ptr<Expr>;
+
+struct Expr {
+  enum class Kind { IntLiteral, FloatLiteral, BoolLiteral, Variable, Call, Index, Negate, Not, Binary, And, Or, ToFloat };
+  Kind kind;
+  SourceRange range;
+  std::int64_t intValue = 0;
+  double floatValue = 0.0;
+  bool boolValue = false;
+  std::string name;                // Variable, Call
+  TokenKind op = TokenKind::End;   // Binary: + - * / % == != < <= > >=
+  std::vector<ExprPtr> args;       // Call arguments; Index: {array, index}; operands
+  int height = 1;                  // of this subtree, bounded by the parser
+
+  // Set by the checker.
+  Type type = Type::Error;
+  Type operandType = Type::Error;  // Binary: the type both operands have
+  int slot = -1;                   // Variable
+  BuiltinId builtin{};             // Call
+  int site = -1;                   // runtime check, an index into Program::sites
+};
+
+struct Stmt;
+using StmtPtr = std::unique_ptr<Stmt>;
+using Block = std::vector<StmtPtr>;
+
+enum class LoopSource : std::uint8_t { Neighbours, Customers, RouteCustomers, Range };
+
+struct Stmt {
+  enum class Kind { Let, Assign, IndexAssign, Call, If, While, For, Break, Continue, Return };
+  Kind kind;
+  SourceRange range;
+  std::string name;               // Let, Assign, IndexAssign, For: the variable
+  SourceRange nameRange;
+  TokenKind op = TokenKind::Assign;  // Assign, IndexAssign: = += -= *= /=
+  ExprPtr value;                  // Let, Assign, IndexAssign: the right side; Call: the call; If, While: the condition
+  ExprPtr index;                  // IndexAssign
+  Block body;                     // If (then), While, For
+  Block elseBody;                 // If
+  std::string loopFunction;       // For: neighbours, customers, route_customers, range
+  std::vector<ExprPtr> loopArgs;  // For
+  SourceRange loopRange;
+
+  // Set by the checker.
+  int slot = -1;                  // Let, Assign, IndexAssign (the array), For (the loop variable)
+  int site = -1;                  // For, While: fuel; IndexAssign: index check
+  LoopSource loopSource{};
+};
+
+struct Param {
+  std::string name;
+  Type type = Type::Error;
+  double defaultValue = 0.0;  // ints and bools are stored exactly as doubles
+  SourceRange range;
+  int slot = -1;
+};
+
+struct Program {
+  std::string name;
+  SourceRange nameRange;
+  std::vector<Param> params;
+  Block body;
+
+  // Set by the checker.
+  std::vector<Type> slotTypes;      // slot 0 is omega, then the params, then locals
+  std::vector<SourceRange> sites;   // where each runtime check is
+  int numArrays = 0;                // array variables get array indices in declaration order
+  std::vector<int> arrayIndexOfSlot;  // -1 for non-array slots
+};
+
+}  // namespace ails::dsl

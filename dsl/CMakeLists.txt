@@ -1,0 +1,17 @@
+add_library(ails_dsl STATIC
+  Builtins.cpp
+  Checker.cpp
+  Diagnostics.cpp
+  DslRuin.cpp
+  Formatter.cpp
+  Frontend.cpp
+  Interpreter.cpp
+  Lexer.cpp
+  Parser.cpp
+  Runtime.cpp
+  Source.cpp
+  Types.cpp
+  Verifier.cpp
+)
+target_include_directories(ails_dsl PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ails_dsl PUBLIC ails_solver PRIVATE nlohmann_json::nlohmann_json)

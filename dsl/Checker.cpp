@@ -1,0 +1,470 @@
+#include "dsl/Checker.h"
+
+#include "dsl/Builtins.h"
+
+#include <algorithm>
+#include <map>
+
+namespace ails::dsl {
+namespace {
+
+// Levenshtein distance, for "did you mean" hints.
+int editDistance(std::string_view a, std::string_view b) {
+  std::vector<int> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const int above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string suggestion(std::string_view name, const std::vector<std::string_view>& candidates) {
+  std::string_view best;
+  int bestDistance = 3;
+  for (const auto c : candidates) {
+    const int d = editDistance(name, c);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = c;
+    }
+  }
+  return best.empty() ? "" : "; did you mean '" + std::string(best) + "'?";
+}
+
+struct Variable {
+  int slot;
+  bool readOnly;
+  const char* role;  // why it is read-only
+};
+
+class Checker {
+ public:
+  Checker(Program& program, Diagnostics& diagnostics) : program_(program), diagnostics_(diagnostics) {}
+
+  void run() {
+    scopes_.emplace_back();
+    declare("omega", Type::Int, true, "omega, the number of customers to select,");
+    for (auto& param : program_.params) {
+      if (scopes_.back().count(param.name))
+        error("E308", param.range, "parameter '" + param.name + "' is declared twice");
+      param.slot = declare(param.name, param.type, true, "a parameter");
+    }
+    block(program_.body);
+  }
+
+ private:
+  void error(const char* code, SourceRange range, std::string message) {
+    diagnostics_.error(code, range, std::move(message));
+  }
+
+  int declare(const std::string& name, Type type, bool readOnly, const char* role) {
+    const int slot = static_cast<int>(program_.slotTypes.size());
+    program_.slotTypes.push_back(type);
+    program_.arrayIndexOfSlot.push_back(isArray(type) ? program_.numArrays++ : -1);
+    scopes_.back()[name] = {slot, readOnly, role};
+    return slot;
+  }
+
+  const Variable* lookup(const std::string& name) const {
+    for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope) {
+      const auto it = scope->find(name);
+      if (it != scope->end()) return &it->second;
+    }
+    return nullptr;
+  }
+
+  std::vector<std::string_view> visibleNames() const {
+    std::vector<std::string_view> names;
+    for (const auto& scope : scopes_)
+      for (const auto& [name, v] : scope) names.push_back(name);
+    return names;
+  }
+
+  int newSite(SourceRange range) {
+    program_.sites.push_back(range);
+    return static_cast<int>(program_.sites.size()) - 1;
+  }
+
+  void block(Block& statements) {
+    scopes_.emplace_back();
+    for (auto& s : statements) statement(*s);
+    scopes_.pop_back();
+  }
+
+  void statement(Stmt& s) {
+    switch (s.kind) {
+      case Stmt::Kind::Let: {
+        const Type type = expr(*s.value);
+        if (type == Type::Void) error("E306", s.value->range, "this call gives no value to store");
+        if (scopes_.back().count(s.name))
+          error("E308", s.nameRange, "'" + s.name + "' is already declared in this block; assign with '" + s.name + " = ...'");
+        s.slot = declare(s.name, type == Type::Void ? Type::Error : type, false, "");
+        break;
+      }
+      case Stmt::Kind::Assign: assign(s); break;
+      case Stmt::Kind::IndexAssign: indexAssign(s); break;
+      case Stmt::Kind::Call: expr(*s.value); break;
+      case Stmt::Kind::If:
+        condition(*s.value, "'if'");
+        block(s.body);
+        block(s.elseBody);
+        break;
+      case Stmt::Kind::While:
+        condition(*s.value, "'while'");
+        s.site = newSite({s.range.begin, s.value->range.end});
+        ++loopDepth_;
+        block(s.body);
+        --loopDepth_;
+        break;
+      case Stmt::Kind::For: forLoop(s); break;
+      case Stmt::Kind::Break:
+      case Stmt::Kind::Continue:
+        if (loopDepth_ == 0)
+          error("E309", s.range, std::string(s.kind == Stmt::Kind::Break ? "'break'" : "'continue'") +
+                                     " outside a loop (use 'return' to end the heuristic)");
+        break;
+      case Stmt::Kind::Return: break;
+    }
+  }
+
+  const Variable* assignable(const Stmt& s) {
+    const Variable* v = lookup(s.name);
+    if (!v) {
+      error("E301", s.nameRange, "unknown variable '" + s.name + "'; declare it first with 'let " + s.name + " = ...'" );
+      return nullptr;
+    }
+    if (v->readOnly) {
+      error("E305", s.nameRange, "cannot assign to '" + s.name + "': it is " + v->role + " and read-only");
+      return nullptr;
+    }
+    return v;
+  }
+
+  // Converts an int value to float in place where a float is wanted.
+  void promote(ExprPtr& e) {
+    auto conversion = std::make_unique<Expr>();
+    conversion->kind = Expr::Kind::ToFloat;
+    conversion->range = e->range;
+    conversion->height = e->height + 1;
+    conversion->type = Type::Float;
+    conversion->args.push_back(std::move(e));
+    e = std::move(conversion);
+  }
+
+  // Checks that `e` (already typed `have`) can be stored where `want` is expected.
+  bool convertible(ExprPtr& e, Type have, Type want) {
+    if (have == Type::Error || want == Type::Error) return true;
+    if (have == want) return true;
+    if (have == Type::Int && want == Type::Float) {
+      promote(e);
+      return true;
+    }
+    return false;
+  }
+
+  void assign(Stmt& s) {
+    const Type value = expr(*s.value);
+    const Variable* v = assignable(s);
+    if (!v) return;
+    s.slot = v->slot;
+    const Type target = program_.slotTypes[v->slot];
+    if (isArray(target)) {
+      error("E310", s.nameRange, "an array cannot be assigned; assign its elements: " + s.name + "[i] = ...");
+      return;
+    }
+    compoundOrPlain(s, target, value);
+  }
+
+  void compoundOrPlain(Stmt& s, Type target, Type value) {
+    if (s.op != TokenKind::Assign && target != Type::Error && !isNumeric(target)) {
+      error("E307", s.range, std::string(spelling(s.op)) + " needs a number on the left, not a " + typeName(target));
+      return;
+    }
+    if (value == Type::Void) {
+      error("E306", s.value->range, "this call gives no value to store");
+      return;
+    }
+    if (!convertible(s.value, value, target))
+      error("E307", s.value->range,
+            std::string("cannot store a ") + typeName(value) + " in '" + s.name + "', which holds a " + typeName(target) +
+                (target == Type::Int && value == Type::Float ? " (use int(...) to truncate, or declare it with a float value such as 0.0)" : ""));
+  }
+
+  void indexAssign(Stmt& s) {
+    const Type value = expr(*s.value);
+    const Type index = expr(*s.index);
+    const Variable* v = lookup(s.name);
+    if (!v) {
+      error("E301", s.nameRange, "unknown array '" + s.name + "'");
+      return;
+    }
+    s.slot = v->slot;
+    const Type target = program_.slotTypes[v->slot];
+    if (target == Type::Error) return;
+    if (!isArray(target)) {
+      error("E310", s.nameRange, "'" + s.name + "' is a " + typeName(target) + ", not an array");
+      return;
+    }
+    checkIndex(*s.index, index);
+    s.site = newSite({s.nameRange.begin, s.index->range.end + 1});
+    compoundOrPlain(s, elementType(target), value);
+  }
+
+  void checkIndex(const Expr& e, Type t) {
+    if (t != Type::Error && t != Type::Int && t != Type::Customer)
+      error("E307", e.range, std::string("an array index is an int or a customer, not a ") + typeName(t));
+  }
+
+  void condition(Expr& e, const char* where) {
+    const Type t = expr(e);
+    if (t != Type::Error && t != Type::Bool)
+      error("E307", e.range, std::string("the condition of ") + where + " must be a bool, not a " + typeName(t));
+  }
+
+  void forLoop(Stmt& s) {
+    const auto& sources = loopSources();
+    const auto source = std::find_if(sources.begin(), sources.end(),
+                                     [&](const LoopSourceInfo& l) { return l.name == s.loopFunction; });
+    std::vector<Type> argTypes;
+    for (auto& a : s.loopArgs) argTypes.push_back(expr(*a));
+    Type element = Type::Error;
+    if (source == sources.end()) {
+      std::vector<std::string_view> names;
+      for (const auto& l : sources) names.push_back(l.name);
+      error("E302", s.loopRange,
+            "a loop cannot run over '" + s.loopFunction + "(...)'; it runs over neighbours(c), customers(), "
+            "route_customers(r) or range(lo, hi)" + suggestion(s.loopFunction, names));
+    } else {
+      s.loopSource = static_cast<LoopSource>(source - sources.begin());
+      element = source->element;
+      if (argTypes.size() != source->params.size()) {
+        error("E303", s.loopRange, std::string(source->name) + "(...) takes " + std::to_string(source->params.size()) + " argument(s), not " +
+                                       std::to_string(argTypes.size()));
+      } else {
+        for (std::size_t i = 0; i < argTypes.size(); ++i)
+          if (!convertible(s.loopArgs[i], argTypes[i], source->params[i]))
+            error("E304", s.loopArgs[i]->range, std::string(source->name) + " wants a " +
+                                                    typeName(source->params[i]) + " here, not a " + typeName(argTypes[i]));
+      }
+    }
+    s.site = newSite(s.loopRange);
+    scopes_.emplace_back();
+    s.slot = declare(s.name, element, true, "a loop variable");
+    ++loopDepth_;
+    block(s.body);
+    --loopDepth_;
+    scopes_.pop_back();
+  }
+
+  Type expr(Expr& e) {
+    e.type = exprType(e);
+    return e.type;
+  }
+
+  Type exprType(Expr& e) {
+    switch (e.kind) {
+      case Expr::Kind::IntLiteral: return Type::Int;
+      case Expr::Kind::FloatLiteral: return Type::Float;
+      case Expr::Kind::BoolLiteral: return Type::Bool;
+      case Expr::Kind::ToFloat: return Type::Float;
+      case Expr::Kind::Variable: return variable(e);
+      case Expr::Kind::Call: return call(e);
+      case Expr::Kind::Index: return index(e);
+      case Expr::Kind::Negate: {
+        const Type t = expr(*e.args[0]);
+        if (t == Type::Error) return t;
+        if (!isNumeric(t)) {
+          error("E307", e.range, std::string("'-' needs a number, not a ") + typeName(t));
+          return Type::Error;
+        }
+        return t;
+      }
+      case Expr::Kind::Not:
+      case Expr::Kind::And:
+      case Expr::Kind::Or: {
+        bool ok = true;
+        for (auto& a : e.args) {
+          const Type t = expr(*a);
+          if (t != Type::Error && t != Type::Bool) {
+            error("E307", a->range, std::string(e.kind == Expr::Kind::Not ? "'not'" : e.kind == Expr::Kind::And ? "'and'" : "'or'") +
+                                        " needs a bool, not a " + typeName(t));
+            ok = false;
+          }
+        }
+        return ok ? Type::Bool : Type::Error;
+      }
+      case Expr::Kind::Binary: return binary(e);
+    }
+    return Type::Error;
+  }
+
+  Type variable(Expr& e) {
+    const Variable* v = lookup(e.name);
+    if (!v) {
+      if (findBuiltin(e.name))
+        error("E301", e.range, "'" + e.name + "' is a function: write " + e.name + "(...)");
+      else
+        error("E301", e.range, "unknown name '" + e.name + "'" + suggestion(e.name, visibleNames()));
+      return Type::Error;
+    }
+    e.slot = v->slot;
+    const Type t = program_.slotTypes[v->slot];
+    if (isArray(t)) {
+      error("E310", e.range, "an array is used through its elements: " + e.name + "[i]");
+      return Type::Error;
+    }
+    return t;
+  }
+
+  Type index(Expr& e) {
+    Expr& base = *e.args[0];
+    const Type indexType = expr(*e.args[1]);
+    checkIndex(*e.args[1], indexType);
+    if (base.kind != Expr::Kind::Variable) {
+      error("E310", base.range, "only an array variable can be indexed");
+      return Type::Error;
+    }
+    const Variable* v = lookup(base.name);
+    if (!v) {
+      error("E301", base.range, "unknown array '" + base.name + "'" + suggestion(base.name, visibleNames()));
+      return Type::Error;
+    }
+    base.slot = v->slot;
+    const Type t = program_.slotTypes[v->slot];
+    base.type = t;
+    if (t == Type::Error) return t;
+    if (!isArray(t)) {
+      error("E310", base.range, "'" + base.name + "' is a " + typeName(t) + ", not an array");
+      return Type::Error;
+    }
+    e.site = newSite(e.range);
+    return elementType(t);
+  }
+
+  Type binary(Expr& e) {
+    Type left = expr(*e.args[0]);
+    Type right = expr(*e.args[1]);
+    if (left == Type::Error || right == Type::Error) return Type::Error;
+    const bool comparison = e.op == TokenKind::Equal || e.op == TokenKind::NotEqual || e.op == TokenKind::Less ||
+                            e.op == TokenKind::LessEqual || e.op == TokenKind::Greater || e.op == TokenKind::GreaterEqual;
+    const bool equality = e.op == TokenKind::Equal || e.op == TokenKind::NotEqual;
+    if (isNumeric(left) && isNumeric(right)) {
+      if (left != right) {
+        promote(left == Type::Int ? e.args[0] : e.args[1]);
+        left = right = Type::Float;
+      }
+      if (e.op == TokenKind::Percent && left != Type::Int) {
+        error("E307", e.range, "'%' needs two ints");
+        return Type::Error;
+      }
+      e.operandType = left;
+      return comparison ? Type::Bool : left;
+    }
+    if (equality && left == right && (left == Type::Bool || left == Type::Customer || left == Type::Route)) {
+      e.operandType = left;
+      return Type::Bool;
+    }
+    std::string hint;
+    if (left == Type::Customer || right == Type::Customer || left == Type::Route || right == Type::Route)
+      hint = " (customers and routes are compared with == and !=; int(c) gives the id)";
+    error("E307", e.range, std::string("cannot apply ") + spelling(e.op) + " to a " + typeName(left) + " and a " +
+                               typeName(right) + hint);
+    return Type::Error;
+  }
+
+  Type call(Expr& e) {
+    const Builtin* b = findBuiltin(e.name);
+    std::vector<Type> argTypes;
+    for (auto& a : e.args) argTypes.push_back(expr(*a));
+    if (!b) {
+      const auto& sources = loopSources();
+      if (std::any_of(sources.begin(), sources.end(), [&](const LoopSourceInfo& l) { return l.name == e.name; })) {
+        error("E302", e.range, "'" + e.name + "(...)' is a loop source: write 'for x in " + e.name + "(...) { ... }'");
+        return Type::Error;
+      }
+      std::vector<std::string_view> names;
+      for (const auto& x : builtins()) names.push_back(x.name);
+      error("E302", e.range, "unknown function '" + e.name + "'" + suggestion(e.name, names));
+      return Type::Error;
+    }
+    e.builtin = b->id;
+    if (argTypes.size() != b->params.size()) {
+      error("E303", e.range, std::string(b->signature) + " takes " + std::to_string(b->params.size()) +
+                                 " argument(s), not " + std::to_string(argTypes.size()));
+      return Type::Error;
+    }
+    bool ok = true;
+    bool anyFloat = false;
+    for (std::size_t i = 0; i < argTypes.size(); ++i) {
+      const Type have = argTypes[i];
+      if (have == Type::Error) {
+        ok = false;
+        continue;
+      }
+      const BuiltinParam& p = b->params[i];
+      bool fits = false;
+      switch (p.kind) {
+        case ParamKind::Exact: fits = convertible(e.args[i], have, p.type); break;
+        case ParamKind::Number: fits = isNumeric(have); anyFloat |= have == Type::Float; break;
+        case ParamKind::Scalar: fits = have != Type::Void && !isArray(have); break;
+        case ParamKind::Element: fits = have == Type::Int || have == Type::Float || have == Type::Bool; break;
+      }
+      if (!fits) {
+        const char* want = p.kind == ParamKind::Exact ? typeName(p.type)
+                           : p.kind == ParamKind::Number ? "number"
+                           : "int, float or bool";
+        std::string hint;
+        if (have == Type::Int && p.type == Type::Customer) hint = " (customer(i) converts an id)";
+        error("E304", e.args[i]->range, std::string("argument ") + std::to_string(i + 1) + " of " + std::string(b->signature) +
+                                            " is a " + typeName(have) + ", not a " + want + hint);
+        ok = false;
+      }
+    }
+    if (!ok) return Type::Error;
+    switch (b->id) {
+      case BuiltinId::Min:
+      case BuiltinId::Max:
+        if (anyFloat)
+          for (std::size_t i = 0; i < 2; ++i)
+            if (e.args[i]->type == Type::Int) promote(e.args[i]);
+        return anyFloat ? Type::Float : Type::Int;
+      case BuiltinId::Abs: return argTypes[0];
+      case BuiltinId::ToFloat:
+        if (argTypes[0] == Type::Int) promote(e.args[0]);
+        return Type::Float;
+      case BuiltinId::Array: return arrayOf(argTypes[0]);
+      case BuiltinId::RouteOf:
+      case BuiltinId::Next:
+      case BuiltinId::Prev:
+      case BuiltinId::Neighbour:
+      case BuiltinId::RandomInt:
+      case BuiltinId::Offer:
+      case BuiltinId::ToCustomer:
+      case BuiltinId::ToRoute:
+        e.site = newSite(e.range);
+        return b->result;
+      default: return b->result;
+    }
+  }
+
+  Program& program_;
+  Diagnostics& diagnostics_;
+  std::vector<std::map<std::string, Variable>> scopes_;
+  int loopDepth_ = 0;
+};
+
+}  // namespace
+
+bool check(Program& program, Diagnostics& diagnostics) {
+  const std::size_t before = diagnostics.size();
+  Checker(program, diagnostics).run();
+  return diagnostics.size() == before;
+}
+
+}  // namespace ails::dsl

@@ -1,0 +1,101 @@
+#include "dsl/DslRuin.h"
+
+#include "solver/InputError.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace ails::dsl {
+
+DslRuin::DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code,
+                 std::vector<double> params, std::int64_t fuel, std::string label)
+    : program_(std::move(program)), code_(std::move(code)), params_(std::move(params)), fuel_(fuel),
+      label_(std::move(label)) {}
+
+int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random& random, std::vector<int>& selected) {
+  const solver::Instance& instance = *view.instance;
+  const std::int64_t numNodes = instance.numNodes();
+  if (static_cast<std::int64_t>(flags_.size()) != numNodes) {
+    flags_.assign(numNodes, 0);
+    selection_.assign(numNodes, 0);
+    pool_.resize(4 * numNodes);
+    arrayStorage_.assign(static_cast<std::size_t>(program_->program.numArrays) * numNodes, 0);
+  }
+  RhHost host{&random, &instance};
+  RhContext ctx{};
+  ctx.dist = instance.denseDistances();
+  ctx.neighbours = view.neighbours->of(0);
+  ctx.succ = view.succ;
+  ctx.pred = view.pred;
+  ctx.routeOf = view.routeOf;
+  ctx.routeLoad = view.routeLoad;
+  ctx.routeSize = view.routeSize;
+  ctx.routeFirst = view.routeFirst;
+  ctx.demand = instance.demands().data();
+  ctx.xs = instance.xs();
+  ctx.ys = instance.ys();
+  ctx.numNodes = numNodes;
+  ctx.numCustomers = view.numCustomers;
+  ctx.numRoutes = view.numRoutes;
+  ctx.k = view.neighbours->k();
+  ctx.capacity = instance.capacity();
+  ctx.omega = omega;
+  ctx.params = params_.data();
+  ctx.selectedFlags = flags_.data();
+  ctx.selection = selection_.data();
+  ctx.pool = pool_.data();
+  ctx.poolCapacity = static_cast<std::int64_t>(pool_.size());
+  for (int a = 0; a < program_->program.numArrays; ++a) ctx.arrays[a] = arrayStorage_.data() + a * numNodes;
+  ctx.fuel = fuel_;
+  ctx.site = -1;
+  ctx.host = &host;
+
+  code_->run(ctx);
+
+  selected.insert(selected.end(), ctx.selection, ctx.selection + ctx.count);
+  for (std::int64_t i = 0; i < ctx.count; ++i) flags_[ctx.selection[i]] = 0;
+  last_ = {static_cast<RuntimeStatus>(ctx.status), ctx.site, fuel_ - ctx.fuel};
+  if (ctx.status != 0) lastFault_ = last_;
+  return ctx.status;
+}
+
+std::string DslRuin::describe(const RunOutcome& outcome) const {
+  if (outcome.status == RuntimeStatus::Ok) return "ok";
+  return siteLocation(*program_, outcome.site) + ": " + statusCode(outcome.status) + " " +
+         statusMessage(outcome.status);
+}
+
+std::string DslRuin::lastFault() const {
+  return lastFault_.status == RuntimeStatus::Ok ? std::string() : describe(lastFault_);
+}
+
+std::vector<double> bindParameters(const Program& program, const std::vector<std::string>& assignments,
+                                   const std::string& context) {
+  std::vector<double> values;
+  for (const auto& p : program.params) values.push_back(p.defaultValue);
+  for (const auto& assignment : assignments) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos)
+      throw solver::InputError(context + ": parameter setting '" + assignment + "' is not name=value");
+    const std::string name = assignment.substr(0, eq);
+    const std::string text = assignment.substr(eq + 1);
+    std::size_t index = 0;
+    while (index < program.params.size() && program.params[index].name != name) ++index;
+    if (index == program.params.size()) {
+      std::string known;
+      for (const auto& p : program.params) known += (known.empty() ? "" : ", ") + p.name;
+      throw solver::InputError(context + ": '" + program.name + "' has no parameter '" + name + "' (it has: " +
+                               (known.empty() ? "none" : known) + ")");
+    }
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v))
+      throw solver::InputError(context + ": parameter " + name + " = '" + text + "' is not a number");
+    if (program.params[index].type == Type::Int && (v != std::floor(v) || std::fabs(v) > 9.0e15))
+      throw solver::InputError(context + ": parameter " + name + " is an int, not '" + text + "'");
+    values[index] = v;
+  }
+  return values;
+}
+
+}  // namespace ails::dsl

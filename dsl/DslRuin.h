@@ -1,0 +1,62 @@
+#pragma once
+// A .rh heuristic as a solver ruin heuristic: fills the runtime context from
+// the solution view, runs the interpreter or the JIT code, hands the selection
+// back, and keeps an account of faults (status, source location, fuel).
+
+#include "dsl/Executable.h"
+#include "dsl/Frontend.h"
+#include "solver/RuinHeuristic.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ails::dsl {
+
+// Back edges allowed per call by default: ample for the paper's heuristics on
+// the AGS instances (EN sweeps all customers per radius step), small enough
+// that an endless loop costs a fraction of a second under the JIT.
+constexpr std::int64_t kDefaultFuel = 50'000'000;
+
+struct RunOutcome {
+  RuntimeStatus status = RuntimeStatus::Ok;
+  int site = -1;
+  std::int64_t fuelUsed = 0;
+};
+
+class DslRuin : public solver::RuinHeuristic {
+ public:
+  // `params` holds one value per declared parameter (see bindParameters).
+  DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code,
+          std::vector<double> params, std::int64_t fuel, std::string label);
+
+  std::string name() const override { return label_; }
+  int select(const solver::SolutionView& view, int omega, solver::Random& random,
+             std::vector<int>& selected) override;
+  std::string lastFault() const override;
+
+  const RunOutcome& lastOutcome() const { return last_; }
+  const CheckedProgram& program() const { return *program_; }
+  // "file.rh:3:9: R1 loop budget exhausted ..." for an outcome.
+  std::string describe(const RunOutcome& outcome) const;
+
+ private:
+  std::shared_ptr<const CheckedProgram> program_;
+  std::unique_ptr<Executable> code_;
+  std::vector<double> params_;
+  std::int64_t fuel_;
+  std::string label_;
+  RunOutcome last_;
+  RunOutcome lastFault_;
+  std::vector<std::uint8_t> flags_;
+  std::vector<std::int32_t> selection_;
+  std::vector<RhOffer> pool_;
+  std::vector<std::uint64_t> arrayStorage_;
+};
+
+// Values for the declared parameters: the defaults, overridden by
+// "name=value" pairs. Throws solver::InputError naming the problem.
+std::vector<double> bindParameters(const Program& program, const std::vector<std::string>& assignments,
+                                   const std::string& context);
+
+}  // namespace ails::dsl

@@ -1,0 +1,31 @@
+#include "dsl/Frontend.h"
+
+#include "dsl/Checker.h"
+#include "dsl/Formatter.h"
+#include "dsl/Parser.h"
+#include "dsl/Verifier.h"
+
+namespace ails::dsl {
+
+std::shared_ptr<const CheckedProgram> compileFrontEnd(const SourceFile& file, Diagnostics& diagnostics) {
+  if (file.text().size() > kMaxSourceBytes) {
+    diagnostics.error("E101", {0, 0},
+                      "file is " + std::to_string(file.text().size()) + " bytes; a heuristic may have at most " +
+                          std::to_string(kMaxSourceBytes));
+    return nullptr;
+  }
+  std::optional<Program> program = parse(file, diagnostics);
+  if (!program) return nullptr;
+  if (!check(*program, diagnostics)) return nullptr;
+  if (!verify(*program, diagnostics)) return nullptr;
+  std::string canonical = format(*program);
+  return std::make_shared<const CheckedProgram>(file, std::move(*program), std::move(canonical));
+}
+
+std::string siteLocation(const CheckedProgram& program, int site) {
+  if (site < 0 || site >= static_cast<int>(program.program.sites.size())) return program.file.name();
+  const LineColumn at = program.file.locate(program.program.sites[site].begin);
+  return program.file.name() + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
+}
+
+}  // namespace ails::dsl

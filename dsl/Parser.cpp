@@ -1,0 +1,499 @@
+#include "dsl/Parser.h"
+
+#include "dsl/Lexer.h"
+
+#include <algorithm>
+
+namespace ails::dsl {
+namespace {
+
+constexpr int kMaxHeight = 256;  // of an expression tree: the back ends recurse along it
+
+// Thrown after a syntax error has been reported, caught where the parser resynchronises.
+struct SyntaxError {};
+// Thrown when the nesting limit is hit: the whole parse stops.
+struct TooDeep {};
+
+class Parser {
+ public:
+  Parser(std::vector<Token> tokens, Diagnostics& diagnostics) : tokens_(std::move(tokens)), diagnostics_(diagnostics) {}
+
+  // program ::= "ruin" IDENT "(" param_list? ")" block
+  std::optional<Program> program() {
+    Program p;
+    const std::size_t errorsBefore = diagnostics_.size();
+    try {
+      expect(TokenKind::Ruin, "a heuristic starts with 'ruin NAME(...) {'");
+      const Token& name = expect(TokenKind::Ident, "the heuristic's name");
+      p.name = name.text;
+      p.nameRange = name.range;
+      expect(TokenKind::LParen, nullptr);
+      if (!at(TokenKind::RParen)) paramList(p.params);
+      expect(TokenKind::RParen, nullptr);
+      p.body = block();
+      if (!at(TokenKind::End)) error(peek().range, "text after the end of the heuristic");
+    } catch (const SyntaxError&) {
+    } catch (const TooDeep&) {
+    }
+    if (diagnostics_.size() != errorsBefore) return std::nullopt;
+    return p;
+  }
+
+ private:
+  const Token& peek(int ahead = 0) const {
+    return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)];
+  }
+  bool at(TokenKind kind) const { return peek().kind == kind; }
+  const Token& advance() {
+    const Token& t = peek();
+    if (pos_ + 1 < tokens_.size()) ++pos_;
+    return t;
+  }
+  bool accept(TokenKind kind) {
+    if (!at(kind)) return false;
+    advance();
+    return true;
+  }
+
+  [[noreturn]] void error(SourceRange range, const std::string& message) {
+    diagnostics_.error("E201", range, message);
+    throw SyntaxError{};
+  }
+  std::string found() const {
+    const Token& t = peek();
+    if (t.kind == TokenKind::Ident) return "'" + t.text + "'";
+    return spelling(t.kind);
+  }
+  const Token& expect(TokenKind kind, const char* context) {
+    if (!at(kind)) {
+      std::string message = std::string("expected ") + spelling(kind) + ", found " + found();
+      if (context) message += std::string(" (") + context + ")";
+      if (kind == TokenKind::Ident && peek().kind >= TokenKind::Ruin && peek().kind <= TokenKind::False)
+        message += "; keywords cannot be used as names";
+      error(peek().range, message);
+    }
+    return advance();
+  }
+
+  struct DepthGuard {
+    explicit DepthGuard(Parser& p) : parser(p) {
+      if (++parser.depth_ > kMaxDepth) {
+        parser.diagnostics_.error("E202", parser.peek().range,
+                                  "nested too deeply (the limit is " + std::to_string(kMaxDepth) + " levels)");
+        throw TooDeep{};
+      }
+    }
+    ~DepthGuard() { --parser.depth_; }
+    Parser& parser;
+  };
+
+  // param_list ::= param ( "," param )* ","?
+  // param      ::= IDENT ":" TYPE_NAME "=" "-"? NUMBER
+  void paramList(std::vector<Param>& params) {
+    do {
+      if (at(TokenKind::RParen)) break;
+      Param param;
+      const Token& name = expect(TokenKind::Ident, "a parameter name");
+      param.name = name.text;
+      expect(TokenKind::Colon, "a parameter is written 'name: float = 2.0'");
+      const Token& type = expect(TokenKind::Ident, "a parameter type: int or float");
+      if (type.text == "int") param.type = Type::Int;
+      else if (type.text == "float") param.type = Type::Float;
+      else error(type.range, "a parameter's type is int or float, not '" + type.text + "'");
+      expect(TokenKind::Assign, "every parameter needs a default value, as in 'step: float = 2.0'");
+      const bool negative = accept(TokenKind::Minus);
+      if (!at(TokenKind::Int) && !at(TokenKind::Float))
+        error(peek().range, "expected a number as the parameter's default, found " + found());
+      const Token& value = advance();
+      double v = value.kind == TokenKind::Int ? static_cast<double>(value.intValue) : value.floatValue;
+      if (value.kind == TokenKind::Int && value.intValue < 0) v = -v;  // the literal 2^63
+      param.defaultValue = negative ? -v : v;
+      param.range = {name.range.begin, value.range.end};
+      params.push_back(std::move(param));
+    } while (accept(TokenKind::Comma));
+  }
+
+  // block ::= "{" statement* "}"
+  Block block() {
+    DepthGuard guard(*this);
+    expect(TokenKind::LBrace, nullptr);
+    Block statements;
+    while (!at(TokenKind::RBrace) && !at(TokenKind::End)) {
+      try {
+        statements.push_back(statement());
+      } catch (const SyntaxError&) {
+        synchronise();
+      }
+    }
+    expect(TokenKind::RBrace, "unclosed '{'");
+    return statements;
+  }
+
+  // Skips to where a statement can start again: after a ';' or before a
+  // keyword that starts one, a '}' or the end.
+  void synchronise() {
+    while (true) {
+      switch (peek().kind) {
+        case TokenKind::End:
+        case TokenKind::RBrace:
+        case TokenKind::Let:
+        case TokenKind::If:
+        case TokenKind::While:
+        case TokenKind::For:
+        case TokenKind::Break:
+        case TokenKind::Continue:
+        case TokenKind::Return:
+          return;
+        case TokenKind::Semicolon:
+          advance();
+          return;
+        case TokenKind::LBrace: {
+          // Skip a whole nested block so that its '}' does not end ours.
+          int open = 0;
+          do {
+            if (at(TokenKind::LBrace)) ++open;
+            if (at(TokenKind::RBrace)) --open;
+            advance();
+          } while (open > 0 && !at(TokenKind::End));
+          return;
+        }
+        default:
+          advance();
+      }
+    }
+  }
+
+  StmtPtr make(Stmt::Kind kind, SourceRange begin) {
+    auto s = std::make_unique<Stmt>();
+    s->kind = kind;
+    s->range = begin;
+    return s;
+  }
+  void finish(Stmt& s) { s.range.end = previousEnd(); }
+  std::uint32_t previousEnd() const { return pos_ == 0 ? 0 : tokens_[pos_ - 1].range.end; }
+
+  // statement ::= ( let | assign_or_call | if | while | for
+  //               | "break" | "continue" | "return" ) ";"?
+  StmtPtr statement() {
+    StmtPtr s;
+    const SourceRange start = peek().range;
+    switch (peek().kind) {
+      case TokenKind::Let: s = let(); break;
+      case TokenKind::If: s = ifStatement(); break;
+      case TokenKind::While: s = whileStatement(); break;
+      case TokenKind::For: s = forStatement(); break;
+      case TokenKind::Break: advance(); s = make(Stmt::Kind::Break, start); break;
+      case TokenKind::Continue: advance(); s = make(Stmt::Kind::Continue, start); break;
+      case TokenKind::Return:
+        advance();
+        s = make(Stmt::Kind::Return, start);
+        if (at(TokenKind::Int) || at(TokenKind::Float) || at(TokenKind::Ident) || at(TokenKind::True) ||
+            at(TokenKind::False))
+          error(peek().range, "'return' takes no value: the selection is the result");
+        break;
+      case TokenKind::Ident: s = assignOrCall(); break;
+      case TokenKind::Else: error(start, "'else' without an 'if' before it");
+      default: error(start, "expected a statement, found " + found());
+    }
+    accept(TokenKind::Semicolon);
+    return s;
+  }
+
+  // let ::= "let" IDENT "=" expr
+  StmtPtr let() {
+    auto s = make(Stmt::Kind::Let, advance().range);
+    const Token& name = expect(TokenKind::Ident, "'let' is followed by the new variable's name");
+    s->name = name.text;
+    s->nameRange = name.range;
+    if (at(TokenKind::Colon)) error(peek().range, "write 'let x = value': a variable's type comes from its value");
+    expect(TokenKind::Assign, "a variable is declared with a value: 'let x = 0'");
+    s->value = expr();
+    finish(*s);
+    return s;
+  }
+
+  static bool isAssignOp(TokenKind k) {
+    return k == TokenKind::Assign || k == TokenKind::PlusAssign || k == TokenKind::MinusAssign ||
+           k == TokenKind::StarAssign || k == TokenKind::SlashAssign;
+  }
+
+  // assign_or_call ::= IDENT ( call_args | ( "[" expr "]" )? ASSIGN_OP expr )
+  StmtPtr assignOrCall() {
+    const Token& name = advance();
+    if (at(TokenKind::LParen)) {
+      auto s = make(Stmt::Kind::Call, name.range);
+      s->value = callRest(name);
+      finish(*s);
+      return s;
+    }
+    auto s = make(Stmt::Kind::Assign, name.range);
+    s->name = name.text;
+    s->nameRange = name.range;
+    if (accept(TokenKind::LBracket)) {
+      s->kind = Stmt::Kind::IndexAssign;
+      s->index = expr();
+      expect(TokenKind::RBracket, nullptr);
+    }
+    if (!isAssignOp(peek().kind)) {
+      if (at(TokenKind::Equal)) error(peek().range, "'==' compares; assignment is '='");
+      error(peek().range, "expected '=' or a call after '" + name.text + "', found " + found());
+    }
+    s->op = advance().kind;
+    s->value = expr();
+    finish(*s);
+    return s;
+  }
+
+  // if ::= "if" expr block ( "else" ( if | block ) )?
+  StmtPtr ifStatement() {
+    DepthGuard guard(*this);
+    auto s = make(Stmt::Kind::If, advance().range);
+    s->value = expr();
+    s->body = block();
+    if (accept(TokenKind::Else)) {
+      if (at(TokenKind::If))
+        s->elseBody.push_back(ifStatement());
+      else
+        s->elseBody = block();
+    }
+    finish(*s);
+    return s;
+  }
+
+  // while ::= "while" expr block
+  StmtPtr whileStatement() {
+    auto s = make(Stmt::Kind::While, advance().range);
+    s->value = expr();
+    s->body = block();
+    finish(*s);
+    return s;
+  }
+
+  // for ::= "for" IDENT "in" IDENT call_args block
+  StmtPtr forStatement() {
+    auto s = make(Stmt::Kind::For, advance().range);
+    const Token& name = expect(TokenKind::Ident, "the loop variable");
+    s->name = name.text;
+    s->nameRange = name.range;
+    expect(TokenKind::In, "a loop reads 'for c in neighbours(x) { ... }'");
+    const Token& source = expect(TokenKind::Ident,
+                                 "a loop runs over neighbours(c), customers(), route_customers(r) or range(a, b)");
+    s->loopFunction = source.text;
+    const SourceRange sourceStart = source.range;
+    if (!at(TokenKind::LParen))
+      error(peek().range, "expected '(' after '" + source.text + "': loops run over calls such as customers()");
+    s->loopArgs = callArgs();
+    s->loopRange = {sourceStart.begin, previousEnd()};
+    s->body = block();
+    finish(*s);
+    return s;
+  }
+
+  ExprPtr makeExpr(Expr::Kind kind, SourceRange range) {
+    auto e = std::make_unique<Expr>();
+    e->kind = kind;
+    e->range = range;
+    return e;
+  }
+  ExprPtr combine(Expr::Kind kind, TokenKind op, ExprPtr left, ExprPtr right) {
+    auto e = makeExpr(kind, {left->range.begin, right->range.end});
+    e->op = op;
+    e->height = std::max(left->height, right->height) + 1;
+    if (e->height > kMaxHeight) {
+      diagnostics_.error("E202", e->range,
+                         "expression nested too deeply (the limit is " + std::to_string(kMaxHeight) + " levels)");
+      throw TooDeep{};
+    }
+    e->args.push_back(std::move(left));
+    e->args.push_back(std::move(right));
+    return e;
+  }
+
+  // expr ::= and_expr ( "or" and_expr )*
+  ExprPtr expr() {
+    DepthGuard guard(*this);
+    ExprPtr left = andExpr();
+    while (accept(TokenKind::Or)) left = combine(Expr::Kind::Or, TokenKind::Or, std::move(left), andExpr());
+    return left;
+  }
+
+  // and_expr ::= not_expr ( "and" not_expr )*
+  ExprPtr andExpr() {
+    ExprPtr left = notExpr();
+    while (accept(TokenKind::And)) left = combine(Expr::Kind::And, TokenKind::And, std::move(left), notExpr());
+    return left;
+  }
+
+  // not_expr ::= "not" not_expr | comparison
+  ExprPtr notExpr() {
+    if (at(TokenKind::Not)) {
+      DepthGuard guard(*this);
+      const SourceRange start = advance().range;
+      ExprPtr operand = notExpr();
+      auto e = makeExpr(Expr::Kind::Not, {start.begin, operand->range.end});
+      e->height = operand->height + 1;
+      e->args.push_back(std::move(operand));
+      return e;
+    }
+    return comparison();
+  }
+
+  static bool isCompare(TokenKind k) {
+    return k == TokenKind::Equal || k == TokenKind::NotEqual || k == TokenKind::Less || k == TokenKind::LessEqual ||
+           k == TokenKind::Greater || k == TokenKind::GreaterEqual;
+  }
+
+  // comparison ::= sum ( COMPARE_OP sum )?
+  ExprPtr comparison() {
+    ExprPtr left = sum();
+    if (isCompare(peek().kind)) {
+      const TokenKind op = advance().kind;
+      left = combine(Expr::Kind::Binary, op, std::move(left), sum());
+      if (isCompare(peek().kind))
+        error(peek().range, "comparisons do not chain: write 'a < b and b < c'");
+    }
+    return left;
+  }
+
+  // sum ::= product ( ( "+" | "-" ) product )*
+  ExprPtr sum() {
+    ExprPtr left = product();
+    while (at(TokenKind::Plus) || at(TokenKind::Minus)) {
+      const TokenKind op = advance().kind;
+      left = combine(Expr::Kind::Binary, op, std::move(left), product());
+    }
+    return left;
+  }
+
+  // product ::= unary ( ( "*" | "/" | "%" ) unary )*
+  ExprPtr product() {
+    ExprPtr left = unary();
+    while (at(TokenKind::Star) || at(TokenKind::Slash) || at(TokenKind::Percent)) {
+      const TokenKind op = advance().kind;
+      left = combine(Expr::Kind::Binary, op, std::move(left), unary());
+    }
+    return left;
+  }
+
+  // unary ::= "-" unary | postfix
+  ExprPtr unary() {
+    if (!at(TokenKind::Minus)) return postfix();
+    DepthGuard guard(*this);
+    const SourceRange start = advance().range;
+    // A negative literal is one literal, so that the most negative int is expressible.
+    if (at(TokenKind::Int) || at(TokenKind::Float)) {
+      const Token& value = advance();
+      const SourceRange range{start.begin, value.range.end};
+      auto e = makeExpr(value.kind == TokenKind::Int ? Expr::Kind::IntLiteral : Expr::Kind::FloatLiteral, range);
+      e->intValue = static_cast<std::int64_t>(0ULL - static_cast<std::uint64_t>(value.intValue));
+      e->floatValue = -value.floatValue;
+      return postfixRest(std::move(e));
+    }
+    ExprPtr operand = unary();
+    auto e = makeExpr(Expr::Kind::Negate, {start.begin, operand->range.end});
+    e->height = operand->height + 1;
+    e->args.push_back(std::move(operand));
+    return e;
+  }
+
+  // postfix ::= primary ( "[" expr "]" )?
+  ExprPtr postfix() { return postfixRest(primary()); }
+  ExprPtr postfixRest(ExprPtr base) {
+    if (!accept(TokenKind::LBracket)) return base;
+    ExprPtr index = expr();
+    const Token& close = expect(TokenKind::RBracket, nullptr);
+    auto e = makeExpr(Expr::Kind::Index, {base->range.begin, close.range.end});
+    e->height = std::max(base->height, index->height) + 1;
+    e->args.push_back(std::move(base));
+    e->args.push_back(std::move(index));
+    if (at(TokenKind::LBracket)) error(peek().range, "arrays have one dimension");
+    return e;
+  }
+
+  // primary ::= NUMBER | "true" | "false" | IDENT call_args? | "(" expr ")"
+  ExprPtr primary() {
+    const Token& t = peek();
+    switch (t.kind) {
+      case TokenKind::Int: {
+        advance();
+        if (t.intValue < 0) {
+          diagnostics_.error("E104", t.range, "integer literal does not fit in 64 bits");
+          throw SyntaxError{};
+        }
+        auto e = makeExpr(Expr::Kind::IntLiteral, t.range);
+        e->intValue = t.intValue;
+        return e;
+      }
+      case TokenKind::Float: {
+        advance();
+        auto e = makeExpr(Expr::Kind::FloatLiteral, t.range);
+        e->floatValue = t.floatValue;
+        return e;
+      }
+      case TokenKind::True:
+      case TokenKind::False: {
+        advance();
+        auto e = makeExpr(Expr::Kind::BoolLiteral, t.range);
+        e->boolValue = t.kind == TokenKind::True;
+        return e;
+      }
+      case TokenKind::Ident: {
+        const Token& name = advance();
+        if (at(TokenKind::LParen)) return callRest(name);
+        auto e = makeExpr(Expr::Kind::Variable, name.range);
+        e->name = name.text;
+        return e;
+      }
+      case TokenKind::LParen: {
+        DepthGuard guard(*this);
+        advance();
+        ExprPtr inner = expr();
+        expect(TokenKind::RParen, "unclosed '('");
+        return inner;
+      }
+      default:
+        error(t.range, "expected a value, found " + found());
+    }
+  }
+
+  ExprPtr callRest(const Token& name) {
+    std::vector<ExprPtr> args = callArgs();
+    auto e = makeExpr(Expr::Kind::Call, {name.range.begin, previousEnd()});
+    e->name = name.text;
+    for (const auto& a : args) e->height = std::max(e->height, a->height + 1);
+    e->args = std::move(args);
+    return e;
+  }
+
+  // call_args ::= "(" ( expr ( "," expr )* )? ")"
+  std::vector<ExprPtr> callArgs() {
+    DepthGuard guard(*this);
+    expect(TokenKind::LParen, nullptr);
+    std::vector<ExprPtr> args;
+    if (!at(TokenKind::RParen)) {
+      do {
+        args.push_back(expr());
+        if (args.size() > 8) error(args.back()->range, "too many arguments");
+      } while (accept(TokenKind::Comma));
+    }
+    expect(TokenKind::RParen, "unclosed '(' of a call");
+    return args;
+  }
+
+  std::vector<Token> tokens_;
+  Diagnostics& diagnostics_;
+  std::size_t pos_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+std::optional<Program> parse(const SourceFile& file, Diagnostics& diagnostics) {
+  std::vector<Token> tokens = lex(file, diagnostics);
+  const bool lexicalErrors = !diagnostics.empty();
+  std::optional<Program> program = Parser(std::move(tokens), diagnostics).program();
+  if (lexicalErrors) return std::nullopt;
+  return program;
+}
+
+}  // namespace ails::dsl

@@ -1,0 +1,29 @@
+#include "dsl/Source.h"
+
+#include <algorithm>
+
+namespace ails::dsl {
+
+SourceFile::SourceFile(std::string name, std::string text) : name_(std::move(name)), text_(std::move(text)) {
+  lineStarts_.push_back(0);
+  for (std::uint32_t i = 0; i < text_.size(); ++i)
+    if (text_[i] == '\n') lineStarts_.push_back(i + 1);
+}
+
+LineColumn SourceFile::locate(std::uint32_t offset) const {
+  offset = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text_.size()));
+  const auto after = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
+  const auto line = static_cast<int>(after - lineStarts_.begin());
+  return {line, static_cast<int>(offset - lineStarts_[line - 1]) + 1};
+}
+
+std::string_view SourceFile::line(int line) const {
+  if (line < 1 || line > static_cast<int>(lineStarts_.size())) return {};
+  const std::uint32_t begin = lineStarts_[line - 1];
+  std::uint32_t end = line < static_cast<int>(lineStarts_.size()) ? lineStarts_[line] - 1
+                                                                  : static_cast<std::uint32_t>(text_.size());
+  if (end > begin && text_[end - 1] == '\r') --end;
+  return std::string_view(text_).substr(begin, end - begin);
+}
+
+}  // namespace ails::dsl

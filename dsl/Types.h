@@ -1,0 +1,25 @@
+#pragma once
+// The value types of the .rh language.
+
+#include <cstdint>
+
+namespace ails::dsl {
+
+enum class Type : std::uint8_t {
+  Error,  // already reported; suppresses follow-on errors
+  Void,
+  Int,    // 64-bit, wrapping
+  Float,  // IEEE double
+  Bool,
+  Customer,  // a node id 0..n (0 is the depot)
+  Route,     // a route index 0..numRoutes-1
+  IntArray, FloatArray, BoolArray,  // instance-sized, indexed by customer or int
+};
+
+const char* typeName(Type type);
+inline bool isArray(Type t) { return t == Type::IntArray || t == Type::FloatArray || t == Type::BoolArray; }
+inline bool isNumeric(Type t) { return t == Type::Int || t == Type::Float; }
+Type elementType(Type array);
+Type arrayOf(Type element);
+
+}  // namespace ails::dsl

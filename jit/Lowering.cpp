@@ -1,0 +1,591 @@
+#include "jit/Lowering.h"
+
+#include "dsl/Builtins.h"
+#include "dsl/Runtime.h"
+
+#include <llvm/IR/IRBuilder.h>
+#include <llvm/IR/Intrinsics.h>
+#include <llvm/IR/Verifier.h>
+
+#include <cstddef>
+#include <stdexcept>
+
+namespace ails::jit {
+namespace {
+
+using dsl::BuiltinId;
+using dsl::Expr;
+using dsl::RhContext;
+using dsl::RuntimeStatus;
+using dsl::Stmt;
+using dsl::TokenKind;
+using dsl::Type;
+
+class Lowering {
+ public:
+  Lowering(const dsl::CheckedProgram& program, llvm::LLVMContext& context, const std::string& functionName)
+      : program_(program.program), context_(context),
+        module_(std::make_unique<llvm::Module>(functionName, context)), b_(context) {
+    i1_ = b_.getInt1Ty();
+    i8_ = b_.getInt8Ty();
+    i32_ = b_.getInt32Ty();
+    i64_ = b_.getInt64Ty();
+    f64_ = b_.getDoubleTy();
+    ptr_ = b_.getPtrTy();
+    auto* type = llvm::FunctionType::get(b_.getVoidTy(), {ptr_}, false);
+    function_ = llvm::Function::Create(type, llvm::Function::ExternalLinkage, functionName, *module_);
+    function_->addFnAttr(llvm::Attribute::NoUnwind);
+    function_->addParamAttr(0, llvm::Attribute::NoAlias);
+    ctx_ = function_->getArg(0);
+  }
+
+  std::unique_ptr<llvm::Module> run() {
+    entry_ = llvm::BasicBlock::Create(context_, "entry", function_);
+    exit_ = llvm::BasicBlock::Create(context_, "exit", function_);
+    b_.SetInsertPoint(entry_);
+    loadContext();
+    for (std::size_t s = 0; s < program_.slotTypes.size(); ++s)
+      slots_.push_back(b_.CreateAlloca(storageType(program_.slotTypes[s]), nullptr, llvm::Twine("v") + llvm::Twine(s)));
+    fuel_ = b_.CreateAlloca(i64_, nullptr, "fuel");
+    b_.CreateStore(field(i64_, offsetof(RhContext, fuel)), fuel_);
+    b_.CreateStore(omega_, slots_[0]);
+    for (std::size_t p = 0; p < program_.params.size(); ++p) {
+      llvm::Value* v = b_.CreateLoad(f64_, b_.CreateConstGEP1_64(f64_, params_, p));
+      if (program_.params[p].type == Type::Int)
+        v = b_.CreateIntrinsic(llvm::Intrinsic::fptosi_sat, {i64_, f64_}, {v});
+      b_.CreateStore(v, slots_[program_.params[p].slot]);
+    }
+    block(program_.body);
+    if (!b_.GetInsertBlock()->getTerminator()) b_.CreateBr(exit_);
+
+    b_.SetInsertPoint(exit_);
+    b_.CreateStore(b_.CreateLoad(i64_, fuel_), fieldAddress(offsetof(RhContext, fuel)));
+    b_.CreateRetVoid();
+
+    std::string problems;
+    llvm::raw_string_ostream out(problems);
+    if (llvm::verifyModule(*module_, &out)) throw std::logic_error("JIT lowering produced invalid IR: " + problems);
+    return std::move(module_);
+  }
+
+ private:
+  // ---- the context ----
+  llvm::Value* fieldAddress(std::size_t offset) { return b_.CreateConstGEP1_64(i8_, ctx_, offset); }
+  llvm::Value* field(llvm::Type* type, std::size_t offset) { return b_.CreateLoad(type, fieldAddress(offset)); }
+
+  // The fields generated code never writes are read once, in the entry block.
+  void loadContext() {
+    dist_ = field(ptr_, offsetof(RhContext, dist));
+    neighbours_ = field(ptr_, offsetof(RhContext, neighbours));
+    succ_ = field(ptr_, offsetof(RhContext, succ));
+    pred_ = field(ptr_, offsetof(RhContext, pred));
+    routeOf_ = field(ptr_, offsetof(RhContext, routeOf));
+    routeLoad_ = field(ptr_, offsetof(RhContext, routeLoad));
+    routeSize_ = field(ptr_, offsetof(RhContext, routeSize));
+    routeFirst_ = field(ptr_, offsetof(RhContext, routeFirst));
+    demand_ = field(ptr_, offsetof(RhContext, demand));
+    xs_ = field(ptr_, offsetof(RhContext, xs));
+    ys_ = field(ptr_, offsetof(RhContext, ys));
+    numNodes_ = field(i64_, offsetof(RhContext, numNodes));
+    numCustomers_ = field(i64_, offsetof(RhContext, numCustomers));
+    numRoutes_ = field(i64_, offsetof(RhContext, numRoutes));
+    k_ = field(i64_, offsetof(RhContext, k));
+    capacity_ = field(f64_, offsetof(RhContext, capacity));
+    omega_ = field(i64_, offsetof(RhContext, omega));
+    params_ = field(ptr_, offsetof(RhContext, params));
+    flags_ = field(ptr_, offsetof(RhContext, selectedFlags));
+    selection_ = field(ptr_, offsetof(RhContext, selection));
+    for (int a = 0; a < program_.numArrays; ++a)
+      arrays_.push_back(field(ptr_, offsetof(RhContext, arrays) + a * sizeof(void*)));
+  }
+
+  llvm::Type* storageType(Type t) {
+    switch (t) {
+      case Type::Float: return f64_;
+      case Type::Bool: return i1_;
+      default: return i64_;
+    }
+  }
+
+  // ---- control flow helpers ----
+  llvm::BasicBlock* newBlock(const char* name) { return llvm::BasicBlock::Create(context_, name, function_); }
+
+  // Branches to a fault exit recording (status, site) when `failing` holds.
+  void check(llvm::Value* failing, RuntimeStatus status, int site) {
+    llvm::BasicBlock* ok = newBlock("ok");
+    llvm::BasicBlock* bad = newBlock("fault");
+    b_.CreateCondBr(failing, bad, ok);
+    b_.SetInsertPoint(bad);
+    b_.CreateStore(b_.getInt32(static_cast<std::int32_t>(status)), fieldAddress(offsetof(RhContext, status)));
+    b_.CreateStore(b_.getInt32(site), fieldAddress(offsetof(RhContext, site)));
+    b_.CreateBr(exit_);
+    b_.SetInsertPoint(ok);
+  }
+
+  // After a runtime call that may fault: leave if it did (it set status and site).
+  void leaveIfFaulted() {
+    llvm::Value* status = field(i32_, offsetof(RhContext, status));
+    llvm::BasicBlock* ok = newBlock("ok");
+    b_.CreateCondBr(b_.CreateICmpNE(status, b_.getInt32(0)), exit_, ok);
+    b_.SetInsertPoint(ok);
+  }
+
+  // The back-edge charge: one unit of fuel per loop iteration.
+  void burn(int site) {
+    llvm::Value* left = b_.CreateSub(b_.CreateLoad(i64_, fuel_), b_.getInt64(1));
+    llvm::BasicBlock* ok = newBlock("fuel.ok");
+    llvm::BasicBlock* bad = newBlock("fuel.out");
+    b_.CreateCondBr(b_.CreateICmpSLT(left, b_.getInt64(0)), bad, ok);
+    b_.SetInsertPoint(bad);
+    b_.CreateStore(b_.getInt64(0), fuel_);
+    b_.CreateStore(b_.getInt32(static_cast<std::int32_t>(RuntimeStatus::FuelExhausted)),
+                   fieldAddress(offsetof(RhContext, status)));
+    b_.CreateStore(b_.getInt32(site), fieldAddress(offsetof(RhContext, site)));
+    b_.CreateBr(exit_);
+    b_.SetInsertPoint(ok);
+    b_.CreateStore(left, fuel_);
+  }
+
+  bool terminated() const { return b_.GetInsertBlock()->getTerminator() != nullptr; }
+  // Code after break/continue/return is unreachable; it still gets a block.
+  void continueInDeadBlock() { b_.SetInsertPoint(newBlock("dead")); }
+
+  llvm::FunctionCallee runtime(const char* name, llvm::Type* result, std::vector<llvm::Type*> params) {
+    return module_->getOrInsertFunction(name, llvm::FunctionType::get(result, params, false));
+  }
+
+  // ---- statements ----
+  void block(const dsl::Block& statements) {
+    for (const auto& s : statements) {
+      if (terminated()) continueInDeadBlock();
+      statement(*s);
+    }
+  }
+
+  struct LoopTargets {
+    llvm::BasicBlock* continueTo;
+    llvm::BasicBlock* breakTo;
+  };
+
+  void statement(const Stmt& s) {
+    switch (s.kind) {
+      case Stmt::Kind::Let:
+        if (dsl::isArray(program_.slotTypes[s.slot])) {
+          llvm::Value* init = expr(*s.value->args[0]);
+          llvm::Value* bits = toBits(init, s.value->args[0]->type);
+          b_.CreateCall(runtime("ails_rh_fill", b_.getVoidTy(), {ptr_, i32_, i64_}),
+                        {ctx_, b_.getInt32(program_.arrayIndexOfSlot[s.slot]), bits});
+          return;
+        }
+        b_.CreateStore(expr(*s.value), slots_[s.slot]);
+        return;
+      case Stmt::Kind::Assign: {
+        llvm::Value* v = expr(*s.value);
+        const Type type = program_.slotTypes[s.slot];
+        if (s.op != TokenKind::Assign) v = compound(s.op, type, b_.CreateLoad(storageType(type), slots_[s.slot]), v);
+        b_.CreateStore(v, slots_[s.slot]);
+        return;
+      }
+      case Stmt::Kind::IndexAssign: {
+        llvm::Value* index = expr(*s.index);
+        llvm::Value* v = expr(*s.value);
+        check(b_.CreateICmpUGE(index, numNodes_), RuntimeStatus::IndexOutOfRange, s.site);
+        llvm::Value* cell = b_.CreateGEP(i64_, arrays_[program_.arrayIndexOfSlot[s.slot]], index);
+        const Type element = dsl::elementType(program_.slotTypes[s.slot]);
+        if (s.op != TokenKind::Assign) v = compound(s.op, element, fromBits(b_.CreateLoad(i64_, cell), element), v);
+        b_.CreateStore(toBits(v, element), cell);
+        return;
+      }
+      case Stmt::Kind::Call: expr(*s.value); return;
+      case Stmt::Kind::If: {
+        llvm::Value* c = expr(*s.value);
+        llvm::BasicBlock* thenBlock = newBlock("then");
+        llvm::BasicBlock* elseBlock = newBlock("else");
+        llvm::BasicBlock* join = newBlock("endif");
+        b_.CreateCondBr(c, thenBlock, elseBlock);
+        b_.SetInsertPoint(thenBlock);
+        block(s.body);
+        if (!terminated()) b_.CreateBr(join);
+        b_.SetInsertPoint(elseBlock);
+        block(s.elseBody);
+        if (!terminated()) b_.CreateBr(join);
+        b_.SetInsertPoint(join);
+        return;
+      }
+      case Stmt::Kind::While: {
+        llvm::BasicBlock* header = newBlock("while.cond");
+        llvm::BasicBlock* body = newBlock("while.body");
+        llvm::BasicBlock* latch = newBlock("while.latch");
+        llvm::BasicBlock* done = newBlock("while.end");
+        b_.CreateBr(header);
+        b_.SetInsertPoint(header);
+        b_.CreateCondBr(expr(*s.value), body, done);
+        b_.SetInsertPoint(body);
+        loops_.push_back({latch, done});
+        block(s.body);
+        loops_.pop_back();
+        if (!terminated()) b_.CreateBr(latch);
+        b_.SetInsertPoint(latch);
+        burn(s.site);
+        b_.CreateBr(header);
+        b_.SetInsertPoint(done);
+        return;
+      }
+      case Stmt::Kind::For: forLoop(s); return;
+      case Stmt::Kind::Break: b_.CreateBr(loops_.back().breakTo); return;
+      case Stmt::Kind::Continue: b_.CreateBr(loops_.back().continueTo); return;
+      case Stmt::Kind::Return: b_.CreateBr(exit_); return;
+    }
+  }
+
+  // One loop shape for every source: a counter (index or node) that starts at
+  // `first`, runs while `more(counter)`, gives the loop variable through
+  // `element(counter)` and steps with `step(counter)`.
+  template <class More, class Element, class Step>
+  void countedLoop(const Stmt& s, llvm::Value* first, More more, Element element, Step step) {
+    llvm::BasicBlock* before = b_.GetInsertBlock();
+    llvm::BasicBlock* header = newBlock("for.cond");
+    llvm::BasicBlock* body = newBlock("for.body");
+    llvm::BasicBlock* latch = newBlock("for.latch");
+    llvm::BasicBlock* done = newBlock("for.end");
+    b_.CreateBr(header);
+    b_.SetInsertPoint(header);
+    llvm::PHINode* counter = b_.CreatePHI(i64_, 2, "counter");
+    counter->addIncoming(first, before);
+    b_.CreateCondBr(more(counter), body, done);
+    b_.SetInsertPoint(body);
+    b_.CreateStore(element(counter), slots_[s.slot]);
+    loops_.push_back({latch, done});
+    block(s.body);
+    loops_.pop_back();
+    if (!terminated()) b_.CreateBr(latch);
+    b_.SetInsertPoint(latch);
+    burn(s.site);
+    llvm::Value* next = step(counter);
+    counter->addIncoming(next, b_.GetInsertBlock());
+    b_.CreateBr(header);
+    b_.SetInsertPoint(done);
+  }
+
+  void forLoop(const Stmt& s) {
+    const auto plusOne = [&](llvm::Value* i) { return b_.CreateAdd(i, b_.getInt64(1)); };
+    const auto itself = [](llvm::Value* i) { return i; };
+    switch (s.loopSource) {
+      case dsl::LoopSource::Neighbours: {
+        llvm::Value* row = b_.CreateGEP(i32_, neighbours_, b_.CreateMul(expr(*s.loopArgs[0]), k_));
+        countedLoop(
+            s, b_.getInt64(0), [&](llvm::Value* i) { return b_.CreateICmpSLT(i, k_); },
+            [&](llvm::Value* i) { return b_.CreateSExt(b_.CreateLoad(i32_, b_.CreateGEP(i32_, row, i)), i64_); },
+            plusOne);
+        return;
+      }
+      case dsl::LoopSource::Customers:
+        countedLoop(
+            s, b_.getInt64(1), [&](llvm::Value* c) { return b_.CreateICmpSLE(c, numCustomers_); }, itself, plusOne);
+        return;
+      case dsl::LoopSource::RouteCustomers: {
+        llvm::Value* first = load32(routeFirst_, expr(*s.loopArgs[0]));
+        countedLoop(
+            s, first, [&](llvm::Value* c) { return b_.CreateICmpNE(c, b_.getInt64(0)); }, itself,
+            [&](llvm::Value* c) { return load32(succ_, c); });
+        return;
+      }
+      case dsl::LoopSource::Range: {
+        llvm::Value* lo = expr(*s.loopArgs[0]);
+        llvm::Value* hi = expr(*s.loopArgs[1]);
+        countedLoop(
+            s, lo, [&](llvm::Value* i) { return b_.CreateICmpSLT(i, hi); }, itself, plusOne);
+        return;
+      }
+    }
+  }
+
+  // ---- values ----
+  llvm::Value* load32(llvm::Value* base, llvm::Value* index) {
+    return b_.CreateSExt(b_.CreateLoad(i32_, b_.CreateGEP(i32_, base, index)), i64_);
+  }
+
+  llvm::Value* toBits(llvm::Value* v, Type t) {
+    if (t == Type::Float) return b_.CreateBitCast(v, i64_);
+    if (t == Type::Bool) return b_.CreateZExt(v, i64_);
+    return v;
+  }
+  llvm::Value* fromBits(llvm::Value* bits, Type t) {
+    if (t == Type::Float) return b_.CreateBitCast(bits, f64_);
+    if (t == Type::Bool) return b_.CreateICmpNE(bits, b_.getInt64(0));
+    return bits;
+  }
+
+  llvm::Value* compound(TokenKind op, Type type, llvm::Value* old, llvm::Value* v) {
+    const TokenKind binary = op == TokenKind::PlusAssign    ? TokenKind::Plus
+                             : op == TokenKind::MinusAssign ? TokenKind::Minus
+                             : op == TokenKind::StarAssign  ? TokenKind::Star
+                                                            : TokenKind::Slash;
+    return arithmetic(binary, type, old, v);
+  }
+
+  llvm::Value* arithmetic(TokenKind op, Type type, llvm::Value* a, llvm::Value* c) {
+    if (type == Type::Float) {
+      switch (op) {
+        case TokenKind::Plus: return b_.CreateFAdd(a, c);
+        case TokenKind::Minus: return b_.CreateFSub(a, c);
+        case TokenKind::Star: return b_.CreateFMul(a, c);
+        default: return b_.CreateFDiv(a, c);
+      }
+    }
+    switch (op) {
+      case TokenKind::Plus: return b_.CreateAdd(a, c);
+      case TokenKind::Minus: return b_.CreateSub(a, c);
+      case TokenKind::Star: return b_.CreateMul(a, c);
+      default: {
+        // x / 0 = 0, x % 0 = 0, x / -1 = -x (wrapping), x % -1 = 0: no trap.
+        llvm::Value* zero = b_.CreateICmpEQ(c, b_.getInt64(0));
+        llvm::Value* minusOne = b_.CreateICmpEQ(c, b_.getInt64(-1));
+        llvm::Value* safe = b_.CreateSelect(b_.CreateOr(zero, minusOne), b_.getInt64(1), c);
+        if (op == TokenKind::Percent)
+          return b_.CreateSelect(b_.CreateOr(zero, minusOne), b_.getInt64(0), b_.CreateSRem(a, safe));
+        llvm::Value* q = b_.CreateSelect(minusOne, b_.CreateSub(b_.getInt64(0), a), b_.CreateSDiv(a, safe));
+        return b_.CreateSelect(zero, b_.getInt64(0), q);
+      }
+    }
+  }
+
+  llvm::Value* compare(TokenKind op, Type type, llvm::Value* a, llvm::Value* c) {
+    if (type == Type::Float) {
+      switch (op) {
+        case TokenKind::Equal: return b_.CreateFCmpOEQ(a, c);
+        case TokenKind::NotEqual: return b_.CreateFCmpUNE(a, c);
+        case TokenKind::Less: return b_.CreateFCmpOLT(a, c);
+        case TokenKind::LessEqual: return b_.CreateFCmpOLE(a, c);
+        case TokenKind::Greater: return b_.CreateFCmpOGT(a, c);
+        default: return b_.CreateFCmpOGE(a, c);
+      }
+    }
+    switch (op) {
+      case TokenKind::Equal: return b_.CreateICmpEQ(a, c);
+      case TokenKind::NotEqual: return b_.CreateICmpNE(a, c);
+      case TokenKind::Less: return b_.CreateICmpSLT(a, c);
+      case TokenKind::LessEqual: return b_.CreateICmpSLE(a, c);
+      case TokenKind::Greater: return b_.CreateICmpSGT(a, c);
+      default: return b_.CreateICmpSGE(a, c);
+    }
+  }
+
+  // a and b / a or b, evaluating b only when needed.
+  llvm::Value* shortCircuit(const Expr& e) {
+    const bool isAnd = e.kind == Expr::Kind::And;
+    llvm::Value* left = expr(*e.args[0]);
+    llvm::BasicBlock* leftEnd = b_.GetInsertBlock();
+    llvm::BasicBlock* rightBlock = newBlock(isAnd ? "and.rhs" : "or.rhs");
+    llvm::BasicBlock* join = newBlock(isAnd ? "and.end" : "or.end");
+    if (isAnd)
+      b_.CreateCondBr(left, rightBlock, join);
+    else
+      b_.CreateCondBr(left, join, rightBlock);
+    b_.SetInsertPoint(rightBlock);
+    llvm::Value* right = expr(*e.args[1]);
+    llvm::BasicBlock* rightEnd = b_.GetInsertBlock();
+    b_.CreateBr(join);
+    b_.SetInsertPoint(join);
+    llvm::PHINode* phi = b_.CreatePHI(i1_, 2);
+    phi->addIncoming(b_.getInt1(!isAnd), leftEnd);
+    phi->addIncoming(right, rightEnd);
+    return phi;
+  }
+
+  llvm::Value* expr(const Expr& e) {
+    switch (e.kind) {
+      case Expr::Kind::IntLiteral: return b_.getInt64(e.intValue);
+      case Expr::Kind::FloatLiteral: return llvm::ConstantFP::get(f64_, e.floatValue);
+      case Expr::Kind::BoolLiteral: return b_.getInt1(e.boolValue);
+      case Expr::Kind::Variable: return b_.CreateLoad(storageType(e.type), slots_[e.slot]);
+      case Expr::Kind::ToFloat: return b_.CreateSIToFP(expr(*e.args[0]), f64_);
+      case Expr::Kind::Negate: {
+        llvm::Value* v = expr(*e.args[0]);
+        return e.type == Type::Float ? b_.CreateFNeg(v) : b_.CreateSub(b_.getInt64(0), v);
+      }
+      case Expr::Kind::Not: return b_.CreateNot(expr(*e.args[0]));
+      case Expr::Kind::And:
+      case Expr::Kind::Or: return shortCircuit(e);
+      case Expr::Kind::Binary: {
+        llvm::Value* a = expr(*e.args[0]);
+        llvm::Value* c = expr(*e.args[1]);
+        if (e.type == Type::Bool) return compare(e.op, e.operandType, a, c);
+        return arithmetic(e.op, e.operandType, a, c);
+      }
+      case Expr::Kind::Index: {
+        llvm::Value* index = expr(*e.args[1]);
+        check(b_.CreateICmpUGE(index, numNodes_), RuntimeStatus::IndexOutOfRange, e.site);
+        llvm::Value* cell = b_.CreateGEP(i64_, arrays_[program_.arrayIndexOfSlot[e.args[0]->slot]], index);
+        return fromBits(b_.CreateLoad(i64_, cell), e.type);
+      }
+      case Expr::Kind::Call: return call(e);
+    }
+    return nullptr;
+  }
+
+  // A pointer that may be null (no dense matrix, no coordinates): load when
+  // present, else the fallback.
+  template <class Fallback>
+  llvm::Value* loadOr(llvm::Value* base, llvm::Value* index, Fallback fallback) {
+    llvm::BasicBlock* present = newBlock("present");
+    llvm::BasicBlock* absent = newBlock("absent");
+    llvm::BasicBlock* join = newBlock("loaded");
+    b_.CreateCondBr(b_.CreateIsNotNull(base), present, absent);
+    b_.SetInsertPoint(present);
+    llvm::Value* loaded = b_.CreateLoad(f64_, b_.CreateGEP(f64_, base, index));
+    b_.CreateBr(join);
+    b_.SetInsertPoint(absent);
+    llvm::Value* other = fallback();
+    llvm::BasicBlock* absentEnd = b_.GetInsertBlock();
+    b_.CreateBr(join);
+    b_.SetInsertPoint(join);
+    llvm::PHINode* phi = b_.CreatePHI(f64_, 2);
+    phi->addIncoming(loaded, present);
+    phi->addIncoming(other, absentEnd);
+    return phi;
+  }
+
+  llvm::Value* selectInline(llvm::Value* c) {
+    // if (c == 0 || flags[c]) false; else flags[c] = 1, selection[count++] = c, true
+    llvm::Value* flag = b_.CreateGEP(i8_, flags_, c);
+    llvm::Value* taken = b_.CreateOr(b_.CreateICmpEQ(c, b_.getInt64(0)),
+                                     b_.CreateICmpNE(b_.CreateLoad(i8_, flag), b_.getInt8(0)));
+    llvm::BasicBlock* before = b_.GetInsertBlock();
+    llvm::BasicBlock* add = newBlock("select.add");
+    llvm::BasicBlock* join = newBlock("select.end");
+    b_.CreateCondBr(taken, join, add);
+    b_.SetInsertPoint(add);
+    b_.CreateStore(b_.getInt8(1), flag);
+    llvm::Value* countAddress = fieldAddress(offsetof(RhContext, count));
+    llvm::Value* count = b_.CreateLoad(i64_, countAddress);
+    b_.CreateStore(b_.CreateTrunc(c, i32_), b_.CreateGEP(i32_, selection_, count));
+    b_.CreateStore(b_.CreateAdd(count, b_.getInt64(1)), countAddress);
+    b_.CreateBr(join);
+    b_.SetInsertPoint(join);
+    llvm::PHINode* phi = b_.CreatePHI(i1_, 2);
+    phi->addIncoming(b_.getInt1(false), before);
+    phi->addIncoming(b_.getInt1(true), add);
+    return phi;
+  }
+
+  llvm::Value* mathCall(const char* name, const std::vector<llvm::Value*>& args) {
+    std::vector<llvm::Type*> types(args.size(), f64_);
+    return b_.CreateCall(runtime(name, f64_, types), args);
+  }
+
+  llvm::Value* call(const Expr& e) {
+    std::vector<llvm::Value*> a;
+    for (const auto& arg : e.args) a.push_back(expr(*arg));
+    switch (e.builtin) {
+      case BuiltinId::NumCustomers: return numCustomers_;
+      case BuiltinId::NumRoutes: return numRoutes_;
+      case BuiltinId::Capacity: return capacity_;
+      case BuiltinId::Dist:
+        return loadOr(dist_, b_.CreateAdd(b_.CreateMul(a[0], numNodes_), a[1]), [&] {
+          return b_.CreateCall(runtime("ails_rh_dist_computed", f64_, {ptr_, i64_, i64_}), {ctx_, a[0], a[1]});
+        });
+      case BuiltinId::Demand: return b_.CreateSIToFP(load32(demand_, a[0]), f64_);
+      case BuiltinId::X: return loadOr(xs_, a[0], [&] { return llvm::ConstantFP::get(f64_, 0.0); });
+      case BuiltinId::Y: return loadOr(ys_, a[0], [&] { return llvm::ConstantFP::get(f64_, 0.0); });
+      case BuiltinId::Depot: return b_.getInt64(0);
+      case BuiltinId::IsDepot: return b_.CreateICmpEQ(a[0], b_.getInt64(0));
+      case BuiltinId::RouteOf:
+      case BuiltinId::Next:
+      case BuiltinId::Prev:
+        check(b_.CreateICmpEQ(a[0], b_.getInt64(0)), RuntimeStatus::DepotHasNoRoute, e.site);
+        return load32(e.builtin == BuiltinId::RouteOf ? routeOf_ : e.builtin == BuiltinId::Next ? succ_ : pred_, a[0]);
+      case BuiltinId::First: return load32(routeFirst_, a[0]);
+      case BuiltinId::RouteLoad: return b_.CreateSIToFP(load32(routeLoad_, a[0]), f64_);
+      case BuiltinId::RouteSize: return load32(routeSize_, a[0]);
+      case BuiltinId::AvgRouteSize:
+        return b_.CreateFDiv(b_.CreateSIToFP(numCustomers_, f64_), b_.CreateSIToFP(numRoutes_, f64_));
+      case BuiltinId::Neighbour:
+        check(b_.CreateICmpUGE(a[1], k_), RuntimeStatus::BadNeighbourIndex, e.site);
+        return load32(neighbours_, b_.CreateAdd(b_.CreateMul(a[0], k_), a[1]));
+      case BuiltinId::NumNeighbours: return k_;
+      case BuiltinId::RandomCustomer:
+        return b_.CreateAdd(b_.getInt64(1), b_.CreateCall(runtime("ails_rh_random_below", i64_, {ptr_, i64_}),
+                                                          {ctx_, numCustomers_}));
+      case BuiltinId::RandomInt: {
+        llvm::Value* v = b_.CreateCall(runtime("ails_rh_random_int", i64_, {ptr_, i64_, i64_, i32_}),
+                                       {ctx_, a[0], a[1], b_.getInt32(e.site)});
+        leaveIfFaulted();
+        return v;
+      }
+      case BuiltinId::RandomFloat: return b_.CreateCall(runtime("ails_rh_random_float", f64_, {ptr_}), {ctx_});
+      case BuiltinId::RandomRoute:
+        return b_.CreateCall(runtime("ails_rh_random_below", i64_, {ptr_, i64_}), {ctx_, numRoutes_});
+      case BuiltinId::Select: return selectInline(a[0]);
+      case BuiltinId::Selected:
+        return b_.CreateICmpNE(b_.CreateLoad(i8_, b_.CreateGEP(i8_, flags_, a[0])), b_.getInt8(0));
+      case BuiltinId::Count: return field(i64_, offsetof(RhContext, count));
+      case BuiltinId::Offer:
+        b_.CreateCall(runtime("ails_rh_offer", b_.getVoidTy(), {ptr_, i64_, f64_, i32_}),
+                      {ctx_, a[0], a[1], b_.getInt32(e.site)});
+        leaveIfFaulted();
+        return nullptr;
+      case BuiltinId::SelectBest:
+        return b_.CreateCall(runtime("ails_rh_select_best", i64_, {ptr_, i64_}), {ctx_, a[0]});
+      case BuiltinId::Min:
+      case BuiltinId::Max: {
+        const bool isMin = e.builtin == BuiltinId::Min;
+        if (e.type != Type::Float)
+          return b_.CreateSelect(isMin ? b_.CreateICmpSLT(a[1], a[0]) : b_.CreateICmpSGT(a[1], a[0]), a[1], a[0]);
+        // dsl::floatMin / floatMax: (b < a or a is NaN) ? b : a
+        llvm::Value* better = isMin ? b_.CreateFCmpOLT(a[1], a[0]) : b_.CreateFCmpOGT(a[1], a[0]);
+        return b_.CreateSelect(b_.CreateOr(better, b_.CreateFCmpUNO(a[0], a[0])), a[1], a[0]);
+      }
+      case BuiltinId::Abs:
+        if (e.type == Type::Float) return b_.CreateUnaryIntrinsic(llvm::Intrinsic::fabs, a[0]);
+        return b_.CreateSelect(b_.CreateICmpSLT(a[0], b_.getInt64(0)), b_.CreateSub(b_.getInt64(0), a[0]), a[0]);
+      case BuiltinId::Sqrt: return b_.CreateUnaryIntrinsic(llvm::Intrinsic::sqrt, a[0]);
+      case BuiltinId::Exp: return mathCall("ails_rh_exp", a);
+      case BuiltinId::Log: return mathCall("ails_rh_log", a);
+      case BuiltinId::Pow: return mathCall("ails_rh_pow", a);
+      case BuiltinId::Floor: return mathCall("ails_rh_floor", a);
+      case BuiltinId::Ceil: return mathCall("ails_rh_ceil", a);
+      case BuiltinId::Atan2: return mathCall("ails_rh_atan2", a);
+      case BuiltinId::ToInt:
+        switch (e.args[0]->type) {
+          case Type::Float: return b_.CreateIntrinsic(llvm::Intrinsic::fptosi_sat, {i64_, f64_}, {a[0]});
+          case Type::Bool: return b_.CreateZExt(a[0], i64_);
+          default: return a[0];
+        }
+      case BuiltinId::ToFloat: return a[0];  // the checker made the int operand a float already
+      case BuiltinId::ToCustomer:
+        check(b_.CreateICmpUGT(a[0], numCustomers_), RuntimeStatus::BadCustomer, e.site);
+        return a[0];
+      case BuiltinId::ToRoute:
+        check(b_.CreateICmpUGE(a[0], numRoutes_), RuntimeStatus::BadRoute, e.site);
+        return a[0];
+      case BuiltinId::Array: break;  // lowered by the let
+    }
+    throw std::logic_error("JIT lowering: built-in without a lowering");
+  }
+
+  const dsl::Program& program_;
+  llvm::LLVMContext& context_;
+  std::unique_ptr<llvm::Module> module_;
+  llvm::IRBuilder<> b_;
+  llvm::Type *i1_, *i8_, *i32_, *i64_, *f64_, *ptr_;
+  llvm::Function* function_;
+  llvm::Value* ctx_;
+  llvm::BasicBlock *entry_ = nullptr, *exit_ = nullptr;
+  std::vector<llvm::AllocaInst*> slots_;
+  llvm::AllocaInst* fuel_ = nullptr;
+  std::vector<LoopTargets> loops_;
+  llvm::Value *dist_, *neighbours_, *succ_, *pred_, *routeOf_, *routeLoad_, *routeSize_, *routeFirst_, *demand_;
+  llvm::Value *xs_, *ys_, *numNodes_, *numCustomers_, *numRoutes_, *k_, *capacity_, *omega_, *params_;
+  llvm::Value *flags_, *selection_;
+  std::vector<llvm::Value*> arrays_;
+};
+
+}  // namespace
+
+std::unique_ptr<llvm::Module> lowerToIr(const dsl::CheckedProgram& program, const std::string& functionName,
+                                        llvm::LLVMContext& context) {
+  return Lowering(program, context, functionName).run();
+}
+
+}  // namespace ails::jit

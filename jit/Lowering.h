@@ -1,0 +1,22 @@
+#pragma once
+// Lowers a checked .rh program to LLVM IR: one function
+// `void NAME(RhContext*)` whose every runtime check (fuel on back edges,
+// array bounds, conversions, depot queries) is explicit, and whose hot
+// queries (distance, neighbour lists, next/prev, demand, selection flags)
+// are loads from the solver's flat arrays. Semantics are the interpreter's
+// (dsl/Interpreter.cpp); the differential tests hold the two together.
+
+#include "dsl/Frontend.h"
+
+#include <llvm/IR/LLVMContext.h>
+#include <llvm/IR/Module.h>
+
+#include <memory>
+#include <string>
+
+namespace ails::jit {
+
+std::unique_ptr<llvm::Module> lowerToIr(const dsl::CheckedProgram& program, const std::string& functionName,
+                                        llvm::LLVMContext& context);
+
+}  // namespace ails::jit
