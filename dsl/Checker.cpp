@@ -183,7 +183,7 @@ class Checker {
 
   void compoundOrPlain(Stmt& s, Type target, Type value) {
     if (s.op != TokenKind::Assign && target != Type::Error && !isNumeric(target)) {
-      error("E307", s.range, std::string(spelling(s.op)) + " needs a number on the left, not a " + typeName(target));
+      error("E307", s.range, std::string(spelling(s.op)) + " needs a number on the left, not " + withArticle(target));
       return;
     }
     if (value == Type::Void) {
@@ -192,7 +192,7 @@ class Checker {
     }
     if (!convertible(s.value, value, target))
       error("E307", s.value->range,
-            std::string("cannot store a ") + typeName(value) + " in '" + s.name + "', which holds a " + typeName(target) +
+            "cannot store " + withArticle(value) + " in '" + s.name + "', which holds " + withArticle(target) +
                 (target == Type::Int && value == Type::Float ? " (use int(...) to truncate, or declare it with a float value such as 0.0)" : ""));
   }
 
@@ -208,7 +208,7 @@ class Checker {
     const Type target = program_.slotTypes[v->slot];
     if (target == Type::Error) return;
     if (!isArray(target)) {
-      error("E310", s.nameRange, "'" + s.name + "' is a " + typeName(target) + ", not an array");
+      error("E310", s.nameRange, "'" + s.name + "' is " + withArticle(target) + ", not an array");
       return;
     }
     checkIndex(*s.index, index);
@@ -218,13 +218,13 @@ class Checker {
 
   void checkIndex(const Expr& e, Type t) {
     if (t != Type::Error && t != Type::Int && t != Type::Customer)
-      error("E307", e.range, std::string("an array index is an int or a customer, not a ") + typeName(t));
+      error("E307", e.range, "an array index is an int or a customer, not " + withArticle(t));
   }
 
   void condition(Expr& e, const char* where) {
     const Type t = expr(e);
     if (t != Type::Error && t != Type::Bool)
-      error("E307", e.range, std::string("the condition of ") + where + " must be a bool, not a " + typeName(t));
+      error("E307", e.range, std::string("the condition of ") + where + " must be a bool, not " + withArticle(t));
   }
 
   void forLoop(Stmt& s) {
@@ -249,8 +249,8 @@ class Checker {
       } else {
         for (std::size_t i = 0; i < argTypes.size(); ++i)
           if (!convertible(s.loopArgs[i], argTypes[i], source->params[i]))
-            error("E304", s.loopArgs[i]->range, std::string(source->name) + " wants a " +
-                                                    typeName(source->params[i]) + " here, not a " + typeName(argTypes[i]));
+            error("E304", s.loopArgs[i]->range, std::string(source->name) + " wants " +
+                                                    withArticle(source->params[i]) + " here, not " + withArticle(argTypes[i]));
       }
     }
     s.site = newSite(s.loopRange);
@@ -280,7 +280,7 @@ class Checker {
         const Type t = expr(*e.args[0]);
         if (t == Type::Error) return t;
         if (!isNumeric(t)) {
-          error("E307", e.range, std::string("'-' needs a number, not a ") + typeName(t));
+          error("E307", e.range, "'-' needs a number, not " + withArticle(t));
           return Type::Error;
         }
         return t;
@@ -293,7 +293,7 @@ class Checker {
           const Type t = expr(*a);
           if (t != Type::Error && t != Type::Bool) {
             error("E307", a->range, std::string(e.kind == Expr::Kind::Not ? "'not'" : e.kind == Expr::Kind::And ? "'and'" : "'or'") +
-                                        " needs a bool, not a " + typeName(t));
+                                        " needs a bool, not " + withArticle(t));
             ok = false;
           }
         }
@@ -340,7 +340,7 @@ class Checker {
     base.type = t;
     if (t == Type::Error) return t;
     if (!isArray(t)) {
-      error("E310", base.range, "'" + base.name + "' is a " + typeName(t) + ", not an array");
+      error("E310", base.range, "'" + base.name + "' is " + withArticle(t) + ", not an array");
       return Type::Error;
     }
     e.site = newSite(e.range);
@@ -373,8 +373,8 @@ class Checker {
     std::string hint;
     if (left == Type::Customer || right == Type::Customer || left == Type::Route || right == Type::Route)
       hint = " (customers and routes are compared with == and !=; int(c) gives the id)";
-    error("E307", e.range, std::string("cannot apply ") + spelling(e.op) + " to a " + typeName(left) + " and a " +
-                               typeName(right) + hint);
+    error("E307", e.range, std::string("cannot apply ") + spelling(e.op) + " to " + withArticle(left) + " and " +
+                               withArticle(right) + hint);
     return Type::Error;
   }
 
@@ -416,13 +416,13 @@ class Checker {
         case ParamKind::Element: fits = have == Type::Int || have == Type::Float || have == Type::Bool; break;
       }
       if (!fits) {
-        const char* want = p.kind == ParamKind::Exact ? typeName(p.type)
-                           : p.kind == ParamKind::Number ? "number"
-                           : "int, float or bool";
+        const std::string want = p.kind == ParamKind::Exact ? withArticle(p.type)
+                                 : p.kind == ParamKind::Number ? "a number"
+                                 : "an int, float or bool";
         std::string hint;
         if (have == Type::Int && p.type == Type::Customer) hint = " (customer(i) converts an id)";
         error("E304", e.args[i]->range, std::string("argument ") + std::to_string(i + 1) + " of " + std::string(b->signature) +
-                                            " is a " + typeName(have) + ", not a " + want + hint);
+                                            " is " + withArticle(have) + ", not " + want + hint);
         ok = false;
       }
     }

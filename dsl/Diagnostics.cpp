@@ -7,6 +7,8 @@
 namespace ails::dsl {
 
 void Diagnostics::error(std::string code, SourceRange range, std::string message) {
+  // Nested constructs that fail at one place (an unclosed '{' in an unclosed '{') say it once.
+  if (!list_.empty() && list_.back().range.begin == range.begin && list_.back().message == message) return;
   list_.push_back({std::move(code), std::move(message), range});
 }
 

@@ -489,11 +489,11 @@ class Parser {
 }  // namespace
 
 std::optional<Program> parse(const SourceFile& file, Diagnostics& diagnostics) {
+  const std::size_t before = diagnostics.size();
   std::vector<Token> tokens = lex(file, diagnostics);
-  const bool lexicalErrors = !diagnostics.empty();
-  std::optional<Program> program = Parser(std::move(tokens), diagnostics).program();
-  if (lexicalErrors) return std::nullopt;
-  return program;
+  // Parsing around a dropped token would only report its echoes.
+  if (diagnostics.size() != before) return std::nullopt;
+  return Parser(std::move(tokens), diagnostics).program();
 }
 
 }  // namespace ails::dsl

@@ -18,6 +18,11 @@ const char* typeName(Type type) {
   return "?";
 }
 
+std::string withArticle(Type type) {
+  const std::string name = typeName(type);
+  return (name[0] == 'i' ? "an " : "a ") + name;
+}
+
 Type elementType(Type array) {
   switch (array) {
     case Type::IntArray: return Type::Int;

@@ -2,6 +2,7 @@
 // The value types of the .rh language.
 
 #include <cstdint>
+#include <string>
 
 namespace ails::dsl {
 
@@ -17,6 +18,8 @@ enum class Type : std::uint8_t {
 };
 
 const char* typeName(Type type);
+// "an int", "a float": for messages.
+std::string withArticle(Type type);
 inline bool isArray(Type t) { return t == Type::IntArray || t == Type::FloatArray || t == Type::BoolArray; }
 inline bool isNumeric(Type t) { return t == Type::Int || t == Type::Float; }
 Type elementType(Type array);

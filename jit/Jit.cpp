@@ -4,7 +4,8 @@
 
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
 #include <llvm/ExecutionEngine/Orc/ThreadSafeModule.h>
-#include <llvm/IR/LegacyPassManager.h>
+#include <llvm/IRReader/IRReader.h>
+#include <llvm/Support/SourceMgr.h>
 #include <llvm/Passes/PassBuilder.h>
 #include <llvm/Support/TargetSelect.h>
 #include <llvm/Support/raw_ostream.h>
@@ -14,6 +15,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
 
 namespace ails::jit {
 namespace {
@@ -95,6 +97,24 @@ class Engine {
     return module;
   }
 
+  std::string linkRaw(const std::string& irText, const std::string& function) {
+    auto context = std::make_unique<llvm::LLVMContext>();
+    llvm::SMDiagnostic parseError;
+    auto module = llvm::parseIR(llvm::MemoryBufferRef(irText, "sandbox-test"), parseError, *context);
+    if (!module) return "IR does not parse: " + parseError.getMessage().str();
+    module->setDataLayout(jit_->getDataLayout());
+    std::lock_guard lock(mutex_);
+    llvm::orc::JITDylib& dylib = jit_->getMainJITDylib();
+    auto tracker = dylib.createResourceTracker();
+    std::string problem;
+    if (auto error = jit_->addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context))))
+      problem = describe(std::move(error));
+    else if (auto address = jit_->lookup(dylib, function); !address)
+      problem = takeSessionErrors() + describe(address.takeError());
+    if (auto error = tracker->remove()) llvm::consumeError(std::move(error));
+    return problem;
+  }
+
   JitCacheStats stats() {
     std::lock_guard lock(mutex_);
     return stats_;
@@ -110,11 +130,18 @@ class Engine {
     jit_ = orThrow(llvm::orc::LLJITBuilder().setJITTargetMachineBuilder(machineBuilder).create(), "JIT: LLJIT");
     if (auto error = jit_->getMainJITDylib().define(llvm::orc::absoluteSymbols(runtimeSymbols(*jit_))))
       throw std::runtime_error("JIT: runtime symbols: " + describe(std::move(error)));
+    // Link errors (a missing symbol, say) are reported to the session, not
+    // returned; keep them for the message of the failing call.
+    jit_->getExecutionSession().setErrorReporter([this](llvm::Error error) { sessionErrors_ += describe(std::move(error)) + "; "; });
   }
+
+  // Under mutex_: the session errors since the last call.
+  std::string takeSessionErrors() { return std::exchange(sessionErrors_, {}); }
 
   std::unique_ptr<llvm::TargetMachine> machine_;
   std::unique_ptr<llvm::orc::LLJIT> jit_;
   std::mutex mutex_;
+  std::string sessionErrors_;
   std::unordered_map<std::string, std::weak_ptr<CompiledCode>> cache_;
   long long counter_ = 0;
   JitCacheStats stats_;
@@ -152,7 +179,7 @@ std::shared_ptr<CompiledCode> Engine::get(const std::shared_ptr<const dsl::Check
     throw std::runtime_error("JIT: adding module: " + describe(std::move(error)));
   auto address = jit_->lookup(dylib, name);
   if (!address) {
-    const std::string why = describe(address.takeError());
+    const std::string why = takeSessionErrors() + describe(address.takeError());
     if (auto error = tracker->remove()) llvm::consumeError(std::move(error));
     throw std::runtime_error("JIT: linking " + name + ": " + why);
   }
@@ -195,6 +222,10 @@ std::string optimisedIr(const dsl::CheckedProgram& program) {
   llvm::raw_string_ostream out(text);
   module->print(out, nullptr);
   return text;
+}
+
+std::string linkInSandbox(const std::string& irText, const std::string& function) {
+  return Engine::instance().linkRaw(irText, function);
 }
 
 JitCacheStats jitCacheStats() { return Engine::instance().stats(); }

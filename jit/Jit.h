@@ -19,6 +19,12 @@ std::unique_ptr<dsl::Executable> compileWithJit(std::shared_ptr<const dsl::Check
 // The optimised (O2) LLVM IR of the program, as the JIT compiles it.
 std::string optimisedIr(const dsl::CheckedProgram& program);
 
+// Compiles and links raw IR text in the heuristics' sandbox and drops it
+// again: the error LLVM reports, or empty when `function` linked. The sandbox
+// test uses it to show that code calling anything outside the runtime ABI
+// (puts, abort, ...) cannot link.
+std::string linkInSandbox(const std::string& irText, const std::string& function);
+
 struct JitCacheStats {
   long long compilations = 0;  // distinct programs compiled
   long long hits = 0;          // requests served by already compiled code

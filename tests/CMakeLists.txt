@@ -16,6 +16,25 @@ target_link_libraries(solver_tests PRIVATE ails_solver GTest::gtest GTest::gtest
 target_compile_definitions(solver_tests PRIVATE AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances")
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(dsl_tests
+  dsl/BuiltinEquivalenceTest.cpp
+  dsl/DifferentialTest.cpp
+  dsl/DslTestSupport.cpp
+  dsl/GbnfRecognizer.cpp
+  dsl/GoldenTest.cpp
+  dsl/GrammarTest.cpp
+  dsl/HostileTest.cpp
+  dsl/ProgramGenerator.cpp
+  dsl/SolverIntegrationTest.cpp
+)
+if(AILS_WITH_JIT)
+  target_sources(dsl_tests PRIVATE dsl/JitTest.cpp)
+endif()
+target_link_libraries(dsl_tests PRIVATE ails_loader GTest::gtest GTest::gtest_main)
+target_compile_definitions(dsl_tests PRIVATE AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances"
+                                             AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(dsl_tests DISCOVERY_TIMEOUT 60)
+
 # The command line end to end: solve, then the independent checker on the written file.
 set(X101 ${PROJECT_SOURCE_DIR}/instances/X-n101-k25.vrp)
 add_test(NAME cli.solve_writes_checked_solution

@@ -1,0 +1,53 @@
+// The interpreter (the reference) and the JIT agree on generated programs
+// over random solution states: status, fault site, fuel used, selection and
+// the random stream's position.
+
+#include "tests/dsl/DslTestSupport.h"
+#include "tests/dsl/ProgramGenerator.h"
+
+#include <gtest/gtest.h>
+
+#include <deque>
+
+#include <map>
+
+namespace ails::dsl::testing {
+namespace {
+
+#ifdef AILS_HAVE_JIT
+TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) {
+  std::deque<SolutionState> states;
+  states.emplace_back(readInstance("X-n101-k25.vrp"), 1, true);
+  states.emplace_back(readInstance("X-n148-k46.vrp"), 2, false);
+  states.emplace_back(withoutDenseMatrix(readInstance("X-n101-k25.vrp")), 3, true);
+  std::map<RuntimeStatus, int> outcomes;
+  long long selected = 0;
+  const int programs = 250;
+  for (std::uint64_t seed = 0; seed < programs; ++seed) {
+    const std::string source = generateProgram(seed);
+    std::string errors;
+    const auto program = compileText(source, &errors);
+    ASSERT_TRUE(program) << errors << source;
+    for (int run = 0; run < 6; ++run) {
+      const SolutionState& state = states[(seed + run) % states.size()];
+      const int omega = 1 + static_cast<int>((seed * 7 + run * 13) % 60);
+      const std::uint64_t randomSeed = seed * 100 + run;
+      const std::int64_t fuel = run % 2 ? 20'000 : 300;
+      const std::vector<double> params = {run * 0.75, static_cast<double>(run - 2)};
+      const RunRecord reference = runOn(program, app::Backend::Interpreter, state, omega, randomSeed, fuel, params);
+      const RunRecord jit = runOn(program, app::Backend::Jit, state, omega, randomSeed, fuel, params);
+      ASSERT_EQ(reference, jit) << "program " << seed << " run " << run << "\ninterpreter: " << describe(reference)
+                                << "\njit:         " << describe(jit) << "\n" << source;
+      ++outcomes[reference.status];
+      selected += static_cast<long long>(reference.selection.size());
+    }
+  }
+  // The comparison means something only if the programs do varied things.
+  EXPECT_GT(outcomes[RuntimeStatus::Ok], programs / 4);
+  EXPECT_GE(outcomes.size(), 5u) << "too few distinct fault kinds";
+  EXPECT_GT(selected, programs * 6 * 5);
+}
+#endif
+
+}  // namespace
+}  // namespace ails::dsl::testing

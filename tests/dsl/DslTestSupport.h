@@ -1,0 +1,52 @@
+#pragma once
+// Shared by the DSL tests: solution states to run heuristics against, and a
+// run of a program on one back end with everything observable recorded.
+
+#include "app/HeuristicLoader.h"
+#include "dsl/Frontend.h"
+#include "solver/Instance.h"
+#include "solver/NeighbourLists.h"
+#include "solver/WorkingSolution.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ails::dsl::testing {
+
+// An instance, its neighbour lists and a solution (greedy, then local search
+// when `polish`).
+struct SolutionState {
+  SolutionState(solver::Instance instance, std::uint64_t seed, bool polish);
+  // The solution and the lists point into the instance: a state stays where it was built.
+  SolutionState(const SolutionState&) = delete;
+  SolutionState& operator=(const SolutionState&) = delete;
+  solver::Instance instance;
+  solver::NeighbourLists neighbours;
+  solver::WorkingSolution solution;
+};
+
+std::string instancePath(const std::string& name);  // in the repository's instances/
+solver::Instance readInstance(const std::string& name);
+// The same instance with distances computed from coordinates (no dense matrix).
+solver::Instance withoutDenseMatrix(const solver::Instance& instance);
+
+struct RunRecord {
+  RuntimeStatus status;
+  int site;
+  std::int64_t fuelUsed;
+  std::vector<int> selection;
+  std::uint64_t randomAfter;  // the next draw of the stream after the run
+
+  bool operator==(const RunRecord&) const = default;
+};
+std::string describe(const RunRecord& r);
+
+RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, app::Backend backend, const SolutionState& state,
+                int omega, std::uint64_t seed, std::int64_t fuel, std::vector<double> params = {});
+
+// The checked program, or null with the diagnostics in brief form in `errors`.
+std::shared_ptr<const CheckedProgram> compileText(const std::string& text, std::string* errors = nullptr,
+                                                  const std::string& name = "test.rh");
+
+}  // namespace ails::dsl::testing

@@ -1,0 +1,99 @@
+// Golden files: tests/dsl/golden/NAME.rh with NAME.expected holding either
+// the diagnostics (`line:col: error[E..]: message`) or the outcome of one run
+// on X-n101-k25 (greedy + local search, seed 1), on both back ends. A first
+// line `# run: omega=N seed=S fuel=F` sets the run; AILS_UPDATE_GOLDEN=1
+// rewrites the expectations (review the diff before committing).
+
+#include "dsl/DslRuin.h"
+#include "tests/dsl/DslTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace ails::dsl::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct RunSettings {
+  int omega = 10;
+  std::uint64_t seed = 1;
+  std::int64_t fuel = 100'000;
+};
+
+RunSettings settingsOf(const std::string& text) {
+  RunSettings r;
+  if (text.rfind("# run:", 0) != 0) return r;
+  std::istringstream line(text.substr(6, text.find('\n') - 6));
+  for (std::string item; line >> item;) {
+    const auto eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    const long long value = std::stoll(item.substr(eq + 1));
+    if (key == "omega") r.omega = static_cast<int>(value);
+    if (key == "seed") r.seed = static_cast<std::uint64_t>(value);
+    if (key == "fuel") r.fuel = value;
+  }
+  return r;
+}
+
+std::string outcomeText(const RunRecord& r, const CheckedProgram& program) {
+  std::string s = std::string("status: ") + statusCode(r.status);
+  if (r.status != RuntimeStatus::Ok) {
+    const LineColumn at = program.file.locate(program.program.sites[r.site].begin);
+    s += " at " + std::to_string(at.line) + ":" + std::to_string(at.column);
+  }
+  s += "\nselection:";
+  for (int c : r.selection) s += " " + std::to_string(c);
+  return s + "\n";
+}
+
+std::vector<app::Backend> backends() {
+  std::vector<app::Backend> all{app::Backend::Interpreter};
+  if (app::jitAvailable()) all.push_back(app::Backend::Jit);
+  return all;
+}
+
+TEST(GoldenTest, EveryGoldenFileMatchesOnBothBackEnds) {
+  const SolutionState state(readInstance("X-n101-k25.vrp"), 1, true);
+  const bool update = std::getenv("AILS_UPDATE_GOLDEN") != nullptr;
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(AILS_SOURCE_DIR) + "/tests/dsl/golden")) {
+    if (entry.path().extension() != ".rh") continue;
+    ++files;
+    const std::string text = slurp(entry.path());
+    fs::path expectedPath = entry.path();
+    expectedPath.replace_extension(".expected");
+    std::string errors;
+    const auto program = compileText(text, &errors, entry.path().filename().string());
+    std::vector<std::string> outcomes;
+    if (!program) {
+      outcomes.push_back(errors);
+    } else {
+      const RunSettings run = settingsOf(text);
+      for (const auto backend : backends())
+        outcomes.push_back(outcomeText(runOn(program, backend, state, run.omega, run.seed, run.fuel), *program));
+    }
+    if (update) {
+      std::ofstream(expectedPath, std::ios::binary) << outcomes[0];
+      continue;
+    }
+    ASSERT_TRUE(fs::exists(expectedPath)) << expectedPath << " is missing (run with AILS_UPDATE_GOLDEN=1)";
+    const std::string expected = slurp(expectedPath);
+    for (const auto& got : outcomes) EXPECT_EQ(got, expected) << entry.path();
+  }
+  EXPECT_GT(files, 30);
+}
+
+}  // namespace
+}  // namespace ails::dsl::testing
