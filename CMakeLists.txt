@@ -11,11 +11,16 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(AILS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AILS_BUILD_TESTS "Build the tests" ON)
+option(AILS_FUZZ "Build the libFuzzer target (clang only; see tests/fuzz/run-fuzzer.sh)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(AILS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(AILS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -41,6 +46,13 @@ if(AILS_WITH_JIT)
   add_subdirectory(jit)
 endif()
 add_subdirectory(app)
+
+if(AILS_BUILD_TESTS)
+  add_subdirectory(bench)
+endif()
+if(AILS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(AILS_BUILD_TESTS)
   enable_testing()

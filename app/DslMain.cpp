@@ -4,6 +4,7 @@
 #include "app/HeuristicLoader.h"
 #include "dsl/Formatter.h"
 #include "dsl/Parser.h"
+#include "dsl/Reference.h"
 #include "solver/AilsParams.h"
 #include "solver/Construction.h"
 #include "solver/CvrplibReader.h"
@@ -162,12 +163,18 @@ int main(int argc, char** argv) {
   fmt->add_option("file", fmtFile, "Heuristic file")->required();
   fmt->add_flag("--write,-w", write, "Rewrite the file in place");
 
+  CLI::App* reference = app.add_subcommand("reference", "Print the language reference (markdown)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (check->parsed()) return runCheck(checkFiles, format);
     if (runCommand->parsed()) return runOnce(run);
     if (ir->parsed()) return runIr(irFile);
     if (fmt->parsed()) return runFormat(fmtFile, write);
+    if (reference->parsed()) {
+      std::cout << dsl::languageReference();
+      return 0;
+    }
   } catch (const solver::InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

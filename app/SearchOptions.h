@@ -2,6 +2,7 @@
 // The options `solve` and `bench` share: AILS parameters, ruin heuristics,
 // distance rounding.
 
+#include "dsl/DslRuin.h"
 #include "solver/AilsParams.h"
 #include "solver/CvrplibReader.h"
 #include "solver/RuinHeuristic.h"
@@ -18,7 +19,7 @@ struct SearchOptions {
   solver::AilsParams params;
   std::vector<std::string> ruins{"concentric", "sequential"};
   std::string backend = "jit";
-  long long fuel = 50'000'000;
+  long long fuel = dsl::kDefaultFuel;
   bool noRound = false;
   solver::ReadOptions readOptions() const { return {!noRound}; }
 };

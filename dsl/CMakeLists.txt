@@ -8,6 +8,7 @@ add_library(ails_dsl STATIC
   Interpreter.cpp
   Lexer.cpp
   Parser.cpp
+  Reference.cpp
   Runtime.cpp
   Source.cpp
   Types.cpp

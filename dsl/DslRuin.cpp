@@ -2,6 +2,7 @@
 
 #include "solver/InputError.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -10,50 +11,71 @@ namespace ails::dsl {
 DslRuin::DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code,
                  std::vector<double> params, std::int64_t fuel, std::string label)
     : program_(std::move(program)), code_(std::move(code)), params_(std::move(params)), fuel_(fuel),
-      label_(std::move(label)) {}
+      label_(std::move(label)), native_(code_->nativeEntry()) {}
 
-int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random& random, std::vector<int>& selected) {
+// The parts of the context that depend only on the instance and its
+// neighbour lists, set when they change (once per run in practice).
+void DslRuin::bind(const solver::SolutionView& view) {
   const solver::Instance& instance = *view.instance;
   const std::int64_t numNodes = instance.numNodes();
-  if (static_cast<std::int64_t>(flags_.size()) != numNodes) {
-    flags_.assign(numNodes, 0);
-    selection_.assign(numNodes, 0);
-    pool_.resize(4 * numNodes);
-    arrayStorage_.assign(static_cast<std::size_t>(program_->program.numArrays) * numNodes, 0);
-  }
-  RhHost host{&random, &instance};
-  RhContext ctx{};
+  boundInstance_ = view.instance;
+  boundNeighbours_ = view.neighbours;
+  stamps_.assign(numNodes, 0);
+  stamp_ = 0;
+  selection_.assign(numNodes, 0);
+  pool_.resize(4 * numNodes);
+  arrayStorage_.assign(static_cast<std::size_t>(program_->program.numArrays) * numNodes, 0);
+  RhContext& ctx = ctx_;
   ctx.dist = instance.denseDistances();
   ctx.neighbours = view.neighbours->of(0);
+  ctx.demand = instance.demands().data();
+  ctx.xs = instance.xs();
+  ctx.ys = instance.ys();
+  ctx.numNodes = numNodes;
+  ctx.numCustomers = instance.numCustomers();
+  ctx.k = view.neighbours->k();
+  ctx.capacity = instance.capacity();
+  ctx.params = params_.data();
+  ctx.selectedStamp = stamps_.data();
+  ctx.selection = selection_.data();
+  ctx.pool = pool_.data();
+  ctx.poolCapacity = static_cast<std::int64_t>(pool_.size());
+  for (int a = 0; a < program_->program.numArrays; ++a) ctx.arrays[a] = arrayStorage_.data() + a * numNodes;
+  ctx.host = &host_;
+}
+
+int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random& random, std::vector<int>& selected) {
+  if (view.instance != boundInstance_ || view.neighbours != boundNeighbours_) bind(view);
+  // A new stamp unselects everything; on wrap-around the stamps restart.
+  if (++stamp_ == 0) {
+    std::fill(stamps_.begin(), stamps_.end(), 0);
+    stamp_ = 1;
+  }
+  host_ = {&random, view.instance};
+  RhContext& ctx = ctx_;
   ctx.succ = view.succ;
   ctx.pred = view.pred;
   ctx.routeOf = view.routeOf;
   ctx.routeLoad = view.routeLoad;
   ctx.routeSize = view.routeSize;
   ctx.routeFirst = view.routeFirst;
-  ctx.demand = instance.demands().data();
-  ctx.xs = instance.xs();
-  ctx.ys = instance.ys();
-  ctx.numNodes = numNodes;
-  ctx.numCustomers = view.numCustomers;
   ctx.numRoutes = view.numRoutes;
-  ctx.k = view.neighbours->k();
-  ctx.capacity = instance.capacity();
   ctx.omega = omega;
-  ctx.params = params_.data();
-  ctx.selectedFlags = flags_.data();
-  ctx.selection = selection_.data();
-  ctx.pool = pool_.data();
-  ctx.poolCapacity = static_cast<std::int64_t>(pool_.size());
-  for (int a = 0; a < program_->program.numArrays; ++a) ctx.arrays[a] = arrayStorage_.data() + a * numNodes;
+  ctx.stamp = stamp_;
+  ctx.count = 0;
+  ctx.poolSize = 0;
+  ctx.offersMade = 0;
   ctx.fuel = fuel_;
+  ctx.status = 0;
   ctx.site = -1;
-  ctx.host = &host;
+  ctx.randomState = random.stateWords();
 
-  code_->run(ctx);
+  if (native_)
+    native_(&ctx);
+  else
+    code_->run(ctx);
 
   selected.insert(selected.end(), ctx.selection, ctx.selection + ctx.count);
-  for (std::int64_t i = 0; i < ctx.count; ++i) flags_[ctx.selection[i]] = 0;
   last_ = {static_cast<RuntimeStatus>(ctx.status), ctx.site, fuel_ - ctx.fuel};
   if (ctx.status != 0) lastFault_ = last_;
   return ctx.status;

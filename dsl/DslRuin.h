@@ -41,14 +41,22 @@ class DslRuin : public solver::RuinHeuristic {
   std::string describe(const RunOutcome& outcome) const;
 
  private:
+  void bind(const solver::SolutionView& view);
+
   std::shared_ptr<const CheckedProgram> program_;
   std::unique_ptr<Executable> code_;
   std::vector<double> params_;
   std::int64_t fuel_;
   std::string label_;
+  NativeEntry native_;  // JIT code is called without the virtual hop
+  const solver::Instance* boundInstance_ = nullptr;
+  const solver::NeighbourLists* boundNeighbours_ = nullptr;
+  RhContext ctx_{};
+  RhHost host_{};
   RunOutcome last_;
   RunOutcome lastFault_;
-  std::vector<std::uint8_t> flags_;
+  std::vector<std::uint32_t> stamps_;
+  std::uint32_t stamp_ = 0;
   std::vector<std::int32_t> selection_;
   std::vector<RhOffer> pool_;
   std::vector<std::uint64_t> arrayStorage_;

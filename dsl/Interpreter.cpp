@@ -313,7 +313,7 @@ class Run {
       case BuiltinId::RandomFloat: return ofFloat(ails_rh_random_float(&c));
       case BuiltinId::RandomRoute: return ofInt(ails_rh_random_below(&c, c.numRoutes));
       case BuiltinId::Select: return ofInt(selectCustomer(c, a.i));
-      case BuiltinId::Selected: return ofInt(c.selectedFlags[a.i]);
+      case BuiltinId::Selected: return ofInt(c.selectedStamp[a.i] == c.stamp);
       case BuiltinId::Count: return ofInt(c.count);
       case BuiltinId::Offer: ails_rh_offer(&c, a.i, b.f, e.site); return ofInt(0);
       case BuiltinId::SelectBest: return ofInt(ails_rh_select_best(&c, a.i));

@@ -66,8 +66,11 @@ struct RhContext {
   std::int64_t omega;
   const double* params;  // the declared parameters, in order (ints as exact doubles)
 
-  // The selection: flags for every node, the chosen customers in order.
-  std::uint8_t* selectedFlags;
+  // The selection: node c is selected when selectedStamp[c] == stamp (a new
+  // stamp per call, so nothing is cleared between calls); the chosen
+  // customers in order.
+  std::uint32_t* selectedStamp;
+  std::uint32_t stamp;
   std::int32_t* selection;
   std::int64_t count;
 
@@ -84,6 +87,7 @@ struct RhContext {
   std::int32_t status;  // RuntimeStatus
   std::int32_t site;    // Program::sites index of the fault
   RhHost* host;
+  std::uint64_t* randomState;  // the host stream's xoshiro256** words, drawn inline by JIT code
 };
 
 std::int64_t ails_rh_random_below(RhContext* ctx, std::int64_t bound);
@@ -117,8 +121,8 @@ inline std::int64_t wrappingRem(std::int64_t a, std::int64_t b) {
 inline double floatMin(double a, double b) { return (b < a || a != a) ? b : a; }
 inline double floatMax(double a, double b) { return (b > a || a != a) ? b : a; }
 inline bool selectCustomer(RhContext& ctx, std::int64_t c) {
-  if (c == 0 || ctx.selectedFlags[c]) return false;
-  ctx.selectedFlags[c] = 1;
+  if (c == 0 || ctx.selectedStamp[c] == ctx.stamp) return false;
+  ctx.selectedStamp[c] = ctx.stamp;
   ctx.selection[ctx.count++] = static_cast<std::int32_t>(c);
   return true;
 }

@@ -43,9 +43,7 @@ llvm::orc::SymbolMap runtimeSymbols(llvm::orc::LLJIT& jit) {
     map[jit.mangleAndIntern(name)] = llvm::JITEvaluatedSymbol(
         llvm::pointerToJITTargetAddress(function), llvm::JITSymbolFlags::Exported | llvm::JITSymbolFlags::Callable);
   };
-  add("ails_rh_random_below", &dsl::ails_rh_random_below);
   add("ails_rh_random_int", &dsl::ails_rh_random_int);
-  add("ails_rh_random_float", &dsl::ails_rh_random_float);
   add("ails_rh_dist_computed", &dsl::ails_rh_dist_computed);
   add("ails_rh_offer", &dsl::ails_rh_offer);
   add("ails_rh_select_best", &dsl::ails_rh_select_best);
@@ -86,17 +84,24 @@ class Engine {
   }
 
   std::shared_ptr<CompiledCode> get(const std::shared_ptr<const dsl::CheckedProgram>& program);
+
+  JitCacheStats stats() {
+    std::lock_guard lock(mutex_);
+    return stats_;
+  }
   void release(llvm::orc::ResourceTrackerSP tracker);
 
-  std::unique_ptr<llvm::Module> lowerAndOptimise(const dsl::CheckedProgram& program, const std::string& name,
-                                                 llvm::LLVMContext& context) {
-    auto module = lowerToIr(program, name, context);
-    module->setDataLayout(jit_->getDataLayout());
-    module->setTargetTriple(jit_->getTargetTriple().str());
-    optimise(*module, machine_.get());
-    return module;
+  std::string optimisedIrText(const dsl::CheckedProgram& program) {
+    std::lock_guard lock(mutex_);
+    llvm::LLVMContext context;
+    auto module = lowerAndOptimise(program, "ails_rh_" + program.program.name, context);
+    std::string text;
+    llvm::raw_string_ostream out(text);
+    module->print(out, nullptr);
+    return text;
   }
 
+  // The sandbox test's entry (jit::linkInSandbox).
   std::string linkRaw(const std::string& irText, const std::string& function) {
     auto context = std::make_unique<llvm::LLVMContext>();
     llvm::SMDiagnostic parseError;
@@ -115,12 +120,17 @@ class Engine {
     return problem;
   }
 
-  JitCacheStats stats() {
-    std::lock_guard lock(mutex_);
-    return stats_;
+ private:
+  // Under mutex_: the target machine is shared.
+  std::unique_ptr<llvm::Module> lowerAndOptimise(const dsl::CheckedProgram& program, const std::string& name,
+                                                 llvm::LLVMContext& context) {
+    auto module = lowerToIr(program, name, context);
+    module->setDataLayout(jit_->getDataLayout());
+    module->setTargetTriple(jit_->getTargetTriple().str());
+    optimise(*module, machine_.get());
+    return module;
   }
 
- private:
   Engine() {
     llvm::InitializeNativeTarget();
     llvm::InitializeNativeTargetAsmPrinter();
@@ -132,7 +142,8 @@ class Engine {
       throw std::runtime_error("JIT: runtime symbols: " + describe(std::move(error)));
     // Link errors (a missing symbol, say) are reported to the session, not
     // returned; keep them for the message of the failing call.
-    jit_->getExecutionSession().setErrorReporter([this](llvm::Error error) { sessionErrors_ += describe(std::move(error)) + "; "; });
+    jit_->getExecutionSession().setErrorReporter(
+        [this](llvm::Error error) { sessionErrors_ += describe(std::move(error)) + "; "; });
   }
 
   // Under mutex_: the session errors since the last call.
@@ -201,6 +212,7 @@ class JitHeuristic : public dsl::Executable {
   JitHeuristic(std::shared_ptr<const dsl::CheckedProgram> program, std::shared_ptr<CompiledCode> code)
       : program_(std::move(program)), code_(std::move(code)), entry_(code_->entry()) {}
   void run(dsl::RhContext& ctx) override { entry_(&ctx); }
+  dsl::NativeEntry nativeEntry() const override { return entry_; }
 
  private:
   std::shared_ptr<const dsl::CheckedProgram> program_;
@@ -215,14 +227,7 @@ std::unique_ptr<dsl::Executable> compileWithJit(std::shared_ptr<const dsl::Check
   return std::make_unique<JitHeuristic>(std::move(program), std::move(code));
 }
 
-std::string optimisedIr(const dsl::CheckedProgram& program) {
-  llvm::LLVMContext context;
-  auto module = Engine::instance().lowerAndOptimise(program, "ails_rh_" + program.program.name, context);
-  std::string text;
-  llvm::raw_string_ostream out(text);
-  module->print(out, nullptr);
-  return text;
-}
+std::string optimisedIr(const dsl::CheckedProgram& program) { return Engine::instance().optimisedIrText(program); }
 
 std::string linkInSandbox(const std::string& irText, const std::string& function) {
   return Engine::instance().linkRaw(irText, function);

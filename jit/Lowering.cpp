@@ -48,6 +48,10 @@ class Lowering {
       slots_.push_back(b_.CreateAlloca(storageType(program_.slotTypes[s]), nullptr, llvm::Twine("v") + llvm::Twine(s)));
     fuel_ = b_.CreateAlloca(i64_, nullptr, "fuel");
     b_.CreateStore(field(i64_, offsetof(RhContext, fuel)), fuel_);
+    // The count lives in a register; ctx->count is written where the runtime
+    // reads it (select_best) and at the exit.
+    count_ = b_.CreateAlloca(i64_, nullptr, "count");
+    b_.CreateStore(field(i64_, offsetof(RhContext, count)), count_);
     b_.CreateStore(omega_, slots_[0]);
     for (std::size_t p = 0; p < program_.params.size(); ++p) {
       llvm::Value* v = b_.CreateLoad(f64_, b_.CreateConstGEP1_64(f64_, params_, p));
@@ -60,6 +64,7 @@ class Lowering {
 
     b_.SetInsertPoint(exit_);
     b_.CreateStore(b_.CreateLoad(i64_, fuel_), fieldAddress(offsetof(RhContext, fuel)));
+    b_.CreateStore(b_.CreateLoad(i64_, count_), fieldAddress(offsetof(RhContext, count)));
     b_.CreateRetVoid();
 
     std::string problems;
@@ -93,8 +98,10 @@ class Lowering {
     capacity_ = field(f64_, offsetof(RhContext, capacity));
     omega_ = field(i64_, offsetof(RhContext, omega));
     params_ = field(ptr_, offsetof(RhContext, params));
-    flags_ = field(ptr_, offsetof(RhContext, selectedFlags));
+    stamps_ = field(ptr_, offsetof(RhContext, selectedStamp));
+    stamp_ = field(i32_, offsetof(RhContext, stamp));
     selection_ = field(ptr_, offsetof(RhContext, selection));
+    randomState_ = field(ptr_, offsetof(RhContext, randomState));
     for (int a = 0; a < program_.numArrays; ++a)
       arrays_.push_back(field(ptr_, offsetof(RhContext, arrays) + a * sizeof(void*)));
   }
@@ -238,11 +245,38 @@ class Lowering {
     }
   }
 
+  static bool containsLoop(const dsl::Block& statements) {
+    for (const auto& s : statements)
+      if (s->kind == Stmt::Kind::While || s->kind == Stmt::Kind::For || containsLoop(s->body) ||
+          containsLoop(s->elseBody))
+        return true;
+    return false;
+  }
+
   // One loop shape for every source: a counter (index or node) that starts at
   // `first`, runs while `more(counter)`, gives the loop variable through
   // `element(counter)` and steps with `step(counter)`.
+  //
+  // `last`, when given, is the counter's bound (the loop runs first..last-1 at
+  // most) and lets an innermost loop charge its fuel without a test per
+  // iteration: with F fuel on entry it runs at most min(last, first + F + 1)
+  // times, decrementing fuel unconditionally, and faults after the loop if
+  // that cut it short. That is exactly the interpreter's behaviour (the fault
+  // comes at the back edge of body F + 1) because the body, having no loop of
+  // its own, cannot spend fuel.
   template <class More, class Element, class Step>
-  void countedLoop(const Stmt& s, llvm::Value* first, More more, Element element, Step step) {
+  void countedLoop(const Stmt& s, llvm::Value* first, More more, Element element, Step step,
+                   llvm::Value* last = nullptr) {
+    const bool bulkFuel = last && !containsLoop(s.body);
+    llvm::Value* limit = nullptr;
+    if (bulkFuel) {
+      // In unsigned arithmetic, so that no range bound can overflow:
+      // trips = last - first (or 0), runs = min(trips, fuel + 1), limit = first + runs <= last.
+      llvm::Value* trips = b_.CreateSelect(b_.CreateICmpSGT(last, first), b_.CreateSub(last, first), b_.getInt64(0));
+      llvm::Value* budget = b_.CreateAdd(b_.CreateLoad(i64_, fuel_), b_.getInt64(1));
+      llvm::Value* runs = b_.CreateSelect(b_.CreateICmpULT(budget, trips), budget, trips);
+      limit = b_.CreateAdd(first, runs);
+    }
     llvm::BasicBlock* before = b_.GetInsertBlock();
     llvm::BasicBlock* header = newBlock("for.cond");
     llvm::BasicBlock* body = newBlock("for.body");
@@ -252,19 +286,38 @@ class Lowering {
     b_.SetInsertPoint(header);
     llvm::PHINode* counter = b_.CreatePHI(i64_, 2, "counter");
     counter->addIncoming(first, before);
-    b_.CreateCondBr(more(counter), body, done);
+    b_.CreateCondBr(bulkFuel ? b_.CreateICmpNE(counter, limit) : more(counter), body, done);
     b_.SetInsertPoint(body);
     b_.CreateStore(element(counter), slots_[s.slot]);
-    loops_.push_back({latch, done});
+    llvm::BasicBlock* exitByBreak = newBlock("for.break");
+    loops_.push_back({latch, exitByBreak});
     block(s.body);
     loops_.pop_back();
     if (!terminated()) b_.CreateBr(latch);
     b_.SetInsertPoint(latch);
-    burn(s.site);
+    if (bulkFuel)
+      b_.CreateStore(b_.CreateSub(b_.CreateLoad(i64_, fuel_), b_.getInt64(1)), fuel_);
+    else
+      burn(s.site);
     llvm::Value* next = step(counter);
     counter->addIncoming(next, b_.GetInsertBlock());
     b_.CreateBr(header);
     b_.SetInsertPoint(done);
+    if (bulkFuel) {
+      // Ended by the fuel limit rather than the bound: the budget is gone.
+      llvm::BasicBlock* ok = newBlock("fuel.ok");
+      llvm::BasicBlock* out = newBlock("fuel.out");
+      b_.CreateCondBr(b_.CreateICmpSLT(b_.CreateLoad(i64_, fuel_), b_.getInt64(0)), out, ok);
+      b_.SetInsertPoint(out);
+      b_.CreateStore(b_.getInt64(0), fuel_);
+      b_.CreateStore(b_.getInt32(static_cast<std::int32_t>(RuntimeStatus::FuelExhausted)),
+                     fieldAddress(offsetof(RhContext, status)));
+      b_.CreateStore(b_.getInt32(s.site), fieldAddress(offsetof(RhContext, site)));
+      b_.CreateBr(exit_);
+      b_.SetInsertPoint(ok);
+    }
+    b_.CreateBr(exitByBreak);
+    b_.SetInsertPoint(exitByBreak);
   }
 
   void forLoop(const Stmt& s) {
@@ -276,12 +329,13 @@ class Lowering {
         countedLoop(
             s, b_.getInt64(0), [&](llvm::Value* i) { return b_.CreateICmpSLT(i, k_); },
             [&](llvm::Value* i) { return b_.CreateSExt(b_.CreateLoad(i32_, b_.CreateGEP(i32_, row, i)), i64_); },
-            plusOne);
+            plusOne, k_);
         return;
       }
       case dsl::LoopSource::Customers:
         countedLoop(
-            s, b_.getInt64(1), [&](llvm::Value* c) { return b_.CreateICmpSLE(c, numCustomers_); }, itself, plusOne);
+            s, b_.getInt64(1), [&](llvm::Value* c) { return b_.CreateICmpSLE(c, numCustomers_); }, itself, plusOne,
+            b_.CreateAdd(numCustomers_, b_.getInt64(1)));
         return;
       case dsl::LoopSource::RouteCustomers: {
         llvm::Value* first = load32(routeFirst_, expr(*s.loopArgs[0]));
@@ -294,7 +348,7 @@ class Lowering {
         llvm::Value* lo = expr(*s.loopArgs[0]);
         llvm::Value* hi = expr(*s.loopArgs[1]);
         countedLoop(
-            s, lo, [&](llvm::Value* i) { return b_.CreateICmpSLT(i, hi); }, itself, plusOne);
+            s, lo, [&](llvm::Value* i) { return b_.CreateICmpSLT(i, hi); }, itself, plusOne, hi);
         return;
       }
     }
@@ -447,26 +501,51 @@ class Lowering {
   }
 
   llvm::Value* selectInline(llvm::Value* c) {
-    // if (c == 0 || flags[c]) false; else flags[c] = 1, selection[count++] = c, true
-    llvm::Value* flag = b_.CreateGEP(i8_, flags_, c);
+    // dsl::selectCustomer: if (c == 0 || stamps[c] == stamp) false; else mark, append, true
+    llvm::Value* flag = b_.CreateGEP(i32_, stamps_, c);
     llvm::Value* taken = b_.CreateOr(b_.CreateICmpEQ(c, b_.getInt64(0)),
-                                     b_.CreateICmpNE(b_.CreateLoad(i8_, flag), b_.getInt8(0)));
+                                     b_.CreateICmpEQ(b_.CreateLoad(i32_, flag), stamp_));
     llvm::BasicBlock* before = b_.GetInsertBlock();
     llvm::BasicBlock* add = newBlock("select.add");
     llvm::BasicBlock* join = newBlock("select.end");
     b_.CreateCondBr(taken, join, add);
     b_.SetInsertPoint(add);
-    b_.CreateStore(b_.getInt8(1), flag);
-    llvm::Value* countAddress = fieldAddress(offsetof(RhContext, count));
-    llvm::Value* count = b_.CreateLoad(i64_, countAddress);
+    b_.CreateStore(stamp_, flag);
+    llvm::Value* count = b_.CreateLoad(i64_, count_);
     b_.CreateStore(b_.CreateTrunc(c, i32_), b_.CreateGEP(i32_, selection_, count));
-    b_.CreateStore(b_.CreateAdd(count, b_.getInt64(1)), countAddress);
+    b_.CreateStore(b_.CreateAdd(count, b_.getInt64(1)), count_);
     b_.CreateBr(join);
     b_.SetInsertPoint(join);
     llvm::PHINode* phi = b_.CreatePHI(i1_, 2);
     phi->addIncoming(b_.getInt1(false), before);
     phi->addIncoming(b_.getInt1(true), add);
     return phi;
+  }
+
+  // solver::Random::next (xoshiro256**) on the host stream's state, inline.
+  llvm::Value* randomNext() {
+    llvm::Value* words[4];
+    for (int w = 0; w < 4; ++w) words[w] = b_.CreateLoad(i64_, b_.CreateConstGEP1_64(i64_, randomState_, w));
+    const auto rotl = [&](llvm::Value* x, int k) {
+      return b_.CreateIntrinsic(llvm::Intrinsic::fshl, {i64_}, {x, x, b_.getInt64(k)});
+    };
+    llvm::Value* result = b_.CreateMul(rotl(b_.CreateMul(words[1], b_.getInt64(5)), 7), b_.getInt64(9));
+    llvm::Value* t = b_.CreateShl(words[1], 17);
+    words[2] = b_.CreateXor(words[2], words[0]);
+    words[3] = b_.CreateXor(words[3], words[1]);
+    words[1] = b_.CreateXor(words[1], words[2]);
+    words[0] = b_.CreateXor(words[0], words[3]);
+    words[2] = b_.CreateXor(words[2], t);
+    words[3] = rotl(words[3], 45);
+    for (int w = 0; w < 4; ++w) b_.CreateStore(words[w], b_.CreateConstGEP1_64(i64_, randomState_, w));
+    return result;
+  }
+
+  // Uniform in [0, bound): solver::Random::below's multiply-shift.
+  llvm::Value* randomBelow(llvm::Value* bound) {
+    llvm::Type* i128 = b_.getInt128Ty();
+    llvm::Value* product = b_.CreateMul(b_.CreateZExt(randomNext(), i128), b_.CreateZExt(bound, i128));
+    return b_.CreateTrunc(b_.CreateLShr(product, 64), i64_);
   }
 
   llvm::Value* mathCall(const char* name, const std::vector<llvm::Value*>& args) {
@@ -504,29 +583,34 @@ class Lowering {
         check(b_.CreateICmpUGE(a[1], k_), RuntimeStatus::BadNeighbourIndex, e.site);
         return load32(neighbours_, b_.CreateAdd(b_.CreateMul(a[0], k_), a[1]));
       case BuiltinId::NumNeighbours: return k_;
-      case BuiltinId::RandomCustomer:
-        return b_.CreateAdd(b_.getInt64(1), b_.CreateCall(runtime("ails_rh_random_below", i64_, {ptr_, i64_}),
-                                                          {ctx_, numCustomers_}));
+      case BuiltinId::RandomCustomer: return b_.CreateAdd(b_.getInt64(1), randomBelow(numCustomers_));
       case BuiltinId::RandomInt: {
         llvm::Value* v = b_.CreateCall(runtime("ails_rh_random_int", i64_, {ptr_, i64_, i64_, i32_}),
                                        {ctx_, a[0], a[1], b_.getInt32(e.site)});
         leaveIfFaulted();
         return v;
       }
-      case BuiltinId::RandomFloat: return b_.CreateCall(runtime("ails_rh_random_float", f64_, {ptr_}), {ctx_});
-      case BuiltinId::RandomRoute:
-        return b_.CreateCall(runtime("ails_rh_random_below", i64_, {ptr_, i64_}), {ctx_, numRoutes_});
+      case BuiltinId::RandomFloat:
+        // solver::Random::uniform: the top 53 bits times 2^-53.
+        return b_.CreateFMul(b_.CreateUIToFP(b_.CreateLShr(randomNext(), 11), f64_),
+                             llvm::ConstantFP::get(f64_, 0x1.0p-53));
+      case BuiltinId::RandomRoute: return randomBelow(numRoutes_);
       case BuiltinId::Select: return selectInline(a[0]);
       case BuiltinId::Selected:
-        return b_.CreateICmpNE(b_.CreateLoad(i8_, b_.CreateGEP(i8_, flags_, a[0])), b_.getInt8(0));
-      case BuiltinId::Count: return field(i64_, offsetof(RhContext, count));
+        return b_.CreateICmpEQ(b_.CreateLoad(i32_, b_.CreateGEP(i32_, stamps_, a[0])), stamp_);
+      case BuiltinId::Count: return b_.CreateLoad(i64_, count_);
       case BuiltinId::Offer:
         b_.CreateCall(runtime("ails_rh_offer", b_.getVoidTy(), {ptr_, i64_, f64_, i32_}),
                       {ctx_, a[0], a[1], b_.getInt32(e.site)});
         leaveIfFaulted();
         return nullptr;
-      case BuiltinId::SelectBest:
-        return b_.CreateCall(runtime("ails_rh_select_best", i64_, {ptr_, i64_}), {ctx_, a[0]});
+      case BuiltinId::SelectBest: {
+        llvm::Value* countAddress = fieldAddress(offsetof(RhContext, count));
+        b_.CreateStore(b_.CreateLoad(i64_, count_), countAddress);
+        llvm::Value* taken = b_.CreateCall(runtime("ails_rh_select_best", i64_, {ptr_, i64_}), {ctx_, a[0]});
+        b_.CreateStore(b_.CreateLoad(i64_, countAddress), count_);
+        return taken;
+      }
       case BuiltinId::Min:
       case BuiltinId::Max: {
         const bool isMin = e.builtin == BuiltinId::Min;
@@ -574,10 +658,11 @@ class Lowering {
   llvm::BasicBlock *entry_ = nullptr, *exit_ = nullptr;
   std::vector<llvm::AllocaInst*> slots_;
   llvm::AllocaInst* fuel_ = nullptr;
+  llvm::AllocaInst* count_ = nullptr;
   std::vector<LoopTargets> loops_;
   llvm::Value *dist_, *neighbours_, *succ_, *pred_, *routeOf_, *routeLoad_, *routeSize_, *routeFirst_, *demand_;
   llvm::Value *xs_, *ys_, *numNodes_, *numCustomers_, *numRoutes_, *k_, *capacity_, *omega_, *params_;
-  llvm::Value *flags_, *selection_;
+  llvm::Value *stamps_, *stamp_, *selection_, *randomState_;
   std::vector<llvm::Value*> arrays_;
 };
 

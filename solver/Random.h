@@ -36,6 +36,10 @@ class Random {
   // Uniform in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
+  // The four state words, for JIT-compiled heuristics that draw inline
+  // (jit/Lowering.cpp repeats next() exactly).
+  std::uint64_t* stateWords() { return state_; }
+
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   static std::uint64_t splitMix(std::uint64_t& x) {

@@ -49,3 +49,18 @@ add_test(NAME cli.bad_instance_is_a_clear_error
 add_test(NAME cli.bench_runs_and_checks
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${CMAKE_CURRENT_BINARY_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench.cmake)
+
+# libFuzzer over parse + check + compile + run, in a clang ASan/UBSan build of its own.
+add_test(NAME fuzz.dsl_pipeline
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run-fuzzer.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 120)
+set_tests_properties(fuzz.dsl_pipeline PROPERTIES TIMEOUT 1500)
+
+if(AILS_WITH_JIT)
+  set(HAVE_JIT ON)
+else()
+  set(HAVE_JIT OFF)
+endif()
+add_test(NAME cli.dsl_tool_and_solve_with_rh
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DINSTANCE=${X101}
+          -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DHAVE_JIT=${HAVE_JIT}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_dsl.cmake)

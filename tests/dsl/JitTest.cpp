@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 namespace ails::dsl::testing {
 namespace {
 
@@ -24,9 +26,9 @@ TEST(JitTest, CodeCanReachOnlyTheRuntimeAbi) {
     const std::string error = jit::linkInSandbox(callOutside(symbol), "escape");
     EXPECT_NE(error.find(symbol), std::string::npos) << symbol << " linked: " << error;
   }
-  const std::string ok = "declare double @ails_rh_random_float(ptr)\n"
+  const std::string ok = "declare i64 @ails_rh_random_int(ptr, i64, i64, i32)\n"
                          "define void @allowed(ptr %ctx) {\n"
-                         "  %r = call double @ails_rh_random_float(ptr %ctx)\n"
+                         "  %r = call i64 @ails_rh_random_int(ptr %ctx, i64 1, i64 2, i32 0)\n"
                          "  ret void\n"
                          "}\n";
   EXPECT_EQ(jit::linkInSandbox(ok, "allowed"), "");
@@ -56,13 +58,12 @@ TEST(JitTest, OptimisedIrHasTheHotQueriesInline) {
   const auto program = app::loadProgram(std::string(AILS_SOURCE_DIR) + "/heuristics/concentric.rh");
   const std::string ir = jit::optimisedIr(*program);
   EXPECT_NE(ir.find("define void @ails_rh_concentric"), std::string::npos);
-  // The neighbour walk and select() are loads and stores, not calls; only the
-  // random stream is a call.
-  EXPECT_NE(ir.find("call i64 @ails_rh_random_below"), std::string::npos);
-  EXPECT_EQ(ir.find("call void @ails_rh_offer"), std::string::npos);
-  std::size_t calls = 0;
-  for (std::size_t at = ir.find(" call "); at != std::string::npos; at = ir.find(" call ", at + 1)) ++calls;
-  EXPECT_EQ(calls, 1u) << ir;
+  // The random draw, the neighbour walk and select() are loads and stores:
+  // the whole heuristic calls nothing but LLVM intrinsics (rotates).
+  std::istringstream lines(ir);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find("call ") != std::string::npos) EXPECT_NE(line.find("@llvm."), std::string::npos) << line;
+  EXPECT_NE(ir.find(" i128 "), std::string::npos) << "the inline multiply-shift draw";
 }
 
 }  // namespace

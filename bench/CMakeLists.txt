@@ -1,0 +1,11 @@
+find_package(benchmark REQUIRED)
+
+add_executable(ruin_benchmark RuinBenchmark.cpp)
+target_link_libraries(ruin_benchmark PRIVATE ails_loader benchmark::benchmark)
+target_compile_definitions(ruin_benchmark PRIVATE AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(AILS_WITH_JIT)
+  add_executable(jit_compile_benchmark JitCompileBenchmark.cpp)
+  target_link_libraries(jit_compile_benchmark PRIVATE ails_loader ails_jit)
+  target_compile_definitions(jit_compile_benchmark PRIVATE AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

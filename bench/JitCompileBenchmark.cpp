@@ -1,0 +1,80 @@
+// JIT compile time per heuristic (lowering, O2, code generation, linking) and
+// memory after compiling and dropping many distinct heuristics.
+//
+//   ./build/bin/jit_compile_benchmark [ROUNDS]   (default 1000 heuristics)
+
+#include "app/HeuristicLoader.h"
+#include "jit/Jit.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace ails;
+
+double residentMegabytes() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * 4096.0 / (1024.0 * 1024.0);
+}
+
+std::string source(const std::string& name) {
+  return app::readHeuristicFile(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
+}
+
+std::shared_ptr<const dsl::CheckedProgram> compileFront(const std::string& text) {
+  dsl::Diagnostics diagnostics;
+  auto program = dsl::compileFrontEnd(dsl::SourceFile("bench.rh", text), diagnostics);
+  if (!program) throw std::runtime_error("benchmark heuristic does not check");
+  return program;
+}
+
+// A distinct heuristic per i: the same code with its own constant, so that
+// the cache (keyed by canonical source) never shares code between them.
+std::string variant(const std::string& base, int i) {
+  std::string text = base;
+  const auto brace = text.find('{');
+  return text.insert(brace + 1, "\n    let variant_constant = " + std::to_string(i) + "\n");
+}
+
+double millisecondsToCompile(const std::string& text) {
+  const auto program = compileFront(text);
+  const auto start = std::chrono::steady_clock::now();
+  auto code = jit::compileWithJit(program);
+  const auto end = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::milli>(end - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int rounds = argc > 1 ? std::stoi(argv[1]) : 1000;
+  const std::vector<std::string> names = {"concentric", "sequential", "en", "ddd", "pfd"};
+  std::printf("JIT compile time, O2 (lowering + optimisation + code generation + link), 25 compiles each\n\n");
+  std::printf("| heuristic | median ms | min ms | max ms |\n|---|---|---|---|\n");
+  millisecondsToCompile(source("concentric"));  // start the engine outside the measurement
+  for (const auto& name : names) {
+    std::vector<double> times;
+    for (int i = 0; i < 25; ++i) times.push_back(millisecondsToCompile(variant(source(name), i)));
+    std::sort(times.begin(), times.end());
+    std::printf("| %s | %.2f | %.2f | %.2f |\n", name.c_str(), times[times.size() / 2], times.front(), times.back());
+  }
+
+  std::printf("\nMemory: %d distinct heuristics compiled and dropped one after another\n\n", rounds);
+  std::printf("| compiled so far | RSS MB | live in JIT |\n|---|---|---|\n");
+  const double before = residentMegabytes();
+  std::printf("| 0 | %.1f | %lld |\n", before, jit::jitCacheStats().live);
+  for (int i = 1; i <= rounds; ++i) {
+    millisecondsToCompile(variant(source(names[i % names.size()]), 100000 + i));
+    if (i == rounds / 10 || i == rounds / 2 || i == rounds)
+      std::printf("| %d | %.1f | %lld |\n", i, residentMegabytes(), jit::jitCacheStats().live);
+  }
+  return 0;
+}

@@ -1,0 +1,98 @@
+// ns per ruin call: the C++ built-ins against their .rh versions under the
+// JIT and under the interpreter, at omega 10/30/60, on a solution built as
+// AILS builds its first one (greedy + local search).
+//
+//   ./build/bin/ruin_benchmark [--instances-dir DIR] [google benchmark flags]
+//
+// DIR holds X/X-n1001-k43.vrp and AGS/Antwerp1.vrp (default ../shared/instances).
+
+#include "app/HeuristicLoader.h"
+#include "solver/AilsParams.h"
+#include "solver/BuiltinRuins.h"
+#include "solver/Construction.h"
+#include "solver/CvrplibReader.h"
+#include "solver/LocalSearch.h"
+#include "solver/RuinHost.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <map>
+#include <memory>
+
+namespace {
+
+using namespace ails;
+
+std::string instancesDir = "../shared/instances";
+
+struct State {
+  explicit State(const std::string& path)
+      : instance(solver::readCvrplib(path)), neighbours(instance, 100), solution(instance) {
+    solver::Random random(1);
+    solver::buildGreedySolution(solution, neighbours, random);
+    solver::LocalSearch(instance, neighbours, solver::AilsParams{}.varphi).run(solution, random);
+  }
+  solver::Instance instance;
+  solver::NeighbourLists neighbours;
+  solver::WorkingSolution solution;
+};
+
+const State& state(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<State>> states;
+  auto& s = states[name];
+  if (!s) s = std::make_unique<State>(instancesDir + "/" + name);
+  return *s;
+}
+
+enum class Kind { Builtin, Jit, Interpreter };
+
+std::unique_ptr<solver::RuinHeuristic> make(const std::string& heuristic, Kind kind) {
+  if (kind == Kind::Builtin) return solver::makeBuiltinRuin(heuristic);
+  return app::loadDslRuin(std::string(AILS_SOURCE_DIR) + "/heuristics/" + heuristic + ".rh",
+                          kind == Kind::Jit ? app::Backend::Jit : app::Backend::Interpreter, dsl::kDefaultFuel);
+}
+
+void ruinCall(benchmark::State& bench, const std::string& instance, const std::string& heuristic, Kind kind) {
+  const State& s = state(instance);
+  auto ruin = make(heuristic, kind);
+  const int omega = static_cast<int>(bench.range(0));
+  const solver::SolutionView view = solver::makeSolutionView(s.solution, s.neighbours);
+  solver::Random random(42);
+  std::vector<int> selected;
+  selected.reserve(s.instance.numNodes());
+  for (auto _ : bench) {
+    selected.clear();
+    ruin->select(view, omega, random, selected);
+    benchmark::DoNotOptimize(selected.data());
+  }
+}
+
+void registerAll() {
+  for (const char* instance : {"X/X-n1001-k43.vrp", "AGS/Antwerp1.vrp"})
+    for (const char* heuristic : {"concentric", "sequential"})
+      for (const auto& [kind, label] : {std::pair{Kind::Builtin, "cpp"}, std::pair{Kind::Jit, "jit"},
+                                        std::pair{Kind::Interpreter, "interp"}}) {
+        const std::string name = std::string(heuristic) + "/" + label + "/" +
+                                 std::string(instance).substr(std::string(instance).find('/') + 1);
+        benchmark::RegisterBenchmark(name.c_str(), ruinCall, std::string(instance), std::string(heuristic), kind)
+            ->Arg(10)->Arg(30)->Arg(60)->Unit(benchmark::kNanosecond);
+      }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--instances-dir") == 0) {
+      instancesDir = argv[i + 1];
+      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
+      argc -= 2;
+      break;
+    }
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,50 @@
+#include "dsl/Reference.h"
+
+#include "dsl/Builtins.h"
+#include "dsl/DslRuin.h"
+#include "dsl/Runtime.h"
+#include "dsl/Verifier.h"
+
+namespace ails::dsl {
+
+std::string languageReference() {
+  std::string out =
+      "# The .rh ruin-heuristic language\n\n"
+      "A heuristic is one function: `ruin NAME(PARAM: int|float = DEFAULT, ...) { STATEMENTS }`. It selects\n"
+      "`omega` customers (a read-only int) to remove from the current solution; the selection is the result.\n\n"
+      "Statements: `let x = value` (the type comes from the value), `x = value`, `x += value` (also -= *= /=),\n"
+      "`a[i] = value`, `if cond { } else if cond { } else { }`, `while cond { }`, `for x in SOURCE(...) { }`,\n"
+      "`break`, `continue`, `return`, and calls such as `select(c)`. One statement per line; `;` is optional.\n"
+      "Comments start with `#` or `//`.\n\n"
+      "Types: int (64-bit, wrapping), float, bool, customer (a node id; the depot is node 0), route.\n"
+      "An int is accepted where a float is wanted; nothing else converts implicitly: `int(c)` is a\n"
+      "customer's id, `customer(i)` and `route(i)` check their argument. Operators: `+ - * / %` (`/` on ints\n"
+      "truncates, `x / 0` and `x % 0` are 0), `== != < <= > >=`, `and or not` (short-circuit).\n\n"
+      "## Loops\n\n";
+  for (const auto& l : loopSources()) out += "- `" + std::string(l.signature) + "`: " + std::string(l.doc) + "\n";
+  out += "\n## Built-in functions\n\n";
+  for (const auto& b : builtins()) out += "- `" + std::string(b.signature) + "`: " + std::string(b.doc) + "\n";
+  out += "\n## Limits and runtime faults\n\n"
+         "Every loop iteration costs one unit of fuel (the solver's `--fuel`, " + std::to_string(kDefaultFuel) +
+         " per call by default).\n"
+         "At most " + std::to_string(kMaxArrays) + " arrays, declared at the top level. A fault ends the call; "
+         "what was selected stands and the solver completes the selection at random, counting the event.\n\n";
+  for (int s = 1; s <= static_cast<int>(RuntimeStatus::PoolFull); ++s) {
+    const auto status = static_cast<RuntimeStatus>(s);
+    out += "- " + std::string(statusCode(status)) + ": " + statusMessage(status) + "\n";
+  }
+  out += "\n## Example\n\n```\n"
+         "ruin concentric() {\n"
+         "    let centre = random_customer()\n"
+         "    select(centre)\n"
+         "    for c in neighbours(centre) {\n"
+         "        if count() >= omega {\n"
+         "            break\n"
+         "        }\n"
+         "        select(c)\n"
+         "    }\n"
+         "}\n```\n";
+  return out;
+}
+
+}  // namespace ails::dsl

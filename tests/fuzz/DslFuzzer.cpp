@@ -1,0 +1,84 @@
+// libFuzzer target over the whole pipeline: parse, check, verify, format
+// (which must round-trip), compile with the JIT, run on both back ends (which
+// must agree). Any crash, sanitizer report or disagreement is a finding.
+
+#include "app/HeuristicLoader.h"
+#include "dsl/DslRuin.h"
+#include "dsl/Formatter.h"
+#include "dsl/Parser.h"
+#include "solver/AilsParams.h"
+#include "solver/Construction.h"
+#include "solver/CvrplibReader.h"
+#include "solver/LocalSearch.h"
+#include "solver/RuinHost.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace {
+
+using namespace ails;
+
+struct State {
+  State()
+      : instance(solver::readCvrplib(AILS_INSTANCES_DIR "/X-n101-k25.vrp")), neighbours(instance, 100),
+        solution(instance) {
+    solver::Random random(1);
+    solver::buildGreedySolution(solution, neighbours, random);
+    solver::LocalSearch(instance, neighbours, solver::AilsParams{}.varphi).run(solution, random);
+  }
+  solver::Instance instance;
+  solver::NeighbourLists neighbours;
+  solver::WorkingSolution solution;
+};
+
+struct Outcome {
+  int status;
+  int site;
+  std::int64_t fuel;
+  std::vector<int> selection;
+  bool operator==(const Outcome&) const = default;
+};
+
+Outcome runOnce(const std::shared_ptr<const dsl::CheckedProgram>& program, app::Backend backend, const State& state,
+                int omega) {
+  dsl::DslRuin ruin(program, app::makeExecutable(program, backend),
+                    dsl::bindParameters(program->program, {}, "fuzz"), 20'000, "fuzz");
+  solver::Random random(7);
+  std::vector<int> selected;
+  ruin.select(solver::makeSolutionView(state.solution, state.neighbours), omega, random, selected);
+  const auto& o = ruin.lastOutcome();
+  return {static_cast<int>(o.status), o.site, o.fuelUsed, selected};
+}
+
+[[noreturn]] void finding(const char* what, const std::string& source) {
+  std::fprintf(stderr, "FINDING: %s\n---\n%s\n---\n", what, source.c_str());
+  std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const State state;
+  const std::string source(reinterpret_cast<const char*>(data), size);
+  const dsl::SourceFile file("fuzz.rh", source);
+  dsl::Diagnostics diagnostics;
+  const auto program = dsl::compileFrontEnd(file, diagnostics);
+  if (!program) {
+    if (diagnostics.empty()) finding("rejected without a diagnostic", source);
+    (void)dsl::renderText(file, diagnostics.list());
+    (void)dsl::renderJson(file, diagnostics.list());
+    return 0;
+  }
+  // The canonical form parses, checks and is a fixed point.
+  dsl::Diagnostics again;
+  const auto reformatted = dsl::compileFrontEnd(dsl::SourceFile("canonical.rh", program->canonical), again);
+  if (!reformatted) finding("canonical form does not compile", program->canonical);
+  if (reformatted->canonical != program->canonical) finding("canonical form is not a fixed point", source);
+
+  const int omega = 1 + static_cast<int>(size % 40);
+  const Outcome interpreted = runOnce(program, app::Backend::Interpreter, state, omega);
+  const Outcome compiled = runOnce(program, app::Backend::Jit, state, omega);
+  if (!(interpreted == compiled)) finding("interpreter and JIT disagree", source);
+  return 0;
+}
