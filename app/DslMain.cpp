@@ -1,16 +1,14 @@
 // `ails-dsl`: check, run, inspect and format ruin heuristics written in the
 // .rh language.
 
+#include "app/ErrorReporting.h"
 #include "app/HeuristicLoader.h"
 #include "dsl/Formatter.h"
 #include "dsl/Parser.h"
 #include "dsl/Reference.h"
-#include "solver/AilsParams.h"
-#include "solver/Construction.h"
 #include "solver/CvrplibReader.h"
 #include "solver/InputError.h"
-#include "solver/LocalSearch.h"
-#include "solver/RuinHost.h"
+#include "solver/StartingState.h"
 #ifdef AILS_HAVE_JIT
 #include "jit/Jit.h"
 #endif
@@ -57,19 +55,16 @@ struct RunArgs {
 };
 
 int runOnce(const RunArgs& a) {
-  const solver::Instance instance = solver::readCvrplib(a.instance);
-  const solver::AilsParams params;
-  solver::NeighbourLists neighbours(instance, std::max(params.knnSize, params.varphi));
+  const solver::StartingState state(solver::readCvrplib(a.instance), a.seed);
+  const solver::Instance& instance = state.instance;
+  const solver::WorkingSolution& solution = state.solution;
   solver::Random random(a.seed);
-  solver::WorkingSolution solution(instance);
-  solver::buildGreedySolution(solution, neighbours, random);
-  solver::LocalSearch(instance, neighbours, params.varphi).run(solution, random);
 
   auto program = app::loadProgram(a.file);
   dsl::DslRuin ruin(program, app::makeExecutable(program, app::parseBackend(a.backend)),
                     dsl::bindParameters(program->program, a.params, "--param"), a.fuel, program->program.name);
   std::vector<int> selected;
-  ruin.select(solver::makeSolutionView(solution, neighbours), a.omega, random, selected);
+  ruin.select(state.view(), a.omega, random, selected);
   const dsl::RunOutcome& outcome = ruin.lastOutcome();
   if (a.json) {
     nlohmann::json j;
@@ -166,21 +161,12 @@ int main(int argc, char** argv) {
   CLI::App* reference = app.add_subcommand("reference", "Print the language reference (markdown)");
 
   CLI11_PARSE(app, argc, argv);
-  try {
+  return app::runReportingErrors([&] {
     if (check->parsed()) return runCheck(checkFiles, format);
     if (runCommand->parsed()) return runOnce(run);
     if (ir->parsed()) return runIr(irFile);
     if (fmt->parsed()) return runFormat(fmtFile, write);
-    if (reference->parsed()) {
-      std::cout << dsl::languageReference();
-      return 0;
-    }
-  } catch (const solver::InputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "internal error: " << e.what() << '\n';
-    return 3;
-  }
-  return 0;
+    if (reference->parsed()) std::cout << dsl::languageReference();
+    return 0;
+  });
 }

@@ -2,6 +2,7 @@
 
 #include "app/BenchCommand.h"
 #include "app/CheckSolutionCommand.h"
+#include "app/ErrorReporting.h"
 #include "app/SolveCommand.h"
 #include "solver/InputError.h"
 
@@ -20,16 +21,10 @@ int main(int argc, char** argv) {
   CLI::App* benchCommand = addBenchCommand(app, bench);
   CLI::App* checkCommand = addCheckSolutionCommand(app, check);
   CLI11_PARSE(app, argc, argv);
-  try {
+  return runReportingErrors([&] {
     if (solveCommand->parsed()) return runSolve(solve);
     if (benchCommand->parsed()) return runBench(bench);
     if (checkCommand->parsed()) return runCheckSolution(check);
-  } catch (const ails::solver::InputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "internal error: " << e.what() << '\n';
-    return 3;
-  }
-  return 0;
+    return 0;
+  });
 }

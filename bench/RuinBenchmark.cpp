@@ -7,12 +7,9 @@
 // DIR holds X/X-n1001-k43.vrp and AGS/Antwerp1.vrp (default ../shared/instances).
 
 #include "app/HeuristicLoader.h"
-#include "solver/AilsParams.h"
 #include "solver/BuiltinRuins.h"
-#include "solver/Construction.h"
 #include "solver/CvrplibReader.h"
-#include "solver/LocalSearch.h"
-#include "solver/RuinHost.h"
+#include "solver/StartingState.h"
 
 #include <benchmark/benchmark.h>
 
@@ -26,22 +23,10 @@ using namespace ails;
 
 std::string instancesDir = "../shared/instances";
 
-struct State {
-  explicit State(const std::string& path)
-      : instance(solver::readCvrplib(path)), neighbours(instance, 100), solution(instance) {
-    solver::Random random(1);
-    solver::buildGreedySolution(solution, neighbours, random);
-    solver::LocalSearch(instance, neighbours, solver::AilsParams{}.varphi).run(solution, random);
-  }
-  solver::Instance instance;
-  solver::NeighbourLists neighbours;
-  solver::WorkingSolution solution;
-};
-
-const State& state(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<State>> states;
+const solver::StartingState& state(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<solver::StartingState>> states;
   auto& s = states[name];
-  if (!s) s = std::make_unique<State>(instancesDir + "/" + name);
+  if (!s) s = std::make_unique<solver::StartingState>(solver::readCvrplib(instancesDir + "/" + name), 1);
   return *s;
 }
 
@@ -54,10 +39,10 @@ std::unique_ptr<solver::RuinHeuristic> make(const std::string& heuristic, Kind k
 }
 
 void ruinCall(benchmark::State& bench, const std::string& instance, const std::string& heuristic, Kind kind) {
-  const State& s = state(instance);
+  const solver::StartingState& s = state(instance);
   auto ruin = make(heuristic, kind);
   const int omega = static_cast<int>(bench.range(0));
-  const solver::SolutionView view = solver::makeSolutionView(s.solution, s.neighbours);
+  const solver::SolutionView view = s.view();
   solver::Random random(42);
   std::vector<int> selected;
   selected.reserve(s.instance.numNodes());

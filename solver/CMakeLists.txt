@@ -10,6 +10,7 @@ add_library(ails_solver STATIC
   RuinHost.cpp
   SolutionChecker.cpp
   SolutionIo.cpp
+  StartingState.cpp
   SwapStar.cpp
   WorkingSolution.cpp
 )

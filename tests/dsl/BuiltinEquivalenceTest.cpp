@@ -15,7 +15,7 @@ namespace {
 void expectSameAsBuiltin(const std::string& name, app::Backend backend) {
   const auto program = app::loadProgram(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
   auto builtin = solver::makeBuiltinRuin(name);
-  std::deque<SolutionState> states;
+  std::deque<solver::StartingState> states;
   states.emplace_back(readInstance("X-n101-k25.vrp"), 1, true);
   states.emplace_back(readInstance("X-n101-k25.vrp"), 2, false);
   states.emplace_back(readInstance("X-n148-k46.vrp"), 3, true);
@@ -26,7 +26,7 @@ void expectSameAsBuiltin(const std::string& name, app::Backend backend) {
       for (std::uint64_t seed = 1; seed <= 15; ++seed) {
         solver::Random random(seed);
         std::vector<int> expected;
-        builtin->select(solver::makeSolutionView(state.solution, state.neighbours), omega, random, expected);
+        builtin->select(state.view(), omega, random, expected);
         const RunRecord got = runOn(program, backend, state, omega, seed, kDefaultFuel);
         ASSERT_EQ(got.status, RuntimeStatus::Ok);
         ASSERT_EQ(got.selection, expected) << name << " omega " << omega << " seed " << seed;

@@ -16,7 +16,7 @@ namespace {
 
 #ifdef AILS_HAVE_JIT
 TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) {
-  std::deque<SolutionState> states;
+  std::deque<solver::StartingState> states;
   states.emplace_back(readInstance("X-n101-k25.vrp"), 1, true);
   states.emplace_back(readInstance("X-n148-k46.vrp"), 2, false);
   states.emplace_back(withoutDenseMatrix(readInstance("X-n101-k25.vrp")), 3, true);
@@ -29,7 +29,7 @@ TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) {
     const auto program = compileText(source, &errors);
     ASSERT_TRUE(program) << errors << source;
     for (int run = 0; run < 6; ++run) {
-      const SolutionState& state = states[(seed + run) % states.size()];
+      const solver::StartingState& state = states[(seed + run) % states.size()];
       const int omega = 1 + static_cast<int>((seed * 7 + run * 13) % 60);
       const std::uint64_t randomSeed = seed * 100 + run;
       const std::int64_t fuel = run % 2 ? 20'000 : 300;

@@ -1,22 +1,11 @@
 #include "tests/dsl/DslTestSupport.h"
 
 #include "dsl/DslRuin.h"
-#include "solver/AilsParams.h"
-#include "solver/Construction.h"
 #include "solver/CvrplibReader.h"
-#include "solver/LocalSearch.h"
-#include "solver/RuinHost.h"
 
 #include <stdexcept>
 
 namespace ails::dsl::testing {
-
-SolutionState::SolutionState(solver::Instance inst, std::uint64_t seed, bool polish)
-    : instance(std::move(inst)), neighbours(instance, 100), solution(instance) {
-  solver::Random random(seed);
-  solver::buildGreedySolution(solution, neighbours, random);
-  if (polish) solver::LocalSearch(instance, neighbours, solver::AilsParams{}.varphi).run(solution, random);
-}
 
 std::string instancePath(const std::string& name) { return std::string(AILS_INSTANCES_DIR) + "/" + name; }
 
@@ -40,13 +29,13 @@ std::string describe(const RunRecord& r) {
   return s + " next-random " + std::to_string(r.randomAfter);
 }
 
-RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, app::Backend backend, const SolutionState& state,
+RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, app::Backend backend, const solver::StartingState& state,
                 int omega, std::uint64_t seed, std::int64_t fuel, std::vector<double> params) {
   if (params.empty()) params = bindParameters(program->program, {}, "test");
   DslRuin ruin(program, app::makeExecutable(program, backend), params, fuel, program->program.name);
   solver::Random random(seed);
   std::vector<int> selected;
-  ruin.select(solver::makeSolutionView(state.solution, state.neighbours), omega, random, selected);
+  ruin.select(state.view(), omega, random, selected);
   const RunOutcome& outcome = ruin.lastOutcome();
   return {outcome.status, outcome.site, outcome.fuelUsed, selected, random.next()};
 }

@@ -4,27 +4,13 @@
 
 #include "app/HeuristicLoader.h"
 #include "dsl/Frontend.h"
-#include "solver/Instance.h"
-#include "solver/NeighbourLists.h"
-#include "solver/WorkingSolution.h"
+#include "solver/StartingState.h"
 
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace ails::dsl::testing {
-
-// An instance, its neighbour lists and a solution (greedy, then local search
-// when `polish`).
-struct SolutionState {
-  SolutionState(solver::Instance instance, std::uint64_t seed, bool polish);
-  // The solution and the lists point into the instance: a state stays where it was built.
-  SolutionState(const SolutionState&) = delete;
-  SolutionState& operator=(const SolutionState&) = delete;
-  solver::Instance instance;
-  solver::NeighbourLists neighbours;
-  solver::WorkingSolution solution;
-};
 
 std::string instancePath(const std::string& name);  // in the repository's instances/
 solver::Instance readInstance(const std::string& name);
@@ -42,7 +28,7 @@ struct RunRecord {
 };
 std::string describe(const RunRecord& r);
 
-RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, app::Backend backend, const SolutionState& state,
+RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, app::Backend backend, const solver::StartingState& state,
                 int omega, std::uint64_t seed, std::int64_t fuel, std::vector<double> params = {});
 
 // The checked program, or null with the diagnostics in brief form in `errors`.

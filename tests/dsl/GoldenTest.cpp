@@ -65,7 +65,7 @@ std::vector<app::Backend> backends() {
 }
 
 TEST(GoldenTest, EveryGoldenFileMatchesOnBothBackEnds) {
-  const SolutionState state(readInstance("X-n101-k25.vrp"), 1, true);
+  const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
   const bool update = std::getenv("AILS_UPDATE_GOLDEN") != nullptr;
   int files = 0;
   for (const auto& entry : fs::directory_iterator(std::string(AILS_SOURCE_DIR) + "/tests/dsl/golden")) {

@@ -28,7 +28,7 @@ std::vector<app::Backend> backends() {
 }
 
 void expectStatus(const std::string& body, RuntimeStatus status, std::int64_t fuel = 100'000) {
-  static const SolutionState state(readInstance("X-n101-k25.vrp"), 1, true);
+  static const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
   std::string errors;
   const auto program = compileText("ruin hostile() {\n" + body + "\n}\n", &errors);
   ASSERT_TRUE(program) << errors;

@@ -48,7 +48,7 @@ TEST(JitTest, IdenticalHeuristicsShareCodeAndDroppedCodeIsFreed) {
   }
   EXPECT_EQ(jit::jitCacheStats().live, before.live);
   // Compiling again after the drop is a fresh compilation that works.
-  const SolutionState state(readInstance("X-n101-k25.vrp"), 1, true);
+  const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
   const RunRecord r = runOn(compileText(source), app::Backend::Jit, state, 1, 1, 100);
   EXPECT_EQ(r.selection.size(), 1u);
   EXPECT_EQ(jit::jitCacheStats().compilations, before.compilations + 2);
@@ -62,7 +62,9 @@ TEST(JitTest, OptimisedIrHasTheHotQueriesInline) {
   // the whole heuristic calls nothing but LLVM intrinsics (rotates).
   std::istringstream lines(ir);
   for (std::string line; std::getline(lines, line);)
-    if (line.find("call ") != std::string::npos) EXPECT_NE(line.find("@llvm."), std::string::npos) << line;
+    if (line.find("call ") != std::string::npos) {
+      EXPECT_NE(line.find("@llvm."), std::string::npos) << line;
+    }
   EXPECT_NE(ir.find(" i128 "), std::string::npos) << "the inline multiply-shift draw";
 }
 

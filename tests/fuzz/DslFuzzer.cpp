@@ -6,11 +6,8 @@
 #include "dsl/DslRuin.h"
 #include "dsl/Formatter.h"
 #include "dsl/Parser.h"
-#include "solver/AilsParams.h"
-#include "solver/Construction.h"
 #include "solver/CvrplibReader.h"
-#include "solver/LocalSearch.h"
-#include "solver/RuinHost.h"
+#include "solver/StartingState.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -18,19 +15,6 @@
 namespace {
 
 using namespace ails;
-
-struct State {
-  State()
-      : instance(solver::readCvrplib(AILS_INSTANCES_DIR "/X-n101-k25.vrp")), neighbours(instance, 100),
-        solution(instance) {
-    solver::Random random(1);
-    solver::buildGreedySolution(solution, neighbours, random);
-    solver::LocalSearch(instance, neighbours, solver::AilsParams{}.varphi).run(solution, random);
-  }
-  solver::Instance instance;
-  solver::NeighbourLists neighbours;
-  solver::WorkingSolution solution;
-};
 
 struct Outcome {
   int status;
@@ -40,13 +24,13 @@ struct Outcome {
   bool operator==(const Outcome&) const = default;
 };
 
-Outcome runOnce(const std::shared_ptr<const dsl::CheckedProgram>& program, app::Backend backend, const State& state,
+Outcome runOnce(const std::shared_ptr<const dsl::CheckedProgram>& program, app::Backend backend, const solver::StartingState& state,
                 int omega) {
   dsl::DslRuin ruin(program, app::makeExecutable(program, backend),
                     dsl::bindParameters(program->program, {}, "fuzz"), 20'000, "fuzz");
   solver::Random random(7);
   std::vector<int> selected;
-  ruin.select(solver::makeSolutionView(state.solution, state.neighbours), omega, random, selected);
+  ruin.select(state.view(), omega, random, selected);
   const auto& o = ruin.lastOutcome();
   return {static_cast<int>(o.status), o.site, o.fuelUsed, selected};
 }
@@ -59,7 +43,7 @@ Outcome runOnce(const std::shared_ptr<const dsl::CheckedProgram>& program, app::
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const State state;
+  static const solver::StartingState state(solver::readCvrplib(AILS_INSTANCES_DIR "/X-n101-k25.vrp"), 1);
   const std::string source(reinterpret_cast<const char*>(data), size);
   const dsl::SourceFile file("fuzz.rh", source);
   dsl::Diagnostics diagnostics;
