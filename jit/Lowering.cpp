@@ -117,12 +117,14 @@ class Lowering {
   // ---- control flow helpers ----
   llvm::BasicBlock* newBlock(const char* name) { return llvm::BasicBlock::Create(context_, name, function_); }
 
-  // Branches to a fault exit recording (status, site) when `failing` holds.
+  // Branches to a fault exit recording (status, site) when `failing` holds;
+  // running out of fuel also leaves the fuel at 0, as the interpreter does.
   void check(llvm::Value* failing, RuntimeStatus status, int site) {
     llvm::BasicBlock* ok = newBlock("ok");
     llvm::BasicBlock* bad = newBlock("fault");
     b_.CreateCondBr(failing, bad, ok);
     b_.SetInsertPoint(bad);
+    if (status == RuntimeStatus::FuelExhausted) b_.CreateStore(b_.getInt64(0), fuel_);
     b_.CreateStore(b_.getInt32(static_cast<std::int32_t>(status)), fieldAddress(offsetof(RhContext, status)));
     b_.CreateStore(b_.getInt32(site), fieldAddress(offsetof(RhContext, site)));
     b_.CreateBr(exit_);
@@ -140,16 +142,7 @@ class Lowering {
   // The back-edge charge: one unit of fuel per loop iteration.
   void burn(int site) {
     llvm::Value* left = b_.CreateSub(b_.CreateLoad(i64_, fuel_), b_.getInt64(1));
-    llvm::BasicBlock* ok = newBlock("fuel.ok");
-    llvm::BasicBlock* bad = newBlock("fuel.out");
-    b_.CreateCondBr(b_.CreateICmpSLT(left, b_.getInt64(0)), bad, ok);
-    b_.SetInsertPoint(bad);
-    b_.CreateStore(b_.getInt64(0), fuel_);
-    b_.CreateStore(b_.getInt32(static_cast<std::int32_t>(RuntimeStatus::FuelExhausted)),
-                   fieldAddress(offsetof(RhContext, status)));
-    b_.CreateStore(b_.getInt32(site), fieldAddress(offsetof(RhContext, site)));
-    b_.CreateBr(exit_);
-    b_.SetInsertPoint(ok);
+    check(b_.CreateICmpSLT(left, b_.getInt64(0)), RuntimeStatus::FuelExhausted, site);
     b_.CreateStore(left, fuel_);
   }
 
@@ -303,19 +296,8 @@ class Lowering {
     counter->addIncoming(next, b_.GetInsertBlock());
     b_.CreateBr(header);
     b_.SetInsertPoint(done);
-    if (bulkFuel) {
-      // Ended by the fuel limit rather than the bound: the budget is gone.
-      llvm::BasicBlock* ok = newBlock("fuel.ok");
-      llvm::BasicBlock* out = newBlock("fuel.out");
-      b_.CreateCondBr(b_.CreateICmpSLT(b_.CreateLoad(i64_, fuel_), b_.getInt64(0)), out, ok);
-      b_.SetInsertPoint(out);
-      b_.CreateStore(b_.getInt64(0), fuel_);
-      b_.CreateStore(b_.getInt32(static_cast<std::int32_t>(RuntimeStatus::FuelExhausted)),
-                     fieldAddress(offsetof(RhContext, status)));
-      b_.CreateStore(b_.getInt32(s.site), fieldAddress(offsetof(RhContext, site)));
-      b_.CreateBr(exit_);
-      b_.SetInsertPoint(ok);
-    }
+    // Ended by the fuel limit rather than the bound: the budget is gone.
+    if (bulkFuel) check(b_.CreateICmpSLT(b_.CreateLoad(i64_, fuel_), b_.getInt64(0)), RuntimeStatus::FuelExhausted, s.site);
     b_.CreateBr(exitByBreak);
     b_.SetInsertPoint(exitByBreak);
   }
