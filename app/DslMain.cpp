@@ -48,7 +48,7 @@ struct RunArgs {
   std::string instance;
   int omega = 30;
   std::uint64_t seed = 1;
-  std::string backend = "jit";
+  std::string backend = "auto";
   std::vector<std::string> params;
   long long fuel = dsl::kDefaultFuel;
   bool json = false;
@@ -72,7 +72,7 @@ int runOnce(const RunArgs& a) {
     j["instance"] = instance.name();
     j["omega"] = a.omega;
     j["seed"] = a.seed;
-    j["backend"] = a.backend;
+    j["backend"] = app::parseBackend(a.backend) == app::Backend::Jit ? "jit" : "interp";
     j["solution_cost"] = solution.cost();
     j["selection"] = selected;
     j["status"] = outcome.status == dsl::RuntimeStatus::Ok ? "ok" : dsl::statusCode(outcome.status);
@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
   runCommand->add_option("--omega", run.omega, "Customers to select")->capture_default_str()
       ->check(CLI::Range(1, 1000000));
   runCommand->add_option("--seed", run.seed, "Random seed (solution and heuristic)")->capture_default_str();
-  runCommand->add_option("--backend", run.backend, "jit or interp")->capture_default_str();
+  runCommand->add_option("--backend", run.backend, "auto (the JIT when built in), jit or interp")->capture_default_str();
   runCommand->add_option("--param", run.params, "Parameter setting name=value, repeatable");
   runCommand->add_option("--fuel", run.fuel, "Loop iterations allowed")->capture_default_str()
       ->check(CLI::Range(1LL, 1LL << 50));

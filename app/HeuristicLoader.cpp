@@ -20,12 +20,13 @@ bool jitAvailable() {
 }
 
 Backend parseBackend(const std::string& name) {
+  if (name == "auto") return jitAvailable() ? Backend::Jit : Backend::Interpreter;
   if (name == "interp") return Backend::Interpreter;
   if (name == "jit") {
     if (!jitAvailable()) throw solver::InputError("--backend jit: this build has no JIT (LLVM 16 was not found)");
     return Backend::Jit;
   }
-  throw solver::InputError("--backend " + name + ": expected jit or interp");
+  throw solver::InputError("--backend " + name + ": expected auto, jit or interp");
 }
 
 bool isDslRuin(const std::string& value) {

@@ -17,7 +17,8 @@ namespace ails::app {
 
 enum class Backend { Jit, Interpreter };
 
-// "jit" or "interp"; throws InputError otherwise or when the JIT is not built in.
+// "auto" (the JIT when built in, else the interpreter), "jit" or "interp";
+// throws InputError otherwise, or for "jit" when the JIT is not built in.
 Backend parseBackend(const std::string& name);
 bool jitAvailable();
 

@@ -11,7 +11,7 @@ void addSearchOptions(CLI::App& command, SearchOptions& o) {
                      "Ruin heuristic, repeatable: a built-in (concentric, sequential; default: both, as AILS-II) "
                      "or a .rh file, with parameter settings as FILE.rh:name=value,name=value")
       ->group("Search");
-  command.add_option("--backend", o.backend, "How .rh heuristics run: jit or interp")->capture_default_str()
+  command.add_option("--backend", o.backend, "How .rh heuristics run: auto (the JIT when built in), jit or interp")->capture_default_str()
       ->group("Search");
   command.add_option("--fuel", o.fuel, "Loop iterations a .rh heuristic may run per call")->capture_default_str()
       ->check(CLI::Range(1LL, 1LL << 50))->group("Search");

@@ -18,7 +18,7 @@ namespace ails::app {
 struct SearchOptions {
   solver::AilsParams params;
   std::vector<std::string> ruins{"concentric", "sequential"};
-  std::string backend = "jit";
+  std::string backend = "auto";
   long long fuel = dsl::kDefaultFuel;
   bool noRound = false;
   solver::ReadOptions readOptions() const { return {!noRound}; }
