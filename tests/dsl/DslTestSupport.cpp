@@ -25,7 +25,7 @@ solver::Instance withoutDenseMatrix(const solver::Instance& instance) {
 std::string describe(const RunRecord& r) {
   std::string s = std::string("status ") + statusCode(r.status) + " site " + std::to_string(r.site) + " fuel " +
                   std::to_string(r.fuelUsed) + " selection";
-  for (int c : r.selection) s += " " + std::to_string(c);
+  for (int c : r.selection) s.append(" ").append(std::to_string(c));
   return s + " next-random " + std::to_string(r.randomAfter);
 }
 

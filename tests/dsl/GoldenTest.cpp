@@ -54,7 +54,7 @@ std::string outcomeText(const RunRecord& r, const CheckedProgram& program) {
     s += " at " + std::to_string(at.line) + ":" + std::to_string(at.column);
   }
   s += "\nselection:";
-  for (int c : r.selection) s += " " + std::to_string(c);
+  for (int c : r.selection) s.append(" ").append(std::to_string(c));
   return s + "\n";
 }
 

@@ -54,12 +54,12 @@ class Generator {
  private:
   bool chance(int percent) { return random_.below(100) < percent; }
   void line(int depth, const std::string& text) { out_ += std::string(depth * 4, ' ') + text + "\n"; }
-  std::string fresh() { return "v" + std::to_string(counter_++); }
+  std::string fresh() { return std::string("v").append(std::to_string(counter_++)); }
 
   std::string literal(T type) {
     switch (type) {
       case T::Int: return std::to_string(random_.below(7) - 2);
-      case T::Float: return std::to_string(random_.below(40) - 10) + "." + std::to_string(random_.below(10));
+      case T::Float: return std::to_string(random_.below(40) - 10).append(".").append(std::to_string(random_.below(10)));
       default: return chance(50) ? "true" : "false";
     }
   }
