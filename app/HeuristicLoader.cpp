@@ -6,6 +6,7 @@
 #include "jit/Jit.h"
 #endif
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -49,6 +50,9 @@ RuinSpec parseRuinSpec(const std::string& value) {
 }
 
 std::string readHeuristicFile(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw solver::InputError(path + ": " + (std::filesystem::exists(path, error) ? "not a regular file" : "no such file"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw solver::InputError(path + ": cannot open the heuristic file");
   std::string text;
