@@ -484,15 +484,15 @@ class Lowering {
 
   llvm::Value* selectInline(llvm::Value* c) {
     // dsl::selectCustomer: if (c == 0 || stamps[c] == stamp) false; else mark, append, true
-    llvm::Value* flag = b_.CreateGEP(i32_, stamps_, c);
+    llvm::Value* mark = b_.CreateGEP(i32_, stamps_, c);
     llvm::Value* taken = b_.CreateOr(b_.CreateICmpEQ(c, b_.getInt64(0)),
-                                     b_.CreateICmpEQ(b_.CreateLoad(i32_, flag), stamp_));
+                                     b_.CreateICmpEQ(b_.CreateLoad(i32_, mark), stamp_));
     llvm::BasicBlock* before = b_.GetInsertBlock();
     llvm::BasicBlock* add = newBlock("select.add");
     llvm::BasicBlock* join = newBlock("select.end");
     b_.CreateCondBr(taken, join, add);
     b_.SetInsertPoint(add);
-    b_.CreateStore(stamp_, flag);
+    b_.CreateStore(stamp_, mark);
     llvm::Value* count = b_.CreateLoad(i64_, count_);
     b_.CreateStore(b_.CreateTrunc(c, i32_), b_.CreateGEP(i32_, selection_, count));
     b_.CreateStore(b_.CreateAdd(count, b_.getInt64(1)), count_);
