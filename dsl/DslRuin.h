@@ -36,7 +36,6 @@ class DslRuin : public solver::RuinHeuristic {
   std::string lastFault() const override;
 
   const RunOutcome& lastOutcome() const { return last_; }
-  const CheckedProgram& program() const { return *program_; }
   // "file.rh:3:9: R1 loop budget exhausted ..." for an outcome.
   std::string describe(const RunOutcome& outcome) const;
 

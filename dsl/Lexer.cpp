@@ -263,7 +263,6 @@ class Lexer {
         return false;
       }
       t.intValue = static_cast<std::int64_t>(v);  // 2^63 wraps to INT64_MIN; the parser negates it back
-      t.text = text;
     }
     return true;
   }
