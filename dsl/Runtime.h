@@ -2,8 +2,8 @@
 // The runtime ABI shared by the interpreter and the JIT: the context a
 // heuristic runs against (the solver's flat arrays, the selection, the fuel)
 // and the few functions compiled code may call. These functions are the only
-// symbols the JIT exposes to generated code. The layout of RhContext is read
-// by generated code (jit/Lowering.cpp), so fields are only appended.
+// symbols the JIT exposes to generated code. Generated code reads RhContext
+// through offsetof (jit/Lowering.cpp), so it must stay a standard-layout struct.
 
 #include <cstdint>
 

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <stdexcept>
+#include <type_traits>
 
 namespace ails::jit {
 namespace {
@@ -20,6 +21,8 @@ using dsl::RuntimeStatus;
 using dsl::Stmt;
 using dsl::TokenKind;
 using dsl::Type;
+
+static_assert(std::is_standard_layout_v<RhContext>, "generated code reads RhContext through offsetof");
 
 class Lowering {
  public:
