@@ -122,35 +122,38 @@ class Run {
     return Flow::Normal;
   }
 
+  // One pass of a for loop with its variable at `value`, then the back edge.
+  // False when the loop ends here; `out` is then the flow to pass on.
+  bool iteration(const Stmt& s, std::int64_t value, Flow& out) {
+    slots_[s.slot].i = value;
+    if (!continues(block(s.body), out)) return false;
+    if (burn(s.site)) return true;
+    out = Flow::Fault;
+    return false;
+  }
+
   Flow forLoop(const Stmt& s) {
     Flow out = Flow::Normal;
-    Value& variable = slots_[s.slot];
     switch (s.loopSource) {
       case LoopSource::Neighbours: {
         const std::int64_t centre = eval(*s.loopArgs[0]).i;
         if (failed()) return Flow::Fault;
         const std::int32_t* row = ctx_.neighbours + centre * ctx_.k;
         for (std::int64_t i = 0; i < ctx_.k; ++i) {
-          variable.i = row[i];
-          if (!continues(block(s.body), out)) break;
-          if (!burn(s.site)) return Flow::Fault;
+          if (!iteration(s, row[i], out)) break;
         }
         return out;
       }
       case LoopSource::Customers:
         for (std::int64_t c = 1; c <= ctx_.numCustomers; ++c) {
-          variable.i = c;
-          if (!continues(block(s.body), out)) break;
-          if (!burn(s.site)) return Flow::Fault;
+          if (!iteration(s, c, out)) break;
         }
         return out;
       case LoopSource::RouteCustomers: {
         const std::int64_t route = eval(*s.loopArgs[0]).i;
         if (failed()) return Flow::Fault;
         for (std::int64_t c = ctx_.routeFirst[route]; c != 0; c = ctx_.succ[c]) {
-          variable.i = c;
-          if (!continues(block(s.body), out)) break;
-          if (!burn(s.site)) return Flow::Fault;
+          if (!iteration(s, c, out)) break;
         }
         return out;
       }
@@ -160,9 +163,7 @@ class Run {
         const std::int64_t hi = eval(*s.loopArgs[1]).i;
         if (failed()) return Flow::Fault;
         for (std::int64_t i = lo; i < hi; ++i) {
-          variable.i = i;
-          if (!continues(block(s.body), out)) break;
-          if (!burn(s.site)) return Flow::Fault;
+          if (!iteration(s, i, out)) break;
         }
         return out;
       }

@@ -224,11 +224,7 @@ class Lowering {
         b_.SetInsertPoint(header);
         b_.CreateCondBr(expr(*s.value), body, done);
         b_.SetInsertPoint(body);
-        loops_.push_back({latch, done});
-        block(s.body);
-        loops_.pop_back();
-        if (!terminated()) b_.CreateBr(latch);
-        b_.SetInsertPoint(latch);
+        loopBody(s.body, latch, done);
         burn(s.site);
         b_.CreateBr(header);
         b_.SetInsertPoint(done);
@@ -239,6 +235,16 @@ class Lowering {
       case Stmt::Kind::Continue: b_.CreateBr(loops_.back().continueTo); return;
       case Stmt::Kind::Return: b_.CreateBr(exit_); return;
     }
+  }
+
+  // A loop's body: `continue` goes to `latch`, `break` to `breakTo`; leaves
+  // the builder at the latch.
+  void loopBody(const dsl::Block& body, llvm::BasicBlock* latch, llvm::BasicBlock* breakTo) {
+    loops_.push_back({latch, breakTo});
+    block(body);
+    loops_.pop_back();
+    if (!terminated()) b_.CreateBr(latch);
+    b_.SetInsertPoint(latch);
   }
 
   static bool containsLoop(const dsl::Block& statements) {
@@ -286,11 +292,7 @@ class Lowering {
     b_.SetInsertPoint(body);
     b_.CreateStore(element(counter), slots_[s.slot]);
     llvm::BasicBlock* exitByBreak = newBlock("for.break");
-    loops_.push_back({latch, exitByBreak});
-    block(s.body);
-    loops_.pop_back();
-    if (!terminated()) b_.CreateBr(latch);
-    b_.SetInsertPoint(latch);
+    loopBody(s.body, latch, exitByBreak);
     if (bulkFuel)
       b_.CreateStore(b_.CreateSub(b_.CreateLoad(i64_, fuel_), b_.getInt64(1)), fuel_);
     else
