@@ -46,6 +46,7 @@ if(AILS_WITH_JIT)
   add_subdirectory(jit)
 endif()
 add_subdirectory(app)
+add_subdirectory(evolve)
 
 if(AILS_BUILD_TESTS)
   add_subdirectory(bench)

@@ -2,6 +2,7 @@
 
 #include "app/BenchReport.h"
 #include "app/BestKnown.h"
+#include "app/InstancePaths.h"
 #include "app/ProgressLine.h"
 #include "app/Protocols.h"
 #include "solver/Ails.h"
@@ -29,20 +30,6 @@ namespace ails::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string defaultInstancesDir() {
-  if (const char* env = std::getenv("AILS_INSTANCES")) return env;
-  for (const char* candidate : {"../shared/instances", "../../shared/instances", "instances"})
-    if (fs::exists(fs::path(candidate) / "bks.csv") || fs::exists(fs::path(candidate) / "X")) return candidate;
-  return "../shared/instances";
-}
-
-std::string findInstance(const std::string& dir, const std::string& name) {
-  for (const fs::path& p : {fs::path(dir) / "X" / (name + ".vrp"), fs::path(dir) / "AGS" / (name + ".vrp"),
-                            fs::path(dir) / (name + ".vrp"), fs::path(name)})
-    if (fs::exists(p)) return p.string();
-  throw solver::InputError("instance " + name + " not found under " + dir + " (set --instances-dir)");
-}
 
 std::string clock(double seconds) {
   char buf[32];

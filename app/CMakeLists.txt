@@ -12,6 +12,9 @@ add_executable(ails
   BenchReport.cpp
   BestKnown.cpp
   CheckSolutionCommand.cpp
+  EvolveCommand.cpp
+  EvolveReport.cpp
+  InstancePaths.cpp
   ProgressLine.cpp
   Protocols.cpp
   SearchOptions.cpp
@@ -19,7 +22,7 @@ add_executable(ails
   Svg.cpp
   main.cpp
 )
-target_link_libraries(ails PRIVATE ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(ails PRIVATE ails_evolve ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(ails-dsl DslMain.cpp)
 target_link_libraries(ails-dsl PRIVATE ails_loader CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -115,12 +115,17 @@ void writeCurves(const std::string& path, const std::vector<Curve>& curves, cons
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const auto& c = curves[i];
     if (c.points.empty()) continue;
-    svg << "<polyline fill='none' stroke-width='1.6' stroke='" << colour(static_cast<int>(i)) << "' points='";
-    for (std::size_t k = 0; k < c.points.size(); ++k) {
-      if (k) svg << px(c.points[k].first) << ',' << py(c.points[k - 1].second) << ' ';
-      svg << px(c.points[k].first) << ',' << py(c.points[k].second) << ' ';
+    if (c.dots) {
+      for (auto [x, y] : c.points)
+        svg << "<circle cx='" << px(x) << "' cy='" << py(y) << "' r='2.5' fill='" << colour(static_cast<int>(i)) << "'/>\n";
+    } else {
+      svg << "<polyline fill='none' stroke-width='1.6' stroke='" << colour(static_cast<int>(i)) << "' points='";
+      for (std::size_t k = 0; k < c.points.size(); ++k) {
+        if (k) svg << px(c.points[k].first) << ',' << py(c.points[k - 1].second) << ' ';
+        svg << px(c.points[k].first) << ',' << py(c.points[k].second) << ' ';
+      }
+      svg << px(maxX) << ',' << py(c.points.back().second) << "'/>\n";
     }
-    svg << px(maxX) << ',' << py(c.points.back().second) << "'/>\n";
     svg << "<text x='" << width - right + 10 << "' y='" << top + 16 * (i + 1) << "' fill='"
         << colour(static_cast<int>(i)) << "'>" << escape(c.label) << "</text>\n";
   }

@@ -16,8 +16,9 @@ void writeRouteMap(const std::string& path, const solver::Instance& instance, co
 struct Curve {
   std::string label;
   std::vector<std::pair<double, double>> points;  // (x, y), x increasing
+  bool dots = false;  // points only, not a step line
 };
-// A step plot of each curve (the value holds until the next point).
+// A step plot of each curve (the value holds until the next point), or its dots.
 void writeCurves(const std::string& path, const std::vector<Curve>& curves, const std::string& title,
                  const std::string& xLabel, const std::string& yLabel);
 

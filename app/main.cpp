@@ -3,6 +3,7 @@
 #include "app/BenchCommand.h"
 #include "app/CheckSolutionCommand.h"
 #include "app/ErrorReporting.h"
+#include "app/EvolveCommand.h"
 #include "app/SolveCommand.h"
 #include "solver/InputError.h"
 
@@ -17,14 +18,19 @@ int main(int argc, char** argv) {
   SolveArgs solve;
   BenchArgs bench;
   CheckSolutionArgs check;
+  EvolveArgs evolve;
   CLI::App* solveCommand = addSolveCommand(app, solve);
   CLI::App* benchCommand = addBenchCommand(app, bench);
   CLI::App* checkCommand = addCheckSolutionCommand(app, check);
+  const EvolveCommands evolveCommands = addEvolveCommands(app, evolve);
   CLI11_PARSE(app, argc, argv);
   return runReportingErrors([&] {
     if (solveCommand->parsed()) return runSolve(solve);
     if (benchCommand->parsed()) return runBench(bench);
     if (checkCommand->parsed()) return runCheckSolution(check);
+    if (evolveCommands.report->parsed()) return runEvolveReport(evolve);
+    if (evolveCommands.exportBest->parsed()) return runEvolveExport(evolve);
+    if (evolveCommands.run->parsed()) return runEvolve(evolve);
     return 0;
   });
 }

@@ -64,3 +64,21 @@ add_test(NAME cli.dsl_tool_and_solve_with_rh
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DINSTANCE=${X101}
           -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DHAVE_JIT=${HAVE_JIT}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_dsl.cmake)
+
+add_executable(evolve_tests
+  dsl/DslTestSupport.cpp
+  dsl/GbnfRecognizer.cpp
+  evolve/EvolutionTest.cpp
+  evolve/LlmClientTest.cpp
+  evolve/LoopbackServer.cpp
+  evolve/OfflineGeneratorTest.cpp
+  evolve/PromptsTest.cpp
+)
+target_link_libraries(evolve_tests PRIVATE ails_evolve nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(evolve_tests PRIVATE AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances"
+                                                AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AILS_BINARY="$<TARGET_FILE:ails>")
+add_dependencies(evolve_tests ails)
+gtest_discover_tests(evolve_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME cli.evolve_report_export_resume
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DDIR=${PROJECT_SOURCE_DIR}/instances
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)

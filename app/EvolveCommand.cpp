@@ -1,0 +1,252 @@
+#include "app/EvolveCommand.h"
+
+#include "app/BestKnown.h"
+#include "app/EvolveReport.h"
+#include "app/HeuristicLoader.h"
+#include "app/InstancePaths.h"
+#include "app/Protocols.h"
+#include "evolve/Archive.h"
+#include "evolve/Evolution.h"
+#include "evolve/LlmGenerator.h"
+#include "evolve/OfflineGenerator.h"
+#include "evolve/SeedHeuristics.h"
+#include "solver/InputError.h"
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <thread>
+
+#include <unistd.h>
+
+namespace ails::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+evolve::Evolution* runningEvolution = nullptr;
+
+void onInterrupt(int) {
+  if (runningEvolution) runningEvolution->requestStop();
+}
+
+std::string clock(double seconds) {
+  char buf[32];
+  const long s = static_cast<long>(std::max(0.0, seconds));
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+void drawProgress(const evolve::EvolutionProgress& p) {
+  char best[32] = "-", worst[32] = "-";
+  if (p.best) std::snprintf(best, sizeof best, "%.3f%%", *p.best);
+  if (p.worst) std::snprintf(worst, sizeof worst, "%.3f%%", *p.worst);
+  std::fprintf(stderr, "\r\033[Kgeneration %d/%d | done %d, queued %d | candidates %d | best %s, worst in population %s | tokens %lld | CPU %s | left ~%s",
+               p.generation, p.generations, p.done, p.queued, p.totalCandidates, best, worst, p.tokens,
+               clock(p.cpuSeconds).c_str(), clock(p.secondsLeft).c_str());
+  std::fflush(stderr);
+}
+
+// Resolves names, budgets and seed heuristics into the configuration the archive stores.
+evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
+  evolve::EvolveConfig c = a.config;
+  const std::string dir = a.instancesDir.empty() ? defaultInstancesDir() : a.instancesDir;
+  std::vector<std::string> names = a.instanceNames;
+  if (names.empty()) names = findProtocol("TRAIN10")->instances;
+  for (const auto& name : names) {
+    const std::string path = fs::absolute(findInstance(dir, name)).string();
+    const std::string stem = fs::path(path).stem().string();
+    const auto bks = lookUpBestKnown(path, stem);
+    if (!bks) throw solver::InputError("instance " + stem + ": no best-known cost (bks.csv or .sol beside it)");
+    c.instances.push_back({stem, path, *bks});
+  }
+  if (a.seconds > 0) c.budget = {0, a.seconds, c.budget.fuel};
+  else c.budget.iterations = a.iterations;
+  c.earlyStop = !a.noEarlyStop;
+  if (a.seedHeuristics.empty()) {
+    for (const auto& s : evolve::builtinSeeds()) {
+      c.seedNames.push_back(s.name);
+      c.seedSources.push_back(s.text);
+    }
+  } else {
+    for (const auto& path : a.seedHeuristics) {
+      loadProgram(path);  // a seed that does not check is an error now, not a silent skip
+      c.seedNames.push_back(fs::path(path).filename().string());
+      c.seedSources.push_back(readHeuristicFile(path));
+    }
+  }
+  for (const auto& op : c.operators)
+    if (!evolve::parseOperator(op)) throw solver::InputError("--operators: unknown operator " + op + " (O1, O2, O3, O4)");
+  if (c.operators.empty()) throw solver::InputError("--operators: at least one operator");
+  if (c.backend == "jit" && !jitAvailable()) c.backend = "interp";
+  return c;
+}
+
+}  // namespace
+
+EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
+  evolve::EvolveConfig& c = a.config;
+  CLI::App* cmd = app.add_subcommand(
+      "evolve",
+      "Evolve ruin heuristics (.rh) as AILS-AHD does: a population improved by operators O1-O4, each candidate "
+      "scored by the mean gap of AILS runs on training instances. Offline (no LLM) unless --llm-url is given. "
+      "Options may also come from a TOML file (--config), one key per long option name under [evolve].");
+  // CLI11 reads configuration files at the top level only; fallthrough lets
+  // `ails evolve --config run.toml` reach it.
+  app.set_config("--config", "", "Read options from a TOML file: keys are long option names, in a section per command ([evolve])");
+  cmd->fallthrough();
+  cmd->add_option("--archive", a.archive, "SQLite archive that records the whole run")->capture_default_str();
+  cmd->add_flag("--resume", a.resume, "Continue the run recorded in --archive (its configuration is used)");
+  cmd->add_option("--replay", c.replayFrom,
+                  "Repeat the run recorded in this archive, taking the LLM's answers from it (no LLM needed)");
+  cmd->add_option("--population", c.populationSize, "Population size")->capture_default_str()->check(CLI::Range(2, 1000));
+  cmd->add_option("--generations", c.generations, "Generations after the initial population")
+      ->capture_default_str()->check(CLI::Range(0, 1000));
+  cmd->add_option("--offspring-per-operator", c.offspringPerOperator,
+                  "Offspring each operator makes per generation (default: the population size, as the paper)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--operators", c.operators, "Operators to use, among O1 O2 O3 O4")->delimiter(',')->capture_default_str();
+  cmd->add_option("--parents-shown", c.parentsShown, "Parents an O1 or O2 request gets")->capture_default_str()
+      ->check(CLI::Range(1, 10));
+  cmd->add_option("--parent-selection", c.parentSelection,
+                  "proportional: probability proportional to 1/fitness (the paper); rank: EoH's 1/(rank + N)")
+      ->capture_default_str()->check(CLI::IsMember({"proportional", "rank"}));
+  cmd->add_option("--diversity-slots", c.diversitySlots,
+                  "Population places given to random non-elite candidates, for diversity")->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  cmd->add_option("--instance", a.instanceNames, "Training instances (default: the paper's 10, protocol TRAIN10)")
+      ->delimiter(',');
+  cmd->add_option("--instances-dir", a.instancesDir, "Folder with X/ and bks.csv (default: $AILS_INSTANCES or ../shared/instances)");
+  cmd->add_option("--seeds", c.seeds, "Solver seeds per training instance")->delimiter(',')->capture_default_str();
+  cmd->add_option("--iterations", a.iterations, "AILS iterations per evaluation run (reproducible fitness)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--time", a.seconds, "Seconds per evaluation run instead of iterations (fitness then depends on load)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--fuel", c.budget.fuel, "Loop back edges allowed per ruin call")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--backend", c.backend, "jit or interp")->capture_default_str()->check(CLI::IsMember({"jit", "interp"}));
+  cmd->add_flag("--no-early-stop", a.noEarlyStop, "Evaluate every candidate on every run");
+  cmd->add_option("--early-stop-floor", c.earlyStopFloor,
+                  "The paper's p: a run worse than the worst member's stops the evaluation with probability in [p, p + 0.1]")
+      ->capture_default_str()->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--seed-heuristic", a.seedHeuristics,
+                  "Initial .rh heuristics (repeatable; default: AILS-II's concentric and sequential)");
+  cmd->add_option("--seed", c.seed, "Seed of the evolution's own random choices")->capture_default_str();
+  cmd->add_option("--jobs,-j", a.jobs, "Parallel evaluations (default: one per core)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--llm-url", c.llm.baseUrl,
+                  "OpenAI-compatible endpoint, e.g. http://127.0.0.1:8080/v1 (llama.cpp), http://127.0.0.1:11434/v1 "
+                  "(Ollama), a vLLM server or a hosted API; without it the offline generator is used");
+  cmd->add_option("--llm-model", c.llm.model, "Model name sent with each request")->capture_default_str();
+  cmd->add_option("--llm-key-env", c.llm.apiKeyEnv, "Environment variable holding the API key (unset: no key sent)")
+      ->capture_default_str();
+  cmd->add_option("--llm-temperature", c.llm.temperature, "Sampling temperature")->capture_default_str();
+  cmd->add_option("--llm-max-tokens", c.llm.maxTokens, "Completion token limit per request")->capture_default_str();
+  cmd->add_option("--llm-timeout", c.llm.timeoutSeconds, "Seconds per request before it is retried")->capture_default_str();
+  cmd->add_option("--llm-retries", c.llm.retries, "Retries of a failed request (backoff, honouring Retry-After)")
+      ->capture_default_str()->check(CLI::Range(0, 20));
+  cmd->add_option("--llm-concurrency", c.llm.concurrency, "Requests in flight at once")->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--llm-grammar", c.llm.grammar,
+                  "Grammar-constrained decoding with grammar/rh.gbnf: none, llama (llama.cpp's \"grammar\") or vllm "
+                  "(\"guided_grammar\")")
+      ->capture_default_str()->check(CLI::IsMember({"none", "llama", "vllm"}));
+  cmd->add_option("--repair-turns", c.llm.repairTurns, "Times an answer that does not check is sent back with its errors")
+      ->capture_default_str()->check(CLI::Range(0, 10));
+  cmd->add_option("--prescreen-votes", c.prescreenVotes,
+                  "The paper's Vote-n: n LLM judgements before evaluating a candidate (0: off; needs --llm-url)")
+      ->capture_default_str()->check(CLI::Range(0, 15));
+  cmd->add_option("--prescreen-audit", c.prescreenAudit,
+                  "Share of candidates voted down that are evaluated anyway, to measure the vote's precision")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--quiet,-q", a.quiet, "No progress line");
+
+  CLI::App* report = cmd->add_subcommand("report", "Per-generation fitness, operator rates, tokens, CPU time, pre-screen precision");
+  report->add_option("archive", a.target, "The run's archive")->required();
+  report->add_option("--svg", a.svg, "Write the convergence plot (fitness vs samples) here");
+  CLI::App* exportBest = cmd->add_subcommand("export", "Write the best evaluated heuristics as .rh files");
+  exportBest->add_option("archive", a.target, "The run's archive")->required();
+  exportBest->add_option("--top,-k", a.top, "How many")->capture_default_str()->check(CLI::Range(1, 10000));
+  exportBest->add_option("--out", a.outDir, "Folder to write them to")->capture_default_str();
+  return {cmd, report, exportBest};
+}
+
+int runEvolve(EvolveArgs& a) {
+  std::optional<evolve::Archive> archive;
+  evolve::EvolveConfig config;
+  if (a.resume) {
+    archive.emplace(evolve::Archive::open(a.archive));
+    config = evolve::configFromJson(archive->config());
+  } else if (!a.config.replayFrom.empty()) {
+    const evolve::Archive recorded = evolve::Archive::open(a.config.replayFrom);
+    config = evolve::configFromJson(recorded.config());
+    config.replayFrom = a.config.replayFrom;
+    archive.emplace(evolve::Archive::create(a.archive, evolve::toJson(config)));
+  } else {
+    config = buildConfig(a);
+    if (config.prescreenVotes > 0 && config.llm.baseUrl.empty())
+      throw solver::InputError("--prescreen-votes needs an LLM (--llm-url)");
+    archive.emplace(evolve::Archive::create(a.archive, evolve::toJson(config)));
+  }
+  std::unique_ptr<evolve::Generator> generator;
+  std::unique_ptr<evolve::LlmGenerator> llm;
+  if (!config.replayFrom.empty() || !config.llm.baseUrl.empty()) llm = std::make_unique<evolve::LlmGenerator>(config, *archive);
+  else generator = std::make_unique<evolve::OfflineGenerator>();
+  const int workers = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  evolve::Evolution evolution(*archive, config, llm ? static_cast<evolve::Generator&>(*llm) : *generator,
+                              llm ? llm.get() : nullptr, workers);
+  runningEvolution = &evolution;
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  evolve::EvolutionHooks hooks;
+  const bool show = !a.quiet;
+  if (show) hooks.progress = drawProgress;
+  if (llm) hooks.tokens = [&] { return llm->tokensUsed(); };
+  evolution.run(hooks);
+  runningEvolution = nullptr;
+  if (show) std::fputc('\n', stderr);
+  std::cout << summarizeEvolution(*archive);
+  return 0;
+}
+
+int runEvolveReport(const EvolveArgs& a) {
+  const evolve::Archive archive = evolve::Archive::open(a.target);
+  std::cout << evolutionReport(archive);
+  if (!a.svg.empty()) {
+    writeEvolutionSvg(archive, a.svg);
+    std::cout << "convergence plot: " << a.svg << '\n';
+  }
+  return 0;
+}
+
+int runEvolveExport(const EvolveArgs& a) {
+  const evolve::Archive archive = evolve::Archive::open(a.target);
+  auto candidates = archive.candidates();
+  std::vector<evolve::CandidateRecord> ranked;
+  for (auto& c : candidates)
+    if (c.fitness) ranked.push_back(c);
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return *x.fitness < *y.fitness; });
+  if (ranked.empty()) throw solver::InputError(a.target + ": no evaluated heuristic to export");
+  fs::create_directories(a.outDir);
+  for (int k = 0; k < std::min<int>(a.top, static_cast<int>(ranked.size())); ++k) {
+    const auto& c = ranked[k];
+    const auto program = evolve::checkSource(c.source, "candidate.rh");
+    const fs::path path = fs::path(a.outDir) / ("rank" + std::to_string(k + 1) + "-" + program->program.name + ".rh");
+    std::ofstream out(path);
+    char fitness[64];
+    std::snprintf(fitness, sizeof fitness, "%.4f", *c.fitness);
+    out << "# Evolved by `ails evolve` (archive " << fs::path(a.target).filename().string() << ", candidate #" << c.id
+        << ", generation " << c.generation << ", " << c.op << ")\n# Training fitness (mean gap): " << fitness << " %\n";
+    std::string description = c.description;
+    std::replace(description.begin(), description.end(), '\n', ' ');
+    if (!description.empty()) out << "# " << description << '\n';
+    out << c.source;
+    if (!out) throw solver::InputError(path.string() + ": cannot write");
+    std::cout << path.string() << "  " << fitness << " %\n";
+  }
+  return 0;
+}
+
+}  // namespace ails::app

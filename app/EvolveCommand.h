@@ -1,0 +1,44 @@
+#pragma once
+// `ails evolve`: the paper's automatic heuristic design (run, resume,
+// replay), and `ails evolve report` / `ails evolve export` on its archive.
+
+#include "evolve/EvolveConfig.h"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ails::app {
+
+struct EvolveArgs {
+  evolve::EvolveConfig config;
+  std::string archive = "evolve.sqlite";
+  bool resume = false;
+  std::vector<std::string> instanceNames;
+  std::string instancesDir;
+  std::vector<std::string> seedHeuristics;
+  long long iterations = 1000;
+  double seconds = 0;
+  int jobs = 0;
+  bool noEarlyStop = false;
+  bool quiet = false;
+  // report / export
+  std::string target;
+  std::string svg;
+  int top = 3;
+  std::string outDir = ".";
+};
+
+struct EvolveCommands {
+  CLI::App* run;
+  CLI::App* report;
+  CLI::App* exportBest;
+};
+
+EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& args);
+int runEvolve(EvolveArgs& args);
+int runEvolveReport(const EvolveArgs& args);
+int runEvolveExport(const EvolveArgs& args);
+
+}  // namespace ails::app

@@ -1,0 +1,16 @@
+#pragma once
+// What `ails evolve` prints at the end and `ails evolve report` prints from an
+// archive: per-generation fitness, per-operator rates, cost, pre-screen
+// precision; and the convergence plot (fitness vs samples, the paper's figure).
+
+#include "evolve/Archive.h"
+
+#include <string>
+
+namespace ails::app {
+
+std::string summarizeEvolution(const evolve::Archive& archive);
+std::string evolutionReport(const evolve::Archive& archive);
+void writeEvolutionSvg(const evolve::Archive& archive, const std::string& path);
+
+}  // namespace ails::app

@@ -1,0 +1,105 @@
+#pragma once
+// The run's archive: one SQLite file (WAL journal) holding the configuration,
+// every LLM exchange, every candidate with its parents, operator, source and
+// diagnostics, every evaluation run, the pre-screen votes and each
+// generation's population. Each record is committed when it is made, so a
+// run killed at any moment resumes from what is there. Thread-safe.
+
+#include "evolve/Evaluator.h"
+
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace ails::evolve {
+
+struct CandidateRecord {
+  long long id = 0;
+  int generation = 0;
+  int slot = 0;
+  std::string op;                 // O1..O4, or "seed"
+  std::vector<long long> parents;
+  std::string source;             // empty when the generator gave nothing valid
+  std::string description;
+  std::string identity;           // canonical text under a fixed name
+  std::string status;             // see CandidateStatus in Evolution.h
+  std::string diagnostics;        // check errors or the fault that disqualified it
+  std::string probe;              // behavioural signature
+  long long duplicateOf = 0;
+  int attempts = 0;
+  std::optional<double> fitness;  // mean gap %, only for fully evaluated candidates
+};
+
+struct EvaluationRecord {
+  long long candidate = 0;
+  int job = 0;
+  std::string instance;
+  std::uint64_t seed = 0;
+  JobResult result;
+};
+
+struct LlmCallRecord {
+  int generation = 0;
+  int slot = 0;
+  std::string purpose;  // generate, repair, vote
+  int turn = 0;
+  std::string request;  // the JSON body sent
+  std::string answer;   // the assistant's text
+  long long promptTokens = 0;
+  long long completionTokens = 0;
+  double seconds = 0;
+  std::string error;
+};
+
+struct PrescreenRecord {
+  long long candidate = 0;
+  int votesYes = 0;
+  int votes = 0;
+  bool evaluate = true;  // the decision
+  bool audited = false;  // evaluated although the vote said no, to measure precision
+};
+
+class Archive {
+ public:
+  // Creates a new archive; throws InputError when `path` already holds one.
+  static Archive create(const std::string& path, const std::string& configJson);
+  // Opens an existing archive; throws InputError when there is none.
+  static Archive open(const std::string& path);
+  Archive(Archive&& other) noexcept;
+  Archive& operator=(Archive&&) = delete;
+  ~Archive();
+
+  const std::string& path() const { return path_; }
+  std::string config() const;
+
+  long long insertCandidate(const CandidateRecord& record);
+  void updateCandidate(const CandidateRecord& record);  // status, diagnostics, probe, duplicateOf, fitness
+  std::optional<CandidateRecord> candidate(int generation, int slot) const;
+  std::vector<CandidateRecord> candidates() const;  // in id order
+
+  void insertEvaluation(const EvaluationRecord& record);
+  std::vector<EvaluationRecord> evaluations(long long candidate) const;  // in job order
+  std::vector<EvaluationRecord> allEvaluations() const;
+
+  void insertLlmCall(const LlmCallRecord& record);
+  std::vector<LlmCallRecord> llmCalls() const;
+
+  void recordPrescreen(const PrescreenRecord& record);
+  std::vector<PrescreenRecord> prescreens() const;
+
+  void savePopulation(int generation, const std::vector<long long>& members);
+  std::optional<std::vector<long long>> population(int generation) const;
+
+ private:
+  Archive(std::string path, sqlite3* db);
+  void exec(const std::string& sql) const;
+
+  std::string path_;
+  sqlite3* db_;
+  mutable std::mutex mutex_;
+};
+
+}  // namespace ails::evolve

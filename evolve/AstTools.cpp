@@ -1,0 +1,152 @@
+#include "evolve/AstTools.h"
+
+namespace ails::evolve {
+using dsl::Block;
+using dsl::Expr;
+using dsl::ExprPtr;
+using dsl::Stmt;
+using dsl::StmtPtr;
+using dsl::Type;
+
+ExprPtr cloneExpr(const Expr& e) {
+  auto copy = std::make_unique<Expr>();
+  copy->kind = e.kind;
+  copy->range = e.range;
+  copy->intValue = e.intValue;
+  copy->floatValue = e.floatValue;
+  copy->boolValue = e.boolValue;
+  copy->name = e.name;
+  copy->op = e.op;
+  copy->height = e.height;
+  copy->type = e.type;
+  copy->operandType = e.operandType;
+  copy->slot = e.slot;
+  copy->builtin = e.builtin;
+  copy->site = e.site;
+  for (const auto& a : e.args) copy->args.push_back(cloneExpr(*a));
+  return copy;
+}
+
+namespace {
+
+StmtPtr cloneStmt(const Stmt& s) {
+  auto copy = std::make_unique<Stmt>();
+  copy->kind = s.kind;
+  copy->range = s.range;
+  copy->name = s.name;
+  copy->nameRange = s.nameRange;
+  copy->op = s.op;
+  if (s.value) copy->value = cloneExpr(*s.value);
+  if (s.index) copy->index = cloneExpr(*s.index);
+  copy->body = cloneBlock(s.body);
+  copy->elseBody = cloneBlock(s.elseBody);
+  copy->loopFunction = s.loopFunction;
+  for (const auto& a : s.loopArgs) copy->loopArgs.push_back(cloneExpr(*a));
+  copy->loopRange = s.loopRange;
+  copy->slot = s.slot;
+  copy->site = s.site;
+  copy->loopSource = s.loopSource;
+  return copy;
+}
+
+Type loopVariableType(dsl::LoopSource source) {
+  return source == dsl::LoopSource::Range ? Type::Int : Type::Customer;
+}
+
+class SiteCollector {
+ public:
+  explicit SiteCollector(TreeSites& out) : out_(out) {}
+
+  void program(dsl::Program& p) {
+    scope_.push_back({"omega", Type::Int, false});
+    for (const auto& param : p.params) scope_.push_back({param.name, param.type, false});
+    block(p.body, false);
+  }
+
+ private:
+  void expr(ExprPtr& e) {
+    // Promotions are the checker's: the site is the promoted operand.
+    if (e->kind == Expr::Kind::ToFloat) {
+      expr(e->args[0]);
+      return;
+    }
+    if (!dsl::isArray(e->type) && e->type != Type::Void) out_.exprs.push_back({&e, e->type, scope_});
+    for (auto& a : e->args) expr(a);
+  }
+
+  void block(Block& b, bool inLoop) {
+    const std::size_t mark = scope_.size();
+    for (auto& s : b) statement(*s, inLoop);
+    out_.blocks.push_back({&b, scope_, inLoop});
+    scope_.resize(mark);
+  }
+
+  void statement(Stmt& s, bool inLoop) {
+    switch (s.kind) {
+      case Stmt::Kind::Let:
+        expr(s.value);
+        scope_.push_back({s.name, s.value->type, !dsl::isArray(s.value->type)});
+        break;
+      case Stmt::Kind::Assign:
+      case Stmt::Kind::Call:
+        expr(s.value);
+        break;
+      case Stmt::Kind::IndexAssign:
+        expr(s.index);
+        expr(s.value);
+        break;
+      case Stmt::Kind::If:
+        expr(s.value);
+        block(s.body, inLoop);
+        block(s.elseBody, inLoop);
+        break;
+      case Stmt::Kind::While:
+        expr(s.value);
+        block(s.body, true);
+        break;
+      case Stmt::Kind::For: {
+        for (auto& a : s.loopArgs) expr(a);
+        scope_.push_back({s.name, loopVariableType(s.loopSource), false});
+        block(s.body, true);
+        scope_.pop_back();
+        break;
+      }
+      case Stmt::Kind::Break:
+      case Stmt::Kind::Continue:
+      case Stmt::Kind::Return:
+        break;
+    }
+  }
+
+  TreeSites& out_;
+  std::vector<ScopedVar> scope_;
+};
+
+}  // namespace
+
+Block cloneBlock(const Block& block) {
+  Block copy;
+  for (const auto& s : block) copy.push_back(cloneStmt(*s));
+  return copy;
+}
+
+dsl::Program cloneProgram(const dsl::Program& program) {
+  dsl::Program copy;
+  copy.name = program.name;
+  copy.nameRange = program.nameRange;
+  copy.params = program.params;
+  copy.body = cloneBlock(program.body);
+  copy.slotTypes = program.slotTypes;
+  copy.sites = program.sites;
+  copy.numArrays = program.numArrays;
+  copy.arrayIndexOfSlot = program.arrayIndexOfSlot;
+  return copy;
+}
+
+TreeSites collectSites(dsl::Program& program) {
+  TreeSites sites;
+  SiteCollector(sites).program(program);
+  return sites;
+}
+
+}  // namespace ails::evolve

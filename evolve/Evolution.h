@@ -1,0 +1,103 @@
+#pragma once
+// The evolution loop (paper, "LLM-driven AHD"; EoH's generational scheme):
+// generation 0 is the seed heuristics plus O1 samples; each later generation
+// asks each operator for offspring from parents drawn from the population,
+// screens them (check, duplicate by canonical form and by probe signature,
+// probe faults, optional pre-screen vote), evaluates the rest in parallel
+// with the paper's early stopping, and keeps the best with some diversity.
+//
+// Every random choice is drawn from a stream keyed by (run seed, generation,
+// slot), and the fitness uses an iteration budget, so a run is a function of
+// its configuration (and, with an LLM, of the answers, which the archive
+// records): a killed run resumes exactly, and a replay reproduces it.
+
+#include "evolve/Archive.h"
+#include "evolve/EvolveConfig.h"
+#include "evolve/Generator.h"
+#include "evolve/Probe.h"
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ails::evolve {
+
+namespace CandidateStatus {
+constexpr const char* kGenerated = "generated";       // stored, not yet screened
+constexpr const char* kInvalid = "invalid";           // no program that checks
+constexpr const char* kDuplicate = "duplicate";       // same canonical form or probe signature as an earlier one
+constexpr const char* kFaulty = "faulty";             // faulted, or left selections short, on a probe or a run
+constexpr const char* kRejected = "rejected";         // the pre-screen vote said it would not enter
+constexpr const char* kPending = "pending";           // to be evaluated
+constexpr const char* kEarlyStopped = "early_stopped";
+constexpr const char* kEvaluated = "evaluated";
+}  // namespace CandidateStatus
+
+// The pre-screen: how many of `votes` judges expect `candidate` to beat `worst`.
+class Prescreener {
+ public:
+  virtual ~Prescreener() = default;
+  virtual int votesFor(const GenerationRequest& request, const std::string& candidate, const ParentInfo& worst,
+                       int votes) = 0;
+};
+
+struct EvolutionProgress {
+  int generation = 0;
+  int generations = 0;
+  int done = 0;    // candidates settled in this generation
+  int queued = 0;  // candidates of this generation still being evaluated
+  int totalCandidates = 0;
+  std::optional<double> best;   // best fitness so far
+  std::optional<double> worst;  // worst fitness in the current population
+  long long tokens = 0;
+  double cpuSeconds = 0;   // evaluation CPU time, all sessions of the run
+  double secondsLeft = 0;  // an estimate
+};
+
+struct EvolutionHooks {
+  std::function<void(const EvolutionProgress&)> progress;  // called from the loop's thread
+  std::function<long long()> tokens;
+};
+
+class Evolution {
+ public:
+  Evolution(Archive& archive, EvolveConfig config, Generator& generator, Prescreener* prescreener, int workers);
+  // Runs (or continues) until the last generation's population is stored.
+  void run(const EvolutionHooks& hooks = {});
+  // Stop after the evaluations under way (a signal handler may call this).
+  void requestStop() { stop_ = true; }
+
+ private:
+  struct Member {
+    CandidateRecord record;
+    std::shared_ptr<const dsl::CheckedProgram> program;
+  };
+
+  std::vector<Member> loadPopulation(int generation);
+  void produce(int generation, const std::vector<Member>& population);
+  void screen(int generation, const std::vector<Member>& population);
+  void evaluate(int generation, const std::vector<Member>& population, const EvolutionHooks& hooks);
+  void evaluateOne(CandidateRecord& candidate, const Member* worst, const std::vector<EvaluationRecord>& worstRuns);
+  std::vector<long long> updatePopulation(int generation, const std::vector<Member>& previous);
+  GenerationRequest request(int generation, int slot, const std::vector<Member>& population) const;
+  void report(const EvolutionHooks& hooks, int generation, int done, int queued);
+
+  Archive& archive_;
+  EvolveConfig config_;
+  Generator& generator_;
+  Prescreener* prescreener_;
+  int workers_;
+  std::unique_ptr<TrainingSet> training_;
+  std::unique_ptr<ProbeSet> probes_;
+  std::atomic<bool> stop_{false};
+};
+
+// The identity of a heuristic: its canonical text under a fixed name.
+std::string identityOf(const dsl::CheckedProgram& program);
+// Checks a candidate's source again (sources in the archive were valid when stored).
+std::shared_ptr<const dsl::CheckedProgram> checkSource(const std::string& source, const std::string& name);
+
+}  // namespace ails::evolve

@@ -1,0 +1,63 @@
+#include "evolve/EvolveConfig.h"
+
+#include "solver/InputError.h"
+
+#include <nlohmann/json.hpp>
+
+namespace ails::evolve {
+using nlohmann::json;
+
+std::string toJson(const EvolveConfig& c) {
+  json instances = json::array();
+  for (const auto& i : c.instances) instances.push_back({{"name", i.name}, {"path", i.path}, {"bks", i.bestKnown}});
+  const LlmSettings& l = c.llm;
+  json j = {
+      {"population_size", c.populationSize}, {"generations", c.generations},
+      {"offspring_per_operator", c.offspringPerOperator}, {"operators", c.operators},
+      {"parents_shown", c.parentsShown}, {"parent_selection", c.parentSelection},
+      {"diversity_slots", c.diversitySlots}, {"instances", instances}, {"seeds", c.seeds},
+      {"iterations", c.budget.iterations}, {"seconds", c.budget.seconds}, {"fuel", c.budget.fuel},
+      {"early_stop", c.earlyStop}, {"early_stop_floor", c.earlyStopFloor},
+      {"prescreen_votes", c.prescreenVotes}, {"prescreen_audit", c.prescreenAudit}, {"seed", c.seed},
+      {"seed_names", c.seedNames}, {"seed_sources", c.seedSources}, {"backend", c.backend},
+      {"replay_from", c.replayFrom},
+      {"llm", {{"base_url", l.baseUrl}, {"model", l.model}, {"api_key_env", l.apiKeyEnv},
+               {"temperature", l.temperature}, {"max_tokens", l.maxTokens}, {"timeout", l.timeoutSeconds},
+               {"retries", l.retries}, {"backoff", l.backoffSeconds}, {"concurrency", l.concurrency}, {"grammar", l.grammar},
+               {"repair_turns", l.repairTurns}}}};
+  return j.dump(2);
+}
+
+EvolveConfig configFromJson(const std::string& text) {
+  try {
+    const json j = json::parse(text);
+    EvolveConfig c;
+    c.populationSize = j.at("population_size");
+    c.generations = j.at("generations");
+    c.offspringPerOperator = j.at("offspring_per_operator");
+    c.operators = j.at("operators").get<std::vector<std::string>>();
+    c.parentsShown = j.at("parents_shown");
+    c.parentSelection = j.at("parent_selection");
+    c.diversitySlots = j.at("diversity_slots");
+    for (const auto& i : j.at("instances")) c.instances.push_back({i.at("name"), i.at("path"), i.at("bks")});
+    c.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
+    c.budget = {j.at("iterations"), j.at("seconds"), j.at("fuel")};
+    c.earlyStop = j.at("early_stop");
+    c.earlyStopFloor = j.at("early_stop_floor");
+    c.prescreenVotes = j.at("prescreen_votes");
+    c.prescreenAudit = j.at("prescreen_audit");
+    c.seed = j.at("seed");
+    c.seedNames = j.at("seed_names").get<std::vector<std::string>>();
+    c.seedSources = j.at("seed_sources").get<std::vector<std::string>>();
+    c.backend = j.at("backend");
+    c.replayFrom = j.at("replay_from");
+    const json& l = j.at("llm");
+    c.llm = {l.at("base_url"), l.at("model"), l.at("api_key_env"), l.at("temperature"), l.at("max_tokens"),
+             l.at("timeout"), l.at("retries"), l.at("backoff"), l.at("concurrency"), l.at("grammar"), l.at("repair_turns")};
+    return c;
+  } catch (const json::exception& e) {
+    throw solver::InputError(std::string("the archive's configuration is unreadable: ") + e.what());
+  }
+}
+
+}  // namespace ails::evolve

@@ -1,0 +1,53 @@
+#include "evolve/Probe.h"
+
+#include "app/HeuristicLoader.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace ails::evolve {
+
+ProbeSet::ProbeSet(const solver::Instance& instance) {
+  states_.push_back(std::make_unique<solver::StartingState>(instance, 1, true));
+  states_.push_back(std::make_unique<solver::StartingState>(instance, 2, false));
+}
+
+ProbeResult ProbeSet::run(const std::shared_ptr<const dsl::CheckedProgram>& program, std::int64_t fuel, bool useJit) const {
+  ProbeResult result;
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a over the selections
+  auto mix = [&](std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) {
+      hash ^= (v >> (8 * i)) & 0xff;
+      hash *= 0x100000001b3ULL;
+    }
+  };
+  std::vector<double> params = dsl::bindParameters(program->program, {}, program->file.name());
+  dsl::DslRuin ruin(program, app::makeExecutable(program, useJit ? app::Backend::Jit : app::Backend::Interpreter),
+                    params, fuel, program->program.name);
+  std::vector<int> selected;
+  for (const auto& state : states_) {
+    const solver::SolutionView view = state->view();
+    for (int omega : {5, 15, 30, 60}) {
+      for (std::uint64_t seed : {11u, 12u, 13u}) {
+        solver::Random random(seed);
+        selected.clear();
+        const int status = ruin.select(view, omega, random, selected);
+        const int wanted = std::min(omega, view.numCustomers);
+        if (status != 0 && result.fault.empty()) result.fault = ruin.lastFault();
+        if (static_cast<int>(selected.size()) < wanted && result.fault.empty())
+          result.fault = "selected " + std::to_string(selected.size()) + " of " + std::to_string(wanted) +
+                         " customers at omega " + std::to_string(omega);
+        // The solver keeps the first omega (RuinHost): what lies beyond is not behaviour.
+        if (static_cast<int>(selected.size()) > omega) selected.resize(static_cast<std::size_t>(omega));
+        mix(static_cast<std::uint64_t>(omega));
+        for (int c : selected) mix(static_cast<std::uint64_t>(c));
+      }
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  result.signature = hex;
+  return result;
+}
+
+}  // namespace ails::evolve

@@ -1,0 +1,68 @@
+# `ails evolve` from the command line: a tiny offline run configured by TOML,
+# its report and plot, the export checked by ails-dsl, resume of a finished
+# run, and clear errors for misuse.
+set(ARCHIVE ${WORK}/cli-evolve.sqlite)
+foreach(name cli-evolve vote ops noinstance)
+  file(REMOVE ${WORK}/${name}.sqlite ${WORK}/${name}.sqlite-wal ${WORK}/${name}.sqlite-shm)
+endforeach()
+file(REMOVE_RECURSE ${WORK}/evolved)
+file(WRITE ${WORK}/evolve.toml "[evolve]\npopulation = 4\ngenerations = 1\noffspring-per-operator = 1\niterations = 40\ninstance = [\"X-n101-k25\"]\ninstances-dir = \"${DIR}\"\nquiet = true\n")
+
+function(expect_ok)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${ARGN} exited ${rc}: ${out} ${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
+function(expect_error pattern)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "${ARGN}: expected exit 2 and '${pattern}', got ${rc}: ${out} ${err}")
+  endif()
+endfunction()
+
+expect_ok(${AILS} evolve --config ${WORK}/evolve.toml --archive ${ARCHIVE})
+if(NOT out MATCHES "8 candidates: " OR NOT out MATCHES "best: #")
+  message(FATAL_ERROR "unexpected summary: ${out}")
+endif()
+
+expect_ok(${AILS} evolve report ${ARCHIVE} --svg ${WORK}/evolution.svg)
+foreach(part "## Population per generation" "\\| 1 \\| [1-4] \\|" "## Operators" "\\| O4 \\|" "candidates settled per CPU-hour")
+  if(NOT out MATCHES "${part}")
+    message(FATAL_ERROR "report lacks '${part}': ${out}")
+  endif()
+endforeach()
+file(READ ${WORK}/evolution.svg svg)
+if(NOT svg MATCHES "<svg" OR NOT svg MATCHES "best so far")
+  message(FATAL_ERROR "no convergence plot")
+endif()
+
+expect_ok(${AILS} evolve export ${ARCHIVE} --top 2 --out ${WORK}/evolved)
+file(GLOB exported ${WORK}/evolved/rank*.rh)
+list(LENGTH exported count)
+if(NOT count EQUAL 2)
+  message(FATAL_ERROR "expected 2 exported heuristics, got ${exported}")
+endif()
+expect_ok(${DSL} check ${exported})
+list(GET exported 0 first)
+expect_ok(${AILS} solve ${DIR}/X-n101-k25.vrp --iterations 50 --ruin ${first} -q --json)
+
+# A finished run resumes to nothing new.
+expect_ok(${AILS} evolve --archive ${ARCHIVE} --resume --quiet)
+if(NOT out MATCHES "8 candidates: ")
+  message(FATAL_ERROR "resume changed the run: ${out}")
+endif()
+
+expect_error("already there" ${AILS} evolve --config ${WORK}/evolve.toml --archive ${ARCHIVE})
+expect_error("no archive there" ${AILS} evolve --archive ${WORK}/missing.sqlite --resume)
+expect_error("needs an LLM" ${AILS} evolve --config ${WORK}/evolve.toml --archive ${WORK}/vote.sqlite --prescreen-votes 3)
+expect_error("unknown operator O7" ${AILS} evolve --config ${WORK}/evolve.toml --archive ${WORK}/ops.sqlite --operators O1,O7)
+expect_error("not found" ${AILS} evolve --archive ${WORK}/noinstance.sqlite --instance X-n9-k1 --instances-dir ${DIR})
+# A refused start leaves no archive behind.
+foreach(name vote ops noinstance)
+  if(EXISTS ${WORK}/${name}.sqlite)
+    message(FATAL_ERROR "a failed start left ${name}.sqlite")
+  endif()
+endforeach()

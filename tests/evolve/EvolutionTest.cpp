@@ -1,0 +1,338 @@
+// The evolution loop end to end on the bundled instances with a tiny budget:
+// offline, reproducible, resumable after a stop and after kill -9, and with
+// an LLM on loopback whose recorded run a replay reproduces exactly.
+
+#include "app/HeuristicLoader.h"
+#include "evolve/Evolution.h"
+#include "evolve/LlmGenerator.h"
+#include "evolve/OfflineGenerator.h"
+#include "evolve/SeedHeuristics.h"
+#include "solver/InputError.h"
+#include "tests/evolve/LoopbackServer.h"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace ails::evolve {
+namespace {
+namespace fs = std::filesystem;
+
+double bestKnown(const std::string& name) {
+  std::ifstream in(std::string(AILS_INSTANCES_DIR) + "/bks.csv");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(name + ",", 0) == 0) return std::stod(line.substr(line.rfind(',') + 1));
+  ADD_FAILURE() << "no BKS for " << name;
+  return 1;
+}
+
+EvolveConfig smallConfig() {
+  EvolveConfig c;
+  c.populationSize = 4;
+  c.generations = 2;
+  c.offspringPerOperator = 2;
+  for (const char* name : {"X-n101-k25", "X-n148-k46"})
+    c.instances.push_back({name, std::string(AILS_INSTANCES_DIR) + "/" + name + ".vrp", bestKnown(name)});
+  c.seeds = {1, 2};
+  c.budget = {60, 0, 2'000'000};
+  for (const auto& s : builtinSeeds()) {
+    c.seedNames.push_back(s.name);
+    c.seedSources.push_back(s.text);
+  }
+  c.backend = app::jitAvailable() ? "jit" : "interp";
+  return c;
+}
+
+std::string freshPath(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ails-evolve-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path path = dir / name;
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path.string() + suffix);
+  return path.string();
+}
+
+// What a run decided, without its timings.
+std::string fingerprint(const Archive& archive) {
+  std::ostringstream out;
+  for (const auto& c : archive.candidates()) {
+    out << c.generation << '/' << c.slot << ' ' << c.op << ' ' << c.status << ' ' << c.duplicateOf << ' ' << c.probe << ' '
+        << (c.fitness ? std::to_string(*c.fitness) : "-") << ' ' << c.parents.size() << '\n' << c.source << '\n';
+    for (const auto& e : archive.evaluations(c.id)) out << "  run " << e.job << ' ' << e.result.cost << ' ' << e.result.iterations << '\n';
+  }
+  for (int g = 0; g <= 10; ++g)
+    if (const auto members = archive.population(g)) {
+      out << "population " << g << ':';
+      for (long long id : *members) out << ' ' << id;
+      out << '\n';
+    }
+  return out.str();
+}
+
+std::string runOffline(const std::string& path, const EvolveConfig& config) {
+  Archive archive = Archive::create(path, toJson(config));
+  OfflineGenerator generator;
+  Evolution(archive, config, generator, nullptr, 2).run();
+  return fingerprint(archive);
+}
+
+TEST(Evolution, OfflineRunEndsWithAPopulationOfEvaluatedHeuristics) {
+  const EvolveConfig config = smallConfig();
+  const std::string path = freshPath("offline.sqlite");
+  runOffline(path, config);
+  const Archive archive = Archive::open(path);
+  const auto candidates = archive.candidates();
+  ASSERT_EQ(candidates.size(), 4u + 2u * 8u);  // the initial population, then 4 operators x 2 per generation
+  for (const auto& c : candidates) {
+    EXPECT_NE(c.status, CandidateStatus::kGenerated);
+    EXPECT_NE(c.status, CandidateStatus::kPending);
+    const auto runs = archive.evaluations(c.id);
+    if (c.status == CandidateStatus::kEvaluated) {
+      EXPECT_EQ(runs.size(), 4u);
+      ASSERT_TRUE(c.fitness);
+      double sum = 0;
+      for (const auto& r : runs) sum += r.result.gap;
+      EXPECT_NEAR(*c.fitness, sum / 4, 1e-12);
+    } else {
+      EXPECT_FALSE(c.fitness) << c.status;
+    }
+    if (c.status == CandidateStatus::kEarlyStopped) {
+      EXPECT_LT(runs.size(), 4u);
+    }
+    if (c.status == CandidateStatus::kDuplicate) {
+      EXPECT_TRUE(runs.empty());
+    }
+  }
+  const auto last = archive.population(2);
+  ASSERT_TRUE(last);
+  EXPECT_LE(last->size(), 4u);
+  // The population never gets worse: its best is the best evaluated so far.
+  double best = 1e9;
+  for (const auto& c : candidates)
+    if (c.fitness) best = std::min(best, *c.fitness);
+  for (const auto& c : candidates)
+    if (c.id == last->front()) {
+      EXPECT_DOUBLE_EQ(*c.fitness, best);
+    }
+}
+
+TEST(Evolution, TheSameConfigurationGivesTheSameArchive) {
+  const EvolveConfig config = smallConfig();
+  EXPECT_EQ(runOffline(freshPath("first.sqlite"), config), runOffline(freshPath("second.sqlite"), config));
+}
+
+TEST(Evolution, ACandidateThatFaultsEarnsNoFitness) {
+  EvolveConfig config = smallConfig();
+  config.generations = 0;
+  config.populationSize = 2;
+  config.seedNames = {"endless.rh", "short.rh"};
+  config.seedSources = {"ruin endless() {\n    while true {\n    }\n}\n", "ruin short() {\n    select(random_customer())\n}\n"};
+  config.budget.fuel = 10'000;
+  const std::string path = freshPath("faulty.sqlite");
+  runOffline(path, config);
+  const Archive archive = Archive::open(path);
+  for (const auto& c : archive.candidates()) {
+    EXPECT_EQ(c.status, CandidateStatus::kFaulty) << c.source;
+    EXPECT_FALSE(c.fitness);
+    EXPECT_FALSE(c.diagnostics.empty());
+  }
+  EXPECT_NE(archive.candidates()[0].diagnostics.find("R1"), std::string::npos) << archive.candidates()[0].diagnostics;
+  EXPECT_NE(archive.candidates()[1].diagnostics.find("selected 1 of"), std::string::npos) << archive.candidates()[1].diagnostics;
+}
+
+TEST(Evolution, ResumesAStoppedRunWithoutRedoingWork) {
+  const EvolveConfig config = smallConfig();
+  const std::string reference = runOffline(freshPath("reference.sqlite"), config);
+
+  const std::string path = freshPath("stopped.sqlite");
+  std::size_t runsBefore = 0;
+  {
+    Archive archive = Archive::create(path, toJson(config));
+    OfflineGenerator generator;
+    Evolution evolution(archive, config, generator, nullptr, 2);
+    std::atomic<bool> done{false};
+    std::thread watcher([&] {
+      while (!done && archive.allEvaluations().size() < 12) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      evolution.requestStop();
+    });
+    evolution.run();
+    done = true;
+    watcher.join();
+    runsBefore = archive.allEvaluations().size();
+    ASSERT_FALSE(archive.population(2)) << "the run finished before it could be stopped";
+  }
+  Archive archive = Archive::open(path);
+  const auto before = archive.allEvaluations();
+  OfflineGenerator generator;
+  Evolution(archive, configFromJson(archive.config()), generator, nullptr, 2).run();
+  EXPECT_EQ(fingerprint(archive), reference);
+  // Every run stored before the stop is still there, unchanged (a second
+  // evaluation of a run would also violate the archive's primary key).
+  const auto after = archive.allEvaluations();
+  EXPECT_GE(after.size(), runsBefore);
+  for (const auto& b : before) {
+    const auto it = std::find_if(after.begin(), after.end(), [&](const auto& a) { return a.candidate == b.candidate && a.job == b.job; });
+    ASSERT_NE(it, after.end());
+    EXPECT_EQ(it->result.seconds, b.result.seconds);
+  }
+}
+
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+int waitFor(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST(Evolution, ResumesAfterKill9WithNothingLost) {
+  const std::vector<std::string> common = {AILS_BINARY, "evolve", "--instance", "X-n101-k25,X-n148-k46",
+                                           "--instances-dir", AILS_INSTANCES_DIR, "--population", "4",
+                                           "--generations", "2", "--offspring-per-operator", "2",
+                                           "--iterations", "60", "--jobs", "2", "--quiet"};
+  auto withArchive = [&](const std::string& path, std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.push_back("--archive");
+    args.push_back(path);
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  const std::string referencePath = freshPath("cli-reference.sqlite");
+  ASSERT_EQ(waitFor(spawn(withArchive(referencePath, {}))), 0);
+
+  const std::string path = freshPath("killed.sqlite");
+  const pid_t pid = spawn(withArchive(path, {}));
+  // Kill it in the middle of its evaluations.
+  std::size_t seen = 0;
+  for (int i = 0; i < 6000 && seen < 15; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (fs::exists(path)) try {
+        seen = Archive::open(path).allEvaluations().size();
+      } catch (const std::exception&) {
+      }
+  }
+  ::kill(pid, SIGKILL);
+  const int status = waitFor(pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  const auto before = Archive::open(path).allEvaluations();
+  const auto candidatesBefore = Archive::open(path).candidates();
+  ASSERT_FALSE(Archive::open(path).population(2));
+
+  ASSERT_EQ(waitFor(spawn({AILS_BINARY, "evolve", "--resume", "--archive", path, "--quiet"})), 0);
+  const Archive resumed = Archive::open(path);
+  EXPECT_EQ(fingerprint(resumed), fingerprint(Archive::open(referencePath)));
+  const auto after = resumed.allEvaluations();
+  for (const auto& b : before) {
+    const auto it = std::find_if(after.begin(), after.end(), [&](const auto& a) { return a.candidate == b.candidate && a.job == b.job; });
+    ASSERT_NE(it, after.end());
+    EXPECT_EQ(it->result.seconds, b.result.seconds) << "run " << b.candidate << "/" << b.job << " was evaluated again";
+  }
+  EXPECT_GE(resumed.candidates().size(), candidatesBefore.size());
+}
+
+// A scripted model: new programs (some that do not check at first), repairs,
+// and pre-screen verdicts.
+testing::CannedResponse scriptedModel(const std::string& body) {
+  static std::atomic<int> counter{0};
+  const int k = counter++;
+  const auto request = nlohmann::json::parse(body);
+  const std::string last = request["messages"].back()["content"];
+  if (last.find("VERDICT") != std::string::npos)
+    return {200, testing::chatReply(k % 3 == 0 ? "It scatters removals.\nVERDICT: NO" : "Looks promising.\nVERDICT: YES"), {}, 0};
+  const std::string valid = "{Takes the " + std::to_string(k % 7 + 2) +
+                            " nearest customers of random centres.}\n```rh\nruin centres(run: int = " + std::to_string(k % 7 + 2) +
+                            ") {\n    let target = min(omega, num_customers())\n    while count() < target {\n"
+                            "        let centre = random_customer()\n        select(centre)\n        let taken = 0\n"
+                            "        for c in neighbours(centre) {\n            if taken >= run or count() >= target {\n"
+                            "                break\n            }\n            if select(c) {\n                taken += 1\n"
+                            "            }\n        }\n    }\n}\n```\n";
+  if (last.find("does not pass the .rh checker") != std::string::npos) return {200, testing::chatReply(valid), {}, 0};
+  if (k % 4 == 1) return {200, testing::chatReply("{Broken.}\n```rh\nruin broken() {\n    let x = 1 + true\n}\n```"), {}, 0};
+  if (k % 9 == 5) return {503, "overloaded", {}, 0};
+  return {200, testing::chatReply(valid, 100 + k, 50), {}, 0};
+}
+
+TEST(Evolution, AnLlmRunIsRecordedAndItsReplayReproducesIt) {
+  testing::LoopbackServer server;
+  server.setResponder(scriptedModel);
+  EvolveConfig config = smallConfig();
+  config.llm.baseUrl = server.baseUrl();
+  config.llm.concurrency = 1;
+  config.llm.backoffSeconds = 0.01;
+  config.llm.repairTurns = 1;
+  config.prescreenVotes = 3;
+  config.prescreenAudit = 0.5;
+  const std::string recordedPath = freshPath("llm.sqlite");
+  std::string recorded;
+  {
+    Archive archive = Archive::create(recordedPath, toJson(config));
+    LlmGenerator llm(config, archive);
+    Evolution(archive, config, llm, &llm, 2).run();
+    recorded = fingerprint(archive);
+    EXPECT_GT(llm.tokensUsed(), 0);
+    const auto calls = archive.llmCalls();
+    EXPECT_TRUE(std::any_of(calls.begin(), calls.end(), [](const auto& c) { return c.purpose == "repair"; }));
+    EXPECT_TRUE(std::any_of(calls.begin(), calls.end(), [](const auto& c) { return c.purpose == "vote"; }));
+    // A repair turn carries the checker's diagnostics back.
+    bool sawDiagnostics = false;
+    for (const auto& c : calls)
+      if (c.purpose == "repair") sawDiagnostics |= c.request.find("error[E3") != std::string::npos;
+    EXPECT_TRUE(sawDiagnostics);
+    EXPECT_FALSE(archive.prescreens().empty());
+  }
+  const int requests = server.requestCount();
+
+  EvolveConfig replay = configFromJson(Archive::open(recordedPath).config());
+  replay.replayFrom = recordedPath;
+  Archive archive = Archive::create(freshPath("replay.sqlite"), toJson(replay));
+  LlmGenerator llm(replay, archive);
+  Evolution(archive, replay, llm, &llm, 2).run();
+  EXPECT_EQ(fingerprint(archive), recorded);
+  EXPECT_EQ(server.requestCount(), requests) << "a replay must not call the LLM";
+}
+
+TEST(Evolution, AReplayOfARunWithoutTheAnswerIsAClearError) {
+  EvolveConfig config = smallConfig();
+  const std::string emptyRun = freshPath("no-answers.sqlite");
+  Archive::create(emptyRun, toJson(config));
+  config.replayFrom = emptyRun;
+  Archive archive = Archive::create(freshPath("replay-missing.sqlite"), toJson(config));
+  LlmGenerator llm(config, archive);
+  EXPECT_THROW(Evolution(archive, config, llm, &llm, 1).run(), solver::InputError);
+}
+
+TEST(Archive, RefusesToOverwriteAndToOpenWhatIsNotThere) {
+  const std::string path = freshPath("once.sqlite");
+  Archive::create(path, "{}");
+  EXPECT_THROW(Archive::create(path, "{}"), solver::InputError);
+  EXPECT_THROW(Archive::open(freshPath("missing.sqlite")), solver::InputError);
+  const std::string junk = freshPath("junk.sqlite");
+  std::ofstream(junk) << "not a database at all, just text long enough to be read as a header of one......";
+  EXPECT_THROW(Archive::open(junk), solver::InputError);
+}
+
+}  // namespace
+}  // namespace ails::evolve

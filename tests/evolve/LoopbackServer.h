@@ -1,0 +1,54 @@
+#pragma once
+// A real HTTP/1.1 server on 127.0.0.1 (an ephemeral port) for the LLM client
+// tests: it answers each request with the next scripted response (status,
+// headers, body, delay) and records what it received. A thread per
+// connection, "Connection: close"; it stops when destroyed.
+
+#include <atomic>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace ails::evolve::testing {
+
+struct CannedResponse {
+  int status = 200;
+  std::string body;
+  std::vector<std::string> headers;  // "Name: value"
+  int delayMs = 0;
+};
+
+// A chat-completions reply with the given assistant text and token counts.
+std::string chatReply(const std::string& content, int promptTokens = 10, int completionTokens = 20);
+
+class LoopbackServer {
+ public:
+  LoopbackServer();
+  ~LoopbackServer();
+
+  void enqueue(CannedResponse response);
+  // Answers a request (its body) when the script is empty; without one, a 500.
+  void setResponder(std::function<CannedResponse(const std::string&)> responder);
+  std::string baseUrl() const;  // http://127.0.0.1:PORT/v1
+  std::vector<std::string> requests() const;  // bodies received, in order
+  int requestCount() const;
+
+ private:
+  void serve();
+  void handle(int client);
+
+  int listener_ = -1;
+  int port_ = 0;
+  std::atomic<bool> stopping_{false};
+  mutable std::mutex mutex_;
+  std::deque<CannedResponse> script_;
+  std::vector<std::string> received_;
+  std::function<CannedResponse(const std::string&)> responder_;
+  std::vector<std::thread> handlers_;  // owned by the serving thread
+  std::thread thread_;
+};
+
+}  // namespace ails::evolve::testing

@@ -1,0 +1,62 @@
+// The offline generator: every operator yields programs that check, differ
+// from their parents, and depend only on the request's seed.
+
+#include "evolve/OfflineGenerator.h"
+#include "tests/dsl/DslTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace ails::evolve {
+namespace {
+
+std::vector<ParentInfo> shippedHeuristics() {
+  std::vector<ParentInfo> parents;
+  long long id = 1;
+  for (const char* name : {"concentric", "sequential", "en", "ddd", "pfd"}) {
+    std::ifstream in(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
+    std::stringstream text;
+    text << in.rdbuf();
+    auto program = dsl::testing::compileText(text.str());
+    EXPECT_TRUE(program) << name;
+    parents.push_back({id++, program, name, 1.0});
+  }
+  return parents;
+}
+
+class OfflineOperators : public ::testing::TestWithParam<Operator> {};
+
+TEST_P(OfflineOperators, MakeNewProgramsThatCheck) {
+  const auto parents = shippedHeuristics();
+  OfflineGenerator generator;
+  int valid = 0;
+  std::set<std::string> distinct;
+  const int requests = 40;
+  for (int i = 0; i < requests; ++i) {
+    GenerationRequest r;
+    r.op = GetParam();
+    r.seed = 1000 + i;
+    r.parents = {parents[i % parents.size()], parents[(i + 1) % parents.size()]};
+    const GeneratedCandidate out = generator.generate(r);
+    if (out.source.empty()) continue;
+    ++valid;
+    std::string errors;
+    ASSERT_TRUE(dsl::testing::compileText(out.source, &errors)) << errors << "\n" << out.source;
+    for (const auto& p : r.parents) EXPECT_NE(out.source, p.program->canonical);
+    EXPECT_EQ(out.description.substr(0, 2), operatorName(r.op));
+    distinct.insert(out.source);
+    // The same request gives the same program.
+    EXPECT_EQ(generator.generate(r).source, out.source);
+  }
+  EXPECT_GE(valid, requests * 3 / 4) << operatorName(GetParam());
+  EXPECT_GE(distinct.size(), static_cast<std::size_t>(valid) * 3 / 4) << operatorName(GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(All, OfflineOperators, ::testing::Values(Operator::O1, Operator::O2, Operator::O3, Operator::O4),
+                         [](const auto& info) { return std::string(operatorName(info.param)); });
+
+}  // namespace
+}  // namespace ails::evolve

@@ -1,0 +1,62 @@
+// Prompt construction and answer parsing.
+
+#include "evolve/Prompts.h"
+#include "tests/dsl/DslTestSupport.h"
+#include "tests/dsl/GbnfRecognizer.h"
+
+#include <gtest/gtest.h>
+
+namespace ails::evolve {
+namespace {
+
+TEST(Prompts, TheSystemPromptCarriesTheCheckersReference) {
+  const std::string system = systemPrompt();
+  EXPECT_NE(system.find("select_best(k: int)"), std::string::npos);
+  EXPECT_NE(system.find("R1: loop budget exhausted"), std::string::npos);
+  EXPECT_EQ(system.find("{{"), std::string::npos);
+}
+
+TEST(Prompts, AGenerationPromptShowsParentsOperatorAndFormat) {
+  GenerationRequest r;
+  r.op = Operator::O2;
+  auto parent = dsl::testing::compileText("ruin p() {\n    select(random_customer())\n}\n");
+  r.parents.push_back({7, parent, "takes one random customer", 0.4567});
+  const std::string prompt = generationPrompt(r);
+  EXPECT_NE(prompt.find("0.457"), std::string::npos);
+  EXPECT_NE(prompt.find("takes one random customer"), std::string::npos);
+  EXPECT_NE(prompt.find("select(random_customer())"), std::string::npos);
+  EXPECT_NE(prompt.find("motivated by them"), std::string::npos);
+  EXPECT_NE(prompt.find("```rh"), std::string::npos);
+  EXPECT_EQ(prompt.find("{{"), std::string::npos);
+}
+
+TEST(Prompts, ParsesDescriptionThenFencedCode) {
+  const auto p = parseAnswer("{Removes a random customer.}\n\n```rh\nruin a() {\n    select(random_customer())\n}\n```\nextra");
+  EXPECT_EQ(p.description, "Removes a random customer.");
+  EXPECT_EQ(p.code, "ruin a() {\n    select(random_customer())\n}\n");
+  EXPECT_TRUE(p.problem.empty());
+}
+
+TEST(Prompts, ParsesBareCodeAndCutOffBlocks) {
+  EXPECT_EQ(parseAnswer("ruin a() {\n}\n").code, "ruin a() {\n}\n");
+  EXPECT_EQ(parseAnswer("{d}\n```\nruin a() {\n").code, "ruin a() {\n");
+  const auto none = parseAnswer("I cannot help with that.");
+  EXPECT_TRUE(none.code.empty());
+  EXPECT_FALSE(none.problem.empty());
+}
+
+TEST(Prompts, ReadsTheLastVerdict) {
+  EXPECT_EQ(parseVerdict("Thinking... VERDICT: NO\nOn reflection\nVERDICT: YES"), true);
+  EXPECT_EQ(parseVerdict("verdict: no"), false);
+  EXPECT_FALSE(parseVerdict("maybe").has_value());
+}
+
+TEST(Prompts, TheAnswerGrammarAcceptsAnAnswerInTheAskedForm) {
+  const std::string grammar = answerGrammar();
+  const std::string answer = "{Takes one customer.}\n```rh\nruin a() {\n    select(random_customer())\n}\n```";
+  EXPECT_TRUE(dsl::testing::GbnfGrammar(grammar).accepts(answer)) << grammar.substr(0, 200);
+  EXPECT_FALSE(dsl::testing::GbnfGrammar(grammar).accepts("ruin a() {\n}\n"));
+}
+
+}  // namespace
+}  // namespace ails::evolve
