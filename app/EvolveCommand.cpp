@@ -130,7 +130,7 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   cmd->add_option("--backend", c.backend, "jit or interp")->capture_default_str()->check(CLI::IsMember({"jit", "interp"}));
   cmd->add_flag("--no-early-stop", a.noEarlyStop, "Evaluate every candidate on every run");
   cmd->add_option("--early-stop-floor", c.earlyStopFloor,
-                  "The paper's p: a run worse than the worst member's stops the evaluation with probability in [p, p + 0.1]")
+                  "The paper's p: runs worse on average than the worst member's stop the evaluation with probability in [p, p + 0.1]")
       ->capture_default_str()->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--seed-heuristic", a.seedHeuristics,
                   "Initial .rh heuristics (repeatable; default: AILS-II's concentric and sequential)");

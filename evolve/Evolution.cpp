@@ -259,22 +259,28 @@ void Evolution::evaluateOne(CandidateRecord& c, const Member* worst, const std::
       return;
     }
     sum += r.gap;
-    // The paper's early stopping: a run worse than the worst member's run on
-    // the same instance and seed ends the evaluation with probability
-    // min(p + 0.1, max(p, excess gap)).
-    if (worst && config_.earlyStop && i + 1 < static_cast<int>(jobs.size()) && i < static_cast<int>(worstRuns.size()) &&
-        r.gap > worstRuns[i].result.gap) {
-      const double excess = r.gap - worstRuns[i].result.gap;
-      const double p = std::min(config_.earlyStopFloor + 0.1, std::max(config_.earlyStopFloor, excess));
-      if (stopDraws.uniform() < p) {
-        c.status = CandidateStatus::kEarlyStopped;
-        char text[200];
-        std::snprintf(text, sizeof text, "stopped after %d of %zu runs: %.3f%% on %s seed %llu, worst member #%lld had %.3f%%",
-                      i + 1, jobs.size(), r.gap, it->second.instance.c_str(),
-                      static_cast<unsigned long long>(jobs[i].seed), worst->record.id, worstRuns[i].result.gap);
-        c.diagnostics = text;
-        archive_.updateCandidate(c);
-        return;
+    // The paper's early stopping: once the runs so far are worse on average
+    // than the worst member's same runs, the evaluation ends with probability
+    // min(p + 0.1, max(p, excess)), the excess in gap points. The first check
+    // comes after the first instance's seeds, so that one unlucky run does
+    // not decide.
+    const int done = i + 1;
+    if (worst && config_.earlyStop && done < static_cast<int>(jobs.size()) &&
+        done >= static_cast<int>(config_.seeds.size()) && done <= static_cast<int>(worstRuns.size())) {
+      double worstSum = 0;
+      for (int k = 0; k < done; ++k) worstSum += worstRuns[k].result.gap;
+      const double excess = (sum - worstSum) / done;
+      if (excess > 0) {
+        const double p = std::min(config_.earlyStopFloor + 0.1, std::max(config_.earlyStopFloor, excess));
+        if (stopDraws.uniform() < p) {
+          c.status = CandidateStatus::kEarlyStopped;
+          char text[200];
+          std::snprintf(text, sizeof text, "stopped after %d of %zu runs: mean gap %.3f%%, worst member #%lld had %.3f%% on them",
+                        done, jobs.size(), sum / done, worst->record.id, worstSum / done);
+          c.diagnostics = text;
+          archive_.updateCandidate(c);
+          return;
+        }
       }
     }
   }

@@ -37,7 +37,7 @@ struct EvolveConfig {
   std::vector<std::uint64_t> seeds{1, 2};
   EvaluationBudget budget{1000, 0, 5'000'000};
   bool earlyStop = true;
-  double earlyStopFloor = 0.7;   // the paper's p: stop with probability in [p, p + 0.1]
+  double earlyStopFloor = 0.5;   // the paper's p: stop with probability in [p, p + 0.1]
   int prescreenVotes = 0;        // Vote-n; 0 is off
   double prescreenAudit = 0.25;  // share of "no" votes evaluated anyway, to measure precision
   std::uint64_t seed = 1;
