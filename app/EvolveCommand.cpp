@@ -99,9 +99,9 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   app.set_config("--config", "", "Read options from a TOML file: keys are long option names, in a section per command ([evolve])");
   cmd->fallthrough();
   cmd->add_option("--archive", a.archive, "SQLite archive that records the whole run")->capture_default_str();
-  cmd->add_flag("--resume", a.resume, "Continue the run recorded in --archive (its configuration is used)");
+  cmd->add_flag("--resume", a.resume, "Continue the run recorded in --archive with the configuration recorded there (other run options are ignored)");
   cmd->add_option("--replay", c.replayFrom,
-                  "Repeat the run recorded in this archive, taking the LLM's answers from it (no LLM needed)");
+                  "Repeat the run recorded in this archive with its configuration, taking the LLM's answers from it (no LLM needed); writes a new --archive");
   cmd->add_option("--population", c.populationSize, "Population size")->capture_default_str()->check(CLI::Range(2, 1000));
   cmd->add_option("--generations", c.generations, "Generations after the initial population")
       ->capture_default_str()->check(CLI::Range(0, 1000));
@@ -127,13 +127,13 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--fuel", c.budget.fuel, "Loop back edges allowed per ruin call")->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--backend", c.backend, "jit or interp")->capture_default_str()->check(CLI::IsMember({"jit", "interp"}));
+  cmd->add_option("--backend", c.backend, "jit (LLVM; falls back to interp when not built in) or interp (the reference interpreter)")->capture_default_str()->check(CLI::IsMember({"jit", "interp"}));
   cmd->add_flag("--no-early-stop", a.noEarlyStop, "Evaluate every candidate on every run");
   cmd->add_option("--early-stop-floor", c.earlyStopFloor,
                   "The paper's p: runs worse on average than the worst member's stop the evaluation with probability in [p, p + 0.1]")
       ->capture_default_str()->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--seed-heuristic", a.seedHeuristics,
-                  "Initial .rh heuristics (repeatable; default: AILS-II's concentric and sequential)");
+                  "Initial .rh heuristics (repeatable; default: the paper's seed, which is AILS-II's concentric and sequential in one function, and each of them alone)");
   cmd->add_option("--seed", c.seed, "Seed of the evolution's own random choices")->capture_default_str();
   cmd->add_option("--jobs,-j", a.jobs, "Parallel evaluations (default: one per core)")->check(CLI::Range(1, 1024));
   cmd->add_option("--llm-url", c.llm.baseUrl,
@@ -147,6 +147,9 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   cmd->add_option("--llm-timeout", c.llm.timeoutSeconds, "Seconds per request before it is retried")->capture_default_str();
   cmd->add_option("--llm-retries", c.llm.retries, "Retries of a failed request (backoff, honouring Retry-After)")
       ->capture_default_str()->check(CLI::Range(0, 20));
+  cmd->add_option("--llm-backoff", c.llm.backoffSeconds,
+                  "Seconds before the first retry when the server sends no Retry-After; doubled for each retry, with jitter")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--llm-concurrency", c.llm.concurrency, "Requests in flight at once")->capture_default_str()
       ->check(CLI::Range(1, 256));
   cmd->add_option("--llm-grammar", c.llm.grammar,

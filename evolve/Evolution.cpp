@@ -117,7 +117,7 @@ GenerationRequest Evolution::request(int generation, int slot, const std::vector
     while (pick + 1 < weights.size() && (u -= weights[pick]) >= 0) ++pick;
     while (weights[pick] == 0 && pick + 1 < weights.size()) ++pick;
     const Member& m = population[pick];
-    r.parents.push_back({m.record.id, m.program, m.record.description, *m.record.fitness});
+    r.parents.push_back({m.record.id, m.program, m.record.description, m.record.fitness});
     weights[pick] = 0;
   }
   return r;
@@ -144,8 +144,7 @@ void Evolution::produce(int generation, const std::vector<Member>& population) {
   std::vector<Member> seedMembers;
   if (generation == 0)
     for (int s = 0; s < seeds; ++s) {
-      CandidateRecord r = *archive_.candidate(0, s);
-      r.fitness = 0;
+      const CandidateRecord r = *archive_.candidate(0, s);
       seedMembers.push_back({r, checkSource(r.source, "seed.rh")});
     }
   const std::vector<Member>& parents = generation == 0 ? seedMembers : population;
@@ -204,7 +203,7 @@ void Evolution::screen(int generation, const std::vector<Member>& population) {
           const GenerationRequest req = request(generation, c.slot, population);
           const int yes = prescreener_->votesFor(req, c.source,
                                                  {worst.record.id, worst.program, worst.record.description,
-                                                  *worst.record.fitness},
+                                                  worst.record.fitness},
                                                  config_.prescreenVotes);
           PrescreenRecord vote{c.id, yes, config_.prescreenVotes, 2 * yes > config_.prescreenVotes, false};
           if (!vote.evaluate) {

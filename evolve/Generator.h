@@ -7,6 +7,7 @@
 #include "evolve/Operators.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,7 @@ struct ParentInfo {
   long long id = 0;
   std::shared_ptr<const dsl::CheckedProgram> program;
   std::string description;
-  double fitness = 0;  // mean gap, %
+  std::optional<double> fitness;  // mean gap %; none for a seed not yet evaluated
 };
 
 struct GenerationRequest {

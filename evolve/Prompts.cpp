@@ -26,9 +26,10 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-std::string fitnessText(double f) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", f);
+std::string fitnessText(std::optional<double> f) {
+  if (!f) return "not evaluated yet";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "mean gap %.3f %% over the training runs", *f);
   return buf;
 }
 
