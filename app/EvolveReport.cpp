@@ -115,7 +115,7 @@ std::string evolutionReport(const evolve::Archive& archive) {
     if (const auto members = archive.population(g))
       for (long long id : *members) entered[id] = true;
   for (const std::string op : {"seed", "O1", "O2", "O3", "O4"}) {
-    int made = 0, valid = 0, duplicates = 0, early = 0, evaluated = 0, better = 0, joined = 0;
+    int made = 0, valid = 0, duplicates = 0, early = 0, evaluated = 0, withParents = 0, better = 0, joined = 0;
     for (const auto& c : f.candidates) {
       if (c.op != op) continue;
       ++made;
@@ -130,11 +130,13 @@ std::string evolutionReport(const evolve::Archive& archive) {
       for (long long p : c.parents)
         if (auto it = f.byId.find(p); it != f.byId.end() && it->second->fitness)
           bestParent = std::min(bestParent, *it->second->fitness);
-      better += !c.parents.empty() && *c.fitness < bestParent;
+      if (c.parents.empty()) continue;
+      ++withParents;
+      better += *c.fitness < bestParent;
     }
     if (made == 0) continue;
     out << "| " << op << " | " << made << " | " << percent(valid, made) << " | " << duplicates << " | " << early << " | "
-        << evaluated << " | " << percent(better, evaluated) << " | " << percent(joined, evaluated) << " |\n";
+        << evaluated << " | " << percent(better, withParents) << " | " << percent(joined, evaluated) << " |\n";
   }
 
   const double hours = f.cpu / 3600.0;
