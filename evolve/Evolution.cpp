@@ -299,17 +299,23 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
   const Member* worst = population.empty() ? nullptr : &population.back();
   const std::vector<EvaluationRecord> worstRuns = worst ? archive_.evaluations(worst->record.id) : std::vector<EvaluationRecord>{};
   std::atomic<int> finished{0};
+  std::exception_ptr failure;  // an archive that cannot be written stops the run
   std::thread pool([&] {
-    parallelFor(static_cast<int>(pending.size()), workers_, [&](int i) {
-      try {
-        evaluateOne(pending[i], worst, worstRuns);
-      } catch (const std::exception& e) {
-        pending[i].status = CandidateStatus::kFaulty;
-        pending[i].diagnostics = e.what();
-        archive_.updateCandidate(pending[i]);
-      }
-      ++finished;
-    });
+    try {
+      parallelFor(static_cast<int>(pending.size()), workers_, [&](int i) {
+        try {
+          evaluateOne(pending[i], worst, worstRuns);
+        } catch (const std::exception& e) {
+          pending[i].status = CandidateStatus::kFaulty;
+          pending[i].diagnostics = e.what();
+          archive_.updateCandidate(pending[i]);
+        }
+        ++finished;
+      });
+    } catch (...) {
+      failure = std::current_exception();
+      stop_ = true;
+    }
   });
   while (finished < static_cast<int>(pending.size()) && !stop_) {
     report(hooks, generation, done + finished, static_cast<int>(pending.size()) - finished);
@@ -317,6 +323,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   pool.join();
+  if (failure) std::rethrow_exception(failure);
   report(hooks, generation, done + finished, static_cast<int>(pending.size()) - finished);
 }
 
