@@ -21,7 +21,7 @@ CREATE TABLE IF NOT EXISTS candidates(
 CREATE INDEX IF NOT EXISTS candidates_identity ON candidates(identity);
 CREATE TABLE IF NOT EXISTS evaluations(
   candidate INTEGER NOT NULL REFERENCES candidates(id), job INTEGER NOT NULL, instance TEXT NOT NULL,
-  seed INTEGER NOT NULL, cost REAL NOT NULL, gap REAL NOT NULL, iterations INTEGER NOT NULL,
+  seed INTEGER NOT NULL, cost REAL NOT NULL, gap REAL NOT NULL, iterations INTEGER NOT NULL, iteration_of_best INTEGER NOT NULL,
   seconds REAL NOT NULL, cpu_seconds REAL NOT NULL, calls INTEGER NOT NULL, faulted_calls INTEGER NOT NULL,
   underfilled INTEGER NOT NULL, invalid_ids INTEGER NOT NULL, last_fault TEXT NOT NULL, error TEXT NOT NULL,
   PRIMARY KEY(candidate, job));
@@ -125,19 +125,20 @@ EvaluationRecord readEvaluation(const Statement& s) {
   r.result.cost = s.real(4);
   r.result.gap = s.real(5);
   r.result.iterations = s.integer(6);
-  r.result.seconds = s.real(7);
-  r.result.cpuSeconds = s.real(8);
-  r.result.faults.calls = s.integer(9);
-  r.result.faults.faultedCalls = s.integer(10);
-  r.result.faults.underfilled = s.integer(11);
-  r.result.faults.invalidIds = s.integer(12);
-  r.result.lastFault = s.text(13);
-  r.result.error = s.text(14);
+  r.result.iterationOfBest = s.integer(7);
+  r.result.seconds = s.real(8);
+  r.result.cpuSeconds = s.real(9);
+  r.result.faults.calls = s.integer(10);
+  r.result.faults.faultedCalls = s.integer(11);
+  r.result.faults.underfilled = s.integer(12);
+  r.result.faults.invalidIds = s.integer(13);
+  r.result.lastFault = s.text(14);
+  r.result.error = s.text(15);
   return r;
 }
 
 constexpr const char* kEvaluationColumns =
-    "candidate, job, instance, seed, cost, gap, iterations, seconds, cpu_seconds, calls, faulted_calls, "
+    "candidate, job, instance, seed, cost, gap, iterations, iteration_of_best, seconds, cpu_seconds, calls, faulted_calls, "
     "underfilled, invalid_ids, last_fault, error";
 
 }  // namespace
@@ -229,12 +230,12 @@ std::vector<CandidateRecord> Archive::candidates() const {
 
 void Archive::insertEvaluation(const EvaluationRecord& r) {
   std::lock_guard lock(mutex_);
-  Statement s(db_, (std::string("INSERT INTO evaluations(") + kEvaluationColumns + ") VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)").c_str());
+  Statement s(db_, (std::string("INSERT INTO evaluations(") + kEvaluationColumns + ") VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)").c_str());
   const JobResult& j = r.result;
   s.bind(1, r.candidate).bind(2, static_cast<long long>(r.job)).bind(3, r.instance).bind(4, static_cast<long long>(r.seed));
-  s.bind(5, j.cost).bind(6, j.gap).bind(7, j.iterations).bind(8, j.seconds).bind(9, j.cpuSeconds);
-  s.bind(10, j.faults.calls).bind(11, j.faults.faultedCalls).bind(12, j.faults.underfilled).bind(13, j.faults.invalidIds);
-  s.bind(14, j.lastFault).bind(15, j.error);
+  s.bind(5, j.cost).bind(6, j.gap).bind(7, j.iterations).bind(8, j.iterationOfBest).bind(9, j.seconds).bind(10, j.cpuSeconds);
+  s.bind(11, j.faults.calls).bind(12, j.faults.faultedCalls).bind(13, j.faults.underfilled).bind(14, j.faults.invalidIds);
+  s.bind(15, j.lastFault).bind(16, j.error);
   s.step();
 }
 

@@ -50,6 +50,7 @@ JobResult TrainingSet::run(const std::shared_ptr<const dsl::CheckedProgram>& pro
     result.cost = check.cost;
     result.gap = 100.0 * (check.cost - instances_[job.instance].bestKnown) / instances_[job.instance].bestKnown;
     result.iterations = search.iterations;
+    result.iterationOfBest = search.iterationOfBest;
     result.seconds = search.seconds;
     if (!search.ruins.empty()) {
       result.faults = search.ruins.front().faults;

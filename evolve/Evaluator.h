@@ -36,6 +36,7 @@ struct JobResult {
   double cost = 0;
   double gap = 0;  // %
   long long iterations = 0;
+  long long iterationOfBest = 0;
   double seconds = 0;
   double cpuSeconds = 0;
   solver::RuinStats faults;

@@ -227,7 +227,40 @@ void Evolution::screen(int generation, const std::vector<Member>& population) {
   }
 }
 
-void Evolution::evaluateOne(CandidateRecord& c, const Member* worst, const std::vector<EvaluationRecord>& worstRuns) {
+namespace {
+
+// The runs on the first instance (every seed) as (cost, iteration of the best):
+// two heuristics that agree on all of them made the same search, which the
+// probes can miss when they differ only in states the search never reaches.
+std::string trajectoryKey(const std::vector<const JobResult*>& runs) {
+  std::string key;
+  char part[64];
+  for (const JobResult* r : runs) {
+    std::snprintf(part, sizeof part, "%.6f@%lld;", r->cost, r->iterationOfBest);
+    key += part;
+  }
+  return key;
+}
+
+}  // namespace
+
+Evolution::Trajectories Evolution::earlierTrajectories(int generation) const {
+  Trajectories out;
+  const std::size_t first = config_.seeds.size();
+  for (const auto& c : archive_.candidates()) {
+    if (c.generation >= generation || c.status == CandidateStatus::kDuplicate) continue;
+    const auto runs = archive_.evaluations(c.id);
+    if (runs.size() < first) continue;
+    std::vector<const JobResult*> head;
+    for (std::size_t k = 0; k < first; ++k)
+      if (!runs[k].result.faulted()) head.push_back(&runs[k].result);
+    if (head.size() == first) out.emplace(trajectoryKey(head), c.id);
+  }
+  return out;
+}
+
+void Evolution::evaluateOne(CandidateRecord& c, const Member* worst, const std::vector<EvaluationRecord>& worstRuns,
+                            const Trajectories& earlier) {
   auto program = checkSource(c.source, "candidate-" + std::to_string(c.id) + ".rh");
   const bool jit = config_.backend == "jit";
   // Holding one executable keeps the compiled code cached across the runs.
@@ -258,12 +291,23 @@ void Evolution::evaluateOne(CandidateRecord& c, const Member* worst, const std::
       return;
     }
     sum += r.gap;
+    const int done = i + 1;
+    if (done == static_cast<int>(config_.seeds.size())) {
+      std::vector<const JobResult*> head;
+      for (int k = 0; k < done; ++k) head.push_back(&stored.at(k).result);
+      if (auto twin = earlier.find(trajectoryKey(head)); twin != earlier.end()) {
+        c.status = CandidateStatus::kDuplicate;
+        c.duplicateOf = twin->second;
+        c.diagnostics = "the same search on " + it->second.instance + " (every seed) as #" + std::to_string(twin->second);
+        archive_.updateCandidate(c);
+        return;
+      }
+    }
     // The paper's early stopping: once the runs so far are worse on average
     // than the worst member's same runs, the evaluation ends with probability
     // min(p + 0.1, max(p, excess)), the excess in gap points. The first check
     // comes after the first instance's seeds, so that one unlucky run does
     // not decide.
-    const int done = i + 1;
     if (worst && config_.earlyStop && done < static_cast<int>(jobs.size()) &&
         done >= static_cast<int>(config_.seeds.size()) && done <= static_cast<int>(worstRuns.size())) {
       double worstSum = 0;
@@ -298,13 +342,14 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
   }
   const Member* worst = population.empty() ? nullptr : &population.back();
   const std::vector<EvaluationRecord> worstRuns = worst ? archive_.evaluations(worst->record.id) : std::vector<EvaluationRecord>{};
+  const Trajectories earlier = earlierTrajectories(generation);
   std::atomic<int> finished{0};
   std::exception_ptr failure;  // an archive that cannot be written stops the run
   std::thread pool([&] {
     try {
       parallelFor(static_cast<int>(pending.size()), workers_, [&](int i) {
         try {
-          evaluateOne(pending[i], worst, worstRuns);
+          evaluateOne(pending[i], worst, worstRuns, earlier);
         } catch (const std::exception& e) {
           pending[i].status = CandidateStatus::kFaulty;
           pending[i].diagnostics = e.what();

@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,7 +29,7 @@ namespace ails::evolve {
 namespace CandidateStatus {
 constexpr const char* kGenerated = "generated";       // stored, not yet screened
 constexpr const char* kInvalid = "invalid";           // no program that checks
-constexpr const char* kDuplicate = "duplicate";       // same canonical form or probe signature as an earlier one
+constexpr const char* kDuplicate = "duplicate";       // same canonical form, probe signature or search as an earlier one
 constexpr const char* kFaulty = "faulty";             // faulted, or left selections short, on a probe or a run
 constexpr const char* kRejected = "rejected";         // the pre-screen vote said it would not enter
 constexpr const char* kPending = "pending";           // to be evaluated
@@ -80,7 +81,11 @@ class Evolution {
   void produce(int generation, const std::vector<Member>& population);
   void screen(int generation, const std::vector<Member>& population);
   void evaluate(int generation, const std::vector<Member>& population, const EvolutionHooks& hooks);
-  void evaluateOne(CandidateRecord& candidate, const Member* worst, const std::vector<EvaluationRecord>& worstRuns);
+  // Searches of earlier generations by what their first instance's runs found (see trajectoryKey).
+  using Trajectories = std::map<std::string, long long>;
+  Trajectories earlierTrajectories(int generation) const;
+  void evaluateOne(CandidateRecord& candidate, const Member* worst, const std::vector<EvaluationRecord>& worstRuns,
+                   const Trajectories& earlier);
   std::vector<long long> updatePopulation(int generation, const std::vector<Member>& previous);
   GenerationRequest request(int generation, int slot, const std::vector<Member>& population) const;
   void report(const EvolutionHooks& hooks, int generation, int done, int queued);

@@ -183,7 +183,7 @@ std::string newForm(solver::Random& random) {
   ExprSampler s(random, scope);
   std::ostringstream out;
   const char* fill = "    while count() < target {\n        select(random_customer())\n    }\n";
-  switch (random.below(5)) {
+  switch (random.below(6)) {
     case 0:  // rank the centre's neighbourhood by a score
       out << "ruin ranked_neighbourhood(jitter: float = " << s.positive() << ") {\n"
           << "    let target = min(omega, num_customers())\n"
@@ -267,6 +267,39 @@ std::string newForm(solver::Random& random) {
           << "                if " << s.score("c", "centre") << " > threshold or random_float() < 0.5 {\n"
           << "                    select(c)\n"
           << "                }\n"
+          << "            }\n"
+          << "        }\n"
+          << "    }\n"
+          << fill << "}\n";
+      break;
+    case 4:  // strings cut from the routes nearest a centre, one per route (as SISR)
+      out << "ruin route_strings(max_length: float = " << number(std::round((3.0 + random.uniform() * 12.0) * 10) / 10)
+          << ", skip: float = " << number(std::round(random.uniform() * 40) / 100) << ") {\n"
+          << "    let target = min(omega, num_customers())\n"
+          << "    let centre = random_customer()\n"
+          << "    let cut = array(false)\n"
+          << "    for c in neighbours(centre) {\n"
+          << "        if count() >= target {\n"
+          << "            break\n"
+          << "        }\n"
+          << "        let r = route_of(c)\n"
+          << "        if selected(c) or cut[int(r)] or random_float() < skip {\n"
+          << "            continue\n"
+          << "        }\n"
+          << "        if " << (random.below(2) == 0 ? std::string("true") : s.of(Type::Bool)) << " {\n"
+          << "            cut[int(r)] = true\n"
+          << "            let length = random_int(1, max(1, min(route_size(r), int(max_length))))\n"
+          << "            let node = c\n"
+          << "            let back = random_int(0, length - 1)\n"
+          << "            while back > 0 and not is_depot(prev(node)) {\n"
+          << "                node = prev(node)\n"
+          << "                back -= 1\n"
+          << "            }\n"
+          << "            let taken = 0\n"
+          << "            while taken < length and count() < target and not is_depot(node) {\n"
+          << "                select(node)\n"
+          << "                taken += 1\n"
+          << "                node = next(node)\n"
           << "            }\n"
           << "        }\n"
           << "    }\n"

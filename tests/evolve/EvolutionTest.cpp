@@ -111,7 +111,19 @@ TEST(Evolution, OfflineRunEndsWithAPopulationOfEvaluatedHeuristics) {
       EXPECT_LT(runs.size(), 4u);
     }
     if (c.status == CandidateStatus::kDuplicate) {
-      EXPECT_TRUE(runs.empty());
+      // Screened out before any run, or after the first instance's two runs
+      // repeated those of a candidate of an earlier generation.
+      ASSERT_TRUE(runs.empty() || runs.size() == 2u) << runs.size();
+      const auto twin = std::find_if(candidates.begin(), candidates.end(), [&](const auto& d) { return d.id == c.duplicateOf; });
+      ASSERT_NE(twin, candidates.end());
+      if (runs.size() == 2u) {
+        EXPECT_LT(twin->generation, c.generation);
+        const auto twinRuns = archive.evaluations(twin->id);
+        for (int k = 0; k < 2; ++k) {
+          EXPECT_EQ(runs[k].result.cost, twinRuns[k].result.cost);
+          EXPECT_EQ(runs[k].result.iterationOfBest, twinRuns[k].result.iterationOfBest);
+        }
+      }
     }
   }
   const auto last = archive.population(2);
