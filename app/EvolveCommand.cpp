@@ -29,7 +29,12 @@ namespace {
 
 evolve::Evolution* runningEvolution = nullptr;
 
+// The first Ctrl-C ends the run after the evaluations under way; a second one
+// ends it at once, which loses nothing either (the archive is as after kill -9).
 void onInterrupt(int) {
+  static volatile std::sig_atomic_t interrupted = 0;
+  if (interrupted) _exit(130);
+  interrupted = 1;
   if (runningEvolution) runningEvolution->requestStop();
 }
 
@@ -195,7 +200,9 @@ int runEvolve(EvolveArgs& a) {
   }
   std::unique_ptr<evolve::Generator> generator;
   std::unique_ptr<evolve::LlmGenerator> llm;
-  if (!config.replayFrom.empty() || !config.llm.baseUrl.empty()) llm = std::make_unique<evolve::LlmGenerator>(config, *archive);
+  // An LLM run (live, or replayed from its recorded answers) or an offline one,
+  // which a replay repeats by running the same deterministic generator.
+  if (!config.llm.baseUrl.empty()) llm = std::make_unique<evolve::LlmGenerator>(config, *archive);
   else generator = std::make_unique<evolve::OfflineGenerator>();
   const int workers = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   evolve::Evolution evolution(*archive, config, llm ? static_cast<evolve::Generator&>(*llm) : *generator,
