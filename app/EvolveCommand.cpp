@@ -104,12 +104,13 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   app.set_config("--config", "", "Read options from a TOML file: keys are long option names, in a section per command ([evolve])");
   cmd->fallthrough();
   cmd->add_option("--archive", a.archive, "SQLite archive that records the whole run")->capture_default_str();
-  cmd->add_flag("--resume", a.resume, "Continue the run recorded in --archive with the configuration recorded there (other run options are ignored)");
+  cmd->add_flag("--resume", a.resume, "Continue the run recorded in --archive with the configuration recorded there (other run options are ignored, except a larger --generations)");
   cmd->add_option("--replay", c.replayFrom,
                   "Repeat the run recorded in this archive with its configuration, taking the LLM's answers from it (no LLM needed); writes a new --archive");
   cmd->add_option("--population", c.populationSize, "Population size")->capture_default_str()->check(CLI::Range(2, 1000));
-  cmd->add_option("--generations", c.generations, "Generations after the initial population")
-      ->capture_default_str()->check(CLI::Range(0, 1000));
+  cmd->add_option("--generations", c.generations,
+                  "Generations after the initial population (with --resume: extend the run to this many)")
+      ->capture_default_str()->check(CLI::Range(0, 1000))->each([&a](const std::string&) { a.generationsGiven = true; });
   cmd->add_option("--offspring-per-operator", c.offspringPerOperator,
                   "Offspring each operator makes per generation (default: the population size, as the paper)")
       ->check(CLI::Range(1, 1000));
@@ -187,6 +188,14 @@ int runEvolve(EvolveArgs& a) {
   if (a.resume) {
     archive.emplace(evolve::Archive::open(a.archive));
     config = evolve::configFromJson(archive->config());
+    // More generations extend a run; everything else stays as recorded.
+    if (a.generationsGiven && a.config.generations != config.generations) {
+      if (a.config.generations < config.generations)
+        throw solver::InputError("--resume: the run has " + std::to_string(config.generations) +
+                                 " generations; --generations can only extend it");
+      config.generations = a.config.generations;
+      archive->replaceConfig(evolve::toJson(config));
+    }
   } else if (!a.config.replayFrom.empty()) {
     const evolve::Archive recorded = evolve::Archive::open(a.config.replayFrom);
     config = evolve::configFromJson(recorded.config());

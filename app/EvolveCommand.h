@@ -15,6 +15,7 @@ struct EvolveArgs {
   evolve::EvolveConfig config;
   std::string archive = "evolve.sqlite";
   bool resume = false;
+  bool generationsGiven = false;
   std::vector<std::string> instanceNames;
   std::string instancesDir;
   std::vector<std::string> seedHeuristics;

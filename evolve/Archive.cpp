@@ -192,6 +192,11 @@ std::string Archive::config() const {
   return s.text(0);
 }
 
+void Archive::replaceConfig(const std::string& configJson) {
+  std::lock_guard lock(mutex_);
+  Statement(db_, "UPDATE meta SET value = ? WHERE key = 'config'").bind(1, configJson).step();
+}
+
 long long Archive::insertCandidate(const CandidateRecord& r) {
   std::lock_guard lock(mutex_);
   Statement s(db_,

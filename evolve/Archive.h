@@ -74,6 +74,7 @@ class Archive {
 
   const std::string& path() const { return path_; }
   std::string config() const;
+  void replaceConfig(const std::string& configJson);
 
   long long insertCandidate(const CandidateRecord& record);
   void updateCandidate(const CandidateRecord& record);  // status, diagnostics, probe, duplicateOf, fitness

@@ -81,3 +81,11 @@ string(REGEX REPLACE "[0-9.]+ CPU-hours|[0-9.]+ h over|per CPU-hour: [0-9.]+ \\(
 if(NOT original STREQUAL replayed)
   message(FATAL_ERROR "the replay differs:\n${original}\n---\n${replayed}")
 endif()
+
+# --resume with more generations extends a finished run; fewer is refused.
+expect_ok(${AILS} evolve --archive ${REPLAY} --resume --generations 2 --quiet)
+expect_ok(${AILS} evolve report ${REPLAY})
+if(NOT out MATCHES "\n\\| 2 \\| [1-4] \\|")
+  message(FATAL_ERROR "the extended run has no generation 2: ${out}")
+endif()
+expect_error("can only extend it" ${AILS} evolve --archive ${REPLAY} --resume --generations 1)
