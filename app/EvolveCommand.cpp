@@ -12,12 +12,12 @@
 #include "evolve/SeedHeuristics.h"
 #include "solver/InputError.h"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <thread>
 
 #include <unistd.h>

@@ -47,7 +47,6 @@ class LlmClient {
   ChatReply complete(const nlohmann::json& body);
 
   long long tokensUsed() const { return tokens_; }
-  const LlmSettings& settings() const { return settings_; }
 
  private:
   LlmSettings settings_;

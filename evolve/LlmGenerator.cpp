@@ -4,6 +4,7 @@
 #include "solver/InputError.h"
 
 #include <chrono>
+#include <mutex>
 #include <thread>
 
 namespace ails::evolve {
