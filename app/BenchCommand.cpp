@@ -31,13 +31,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string clock(double seconds) {
-  char buf[32];
-  const long s = std::lround(std::max(0.0, seconds));
-  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  return buf;
-}
-
 void execute(BenchRun& run, const BenchArgs& a) {
   try {
     const solver::Instance instance = solver::readCvrplib(run.path, a.search.readOptions());
@@ -168,11 +161,11 @@ int runBench(const BenchArgs& a) {
     lastPrint = t;
     std::lock_guard lock(mutex);
     std::fprintf(stderr, "%s  %d of %zu runs done, elapsed %s, about %s left%s", terminal ? "\r" : "",
-                 finished.load(), runs.size(), clock(t).c_str(),
-                 a.iterations ? "?" : clock(timeLeft(t)).c_str(), terminal ? "\x1b[K" : "\n");
+                 finished.load(), runs.size(), formatClock(t).c_str(),
+                 a.iterations ? "?" : formatClock(timeLeft(t)).c_str(), terminal ? "\x1b[K" : "\n");
   }
   for (auto& w : workers) w.join();
-  std::fprintf(stderr, "%sdone in %s\n", terminal ? "\n" : "", clock(elapsed()).c_str());
+  std::fprintf(stderr, "%sdone in %s\n", terminal ? "\n" : "", formatClock(elapsed()).c_str());
 
   std::ostringstream title;
   title << (a.instances.empty() ? a.protocol : std::string("custom")) << ": ";

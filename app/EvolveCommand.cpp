@@ -4,6 +4,7 @@
 #include "app/EvolveReport.h"
 #include "app/HeuristicLoader.h"
 #include "app/InstancePaths.h"
+#include "app/ProgressLine.h"
 #include "app/Protocols.h"
 #include "evolve/Archive.h"
 #include "evolve/Evolution.h"
@@ -38,20 +39,13 @@ void onInterrupt(int) {
   if (runningEvolution) runningEvolution->requestStop();
 }
 
-std::string clock(double seconds) {
-  char buf[32];
-  const long s = static_cast<long>(std::max(0.0, seconds));
-  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  return buf;
-}
-
 void drawProgress(const evolve::EvolutionProgress& p) {
   char best[32] = "-", worst[32] = "-";
   if (p.best) std::snprintf(best, sizeof best, "%.3f%%", *p.best);
   if (p.worst) std::snprintf(worst, sizeof worst, "%.3f%%", *p.worst);
   std::fprintf(stderr, "\r\033[Kgeneration %d/%d | done %d, queued %d | candidates %d | best %s, worst in population %s | tokens %lld | CPU %s | left ~%s",
                p.generation, p.generations, p.done, p.queued, p.totalCandidates, best, worst, p.tokens,
-               clock(p.cpuSeconds).c_str(), clock(p.secondsLeft).c_str());
+               formatClock(p.cpuSeconds).c_str(), formatClock(p.secondsLeft).c_str());
   std::fflush(stderr);
 }
 

@@ -6,6 +6,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -50,6 +52,13 @@ void writeTraceCsv(const std::string& path, const std::vector<TracePoint>& trace
   if (!out) throw solver::InputError(path + ": cannot open for writing");
   out << "seconds,iteration,best_cost\n";
   for (const auto& t : trace) out << t.seconds << ',' << t.iteration << ',' << solver::formatCost(t.bestCost) << '\n';
+}
+
+std::string formatClock(double seconds) {
+  char buf[32];
+  const long s = std::lround(std::max(0.0, seconds));
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
 }
 
 }  // namespace ails::app

@@ -36,4 +36,7 @@ class ProgressLine : public solver::SearchObserver {
 
 void writeTraceCsv(const std::string& path, const std::vector<TracePoint>& trace);
 
+// "h:mm:ss" for a duration in seconds (negative ones as 0).
+std::string formatClock(double seconds);
+
 }  // namespace ails::app
