@@ -14,6 +14,7 @@
 #include "solver/InputError.h"
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -39,13 +40,19 @@ void onInterrupt(int) {
   if (runningEvolution) runningEvolution->requestStop();
 }
 
+// Redrawn in place on a terminal; into a log, one line every 30 seconds.
 void drawProgress(const evolve::EvolutionProgress& p) {
+  static const bool terminal = ::isatty(2);
+  static auto lastLine = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  const auto now = std::chrono::steady_clock::now();
+  if (!terminal && now - lastLine < std::chrono::seconds(30)) return;
+  lastLine = now;
   char best[32] = "-", worst[32] = "-";
   if (p.best) std::snprintf(best, sizeof best, "%.3f%%", *p.best);
   if (p.worst) std::snprintf(worst, sizeof worst, "%.3f%%", *p.worst);
-  std::fprintf(stderr, "\r\033[Kgeneration %d/%d | done %d, queued %d | candidates %d | best %s, worst in population %s | tokens %lld | CPU %s | left ~%s",
-               p.generation, p.generations, p.done, p.queued, p.totalCandidates, best, worst, p.tokens,
-               formatClock(p.cpuSeconds).c_str(), formatClock(p.secondsLeft).c_str());
+  std::fprintf(stderr, "%sgeneration %d/%d | done %d, queued %d | candidates %d | best %s, worst in population %s | tokens %lld | CPU %s | left ~%s%s",
+               terminal ? "\r\033[K" : "", p.generation, p.generations, p.done, p.queued, p.totalCandidates, best, worst,
+               p.tokens, formatClock(p.cpuSeconds).c_str(), formatClock(p.secondsLeft).c_str(), terminal ? "" : "\n");
   std::fflush(stderr);
 }
 
@@ -219,7 +226,7 @@ int runEvolve(EvolveArgs& a) {
   if (llm) hooks.tokens = [&] { return llm->tokensUsed(); };
   evolution.run(hooks);
   runningEvolution = nullptr;
-  if (show) std::fputc('\n', stderr);
+  if (show && ::isatty(2)) std::fputc('\n', stderr);
   std::cout << summarizeEvolution(*archive);
   return 0;
 }
