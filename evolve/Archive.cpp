@@ -233,6 +233,20 @@ std::vector<CandidateRecord> Archive::candidates() const {
   return out;
 }
 
+ArchiveTotals Archive::totals() const {
+  std::lock_guard lock(mutex_);
+  ArchiveTotals t;
+  Statement c(db_, "SELECT count(*), sum(status NOT IN ('generated', 'pending')), min(fitness) FROM candidates");
+  c.step();
+  t.candidates = static_cast<int>(c.integer(0));
+  t.settled = static_cast<int>(c.integer(1));
+  if (!c.isNull(2)) t.bestFitness = c.real(2);
+  Statement e(db_, "SELECT coalesce(sum(cpu_seconds), 0) FROM evaluations");
+  e.step();
+  t.cpuSeconds = e.real(0);
+  return t;
+}
+
 void Archive::insertEvaluation(const EvaluationRecord& r) {
   std::lock_guard lock(mutex_);
   Statement s(db_, (std::string("INSERT INTO evaluations(") + kEvaluationColumns + ") VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)").c_str());

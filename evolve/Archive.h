@@ -41,6 +41,14 @@ struct EvaluationRecord {
   JobResult result;
 };
 
+// Counts for the progress line, computed by the database.
+struct ArchiveTotals {
+  int candidates = 0;
+  int settled = 0;  // neither generated nor pending
+  std::optional<double> bestFitness;
+  double cpuSeconds = 0;  // of every evaluation run
+};
+
 struct LlmCallRecord {
   int generation = 0;
   int slot = 0;
@@ -80,6 +88,7 @@ class Archive {
   void updateCandidate(const CandidateRecord& record);  // status, diagnostics, probe, duplicateOf, fitness
   std::optional<CandidateRecord> candidate(int generation, int slot) const;
   std::vector<CandidateRecord> candidates() const;  // in id order
+  ArchiveTotals totals() const;
 
   void insertEvaluation(const EvaluationRecord& record);
   std::vector<EvaluationRecord> evaluations(long long candidate) const;  // in job order

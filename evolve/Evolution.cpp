@@ -30,10 +30,6 @@ std::uint64_t streamSeed(std::uint64_t run, int generation, int slot, int purpos
 
 enum Purpose { kGenerate = 0, kParents = 1, kAudit = 2, kEarlyStop = 3, kDiversity = 4 };
 
-bool settled(const std::string& status) {
-  return status != CandidateStatus::kGenerated && status != CandidateStatus::kPending;
-}
-
 // Runs `work(i)` for i in [0, count) on `threads` threads; the first
 // exception stops the hand-out of work and is rethrown after all have ended.
 template <class Work>
@@ -341,6 +337,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
     else ++done;
   }
   const Member* worst = population.empty() ? nullptr : &population.back();
+  const std::optional<double> worstFitness = worst ? worst->record.fitness : std::nullopt;
   const std::vector<EvaluationRecord> worstRuns = worst ? archive_.evaluations(worst->record.id) : std::vector<EvaluationRecord>{};
   const Trajectories earlier = earlierTrajectories(generation);
   std::atomic<int> finished{0};
@@ -363,13 +360,13 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
     }
   });
   while (finished < static_cast<int>(pending.size()) && !stop_) {
-    report(hooks, generation, done + finished, static_cast<int>(pending.size()) - finished);
+    report(hooks, generation, done + finished, static_cast<int>(pending.size()) - finished, worstFitness);
     for (int k = 0; k < 10 && finished < static_cast<int>(pending.size()); ++k)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   pool.join();
   if (failure) std::rethrow_exception(failure);
-  report(hooks, generation, done + finished, static_cast<int>(pending.size()) - finished);
+  report(hooks, generation, done + finished, static_cast<int>(pending.size()) - finished, worstFitness);
 }
 
 std::vector<long long> Evolution::updatePopulation(int generation, const std::vector<Member>& previous) {
@@ -404,30 +401,23 @@ std::vector<long long> Evolution::updatePopulation(int generation, const std::ve
   return members;
 }
 
-void Evolution::report(const EvolutionHooks& hooks, int generation, int done, int queued) {
+void Evolution::report(const EvolutionHooks& hooks, int generation, int done, int queued, std::optional<double> worst) {
   if (!hooks.progress) return;
+  const ArchiveTotals totals = archive_.totals();
   EvolutionProgress p;
   p.generation = generation;
   p.generations = config_.generations;
   p.done = done;
   p.queued = queued;
-  const auto candidates = archive_.candidates();
-  p.totalCandidates = static_cast<int>(candidates.size());
-  int settledCount = 0;
-  for (const auto& c : candidates) {
-    if (c.fitness && (!p.best || *c.fitness < *p.best)) p.best = c.fitness;
-    if (settled(c.status)) ++settledCount;
-  }
-  if (generation > 0)
-    if (auto ids = archive_.population(generation - 1); ids && !ids->empty())
-      for (const auto& c : candidates)
-        if (c.id == ids->back()) p.worst = c.fitness;
-  for (const auto& e : archive_.allEvaluations()) p.cpuSeconds += e.result.cpuSeconds;
+  p.totalCandidates = totals.candidates;
+  p.best = totals.bestFitness;
+  p.worst = worst;
+  p.cpuSeconds = totals.cpuSeconds;
   p.tokens = hooks.tokens ? hooks.tokens() : 0;
   const int total = std::max(config_.populationSize, static_cast<int>(config_.seedSources.size())) +
                     config_.generations * config_.offspringPerGeneration();
-  if (settledCount > 0)
-    p.secondsLeft = p.cpuSeconds / settledCount * std::max(0, total - settledCount) / workers_;
+  if (totals.settled > 0)
+    p.secondsLeft = p.cpuSeconds / totals.settled * std::max(0, total - totals.settled) / workers_;
   hooks.progress(p);
 }
 

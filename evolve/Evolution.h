@@ -88,7 +88,7 @@ class Evolution {
                    const Trajectories& earlier);
   std::vector<long long> updatePopulation(int generation, const std::vector<Member>& previous);
   GenerationRequest request(int generation, int slot, const std::vector<Member>& population) const;
-  void report(const EvolutionHooks& hooks, int generation, int done, int queued);
+  void report(const EvolutionHooks& hooks, int generation, int done, int queued, std::optional<double> worst);
 
   Archive& archive_;
   EvolveConfig config_;
