@@ -141,6 +141,13 @@ constexpr const char* kEvaluationColumns =
     "candidate, job, instance, seed, cost, gap, iterations, iteration_of_best, seconds, cpu_seconds, calls, faulted_calls, "
     "underfilled, invalid_ids, last_fault, error";
 
+// The fields a screened or judged candidate changes.
+void writeCandidateUpdate(sqlite3* db, const CandidateRecord& r) {
+  Statement s(db, "UPDATE candidates SET status = ?, diagnostics = ?, probe = ?, duplicate_of = ?, fitness = ? WHERE id = ?");
+  s.bind(1, r.status).bind(2, r.diagnostics).bind(3, r.probe).bind(4, r.duplicateOf).bind(5, r.fitness).bind(6, r.id);
+  s.step();
+}
+
 }  // namespace
 
 Archive::Archive(std::string path, sqlite3* db) : path_(std::move(path)), db_(db) {}
@@ -212,9 +219,22 @@ long long Archive::insertCandidate(const CandidateRecord& r) {
 
 void Archive::updateCandidate(const CandidateRecord& r) {
   std::lock_guard lock(mutex_);
-  Statement s(db_, "UPDATE candidates SET status = ?, diagnostics = ?, probe = ?, duplicate_of = ?, fitness = ? WHERE id = ?");
-  s.bind(1, r.status).bind(2, r.diagnostics).bind(3, r.probe).bind(4, r.duplicateOf).bind(5, r.fitness).bind(6, r.id);
-  s.step();
+  writeCandidateUpdate(db_, r);
+}
+
+void Archive::settleCandidate(const CandidateRecord& r, int keptRuns) {
+  std::lock_guard lock(mutex_);
+  exec("BEGIN IMMEDIATE");
+  try {
+    writeCandidateUpdate(db_, r);
+    Statement trim(db_, "DELETE FROM evaluations WHERE candidate = ? AND job >= ?");
+    trim.bind(1, r.id).bind(2, static_cast<long long>(keptRuns));
+    trim.step();
+    exec("COMMIT");
+  } catch (...) {
+    exec("ROLLBACK");
+    throw;
+  }
 }
 
 std::optional<CandidateRecord> Archive::candidate(int generation, int slot) const {

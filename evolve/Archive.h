@@ -86,6 +86,9 @@ class Archive {
 
   long long insertCandidate(const CandidateRecord& record);
   void updateCandidate(const CandidateRecord& record);  // status, diagnostics, probe, duplicateOf, fitness
+  // updateCandidate, and in the same transaction drops the candidate's runs
+  // from job `keptRuns` on: runs made ahead of the verdict that it did not use.
+  void settleCandidate(const CandidateRecord& record, int keptRuns);
   std::optional<CandidateRecord> candidate(int generation, int slot) const;
   std::vector<CandidateRecord> candidates() const;  // in id order
   ArchiveTotals totals() const;

@@ -14,15 +14,19 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 add_library(ails_evolve STATIC
   Archive.cpp
   AstTools.cpp
+  CandidateJudge.cpp
   Evaluator.cpp
   EvolveConfig.cpp
   Evolution.cpp
   LlmClient.cpp
   LlmGenerator.cpp
+  LocalRunner.cpp
   OfflineGenerator.cpp
   Operators.cpp
   Probe.cpp
+  ProgramCache.cpp
   Prompts.cpp
+  RunQueue.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/SeedHeuristics.cpp
 )
 target_include_directories(ails_evolve PUBLIC ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,10 @@
 
 #include "app/HeuristicLoader.h"
 #include "dsl/Diagnostics.h"
+#include "evolve/LocalRunner.h"
 #include "evolve/Probe.h"
+#include "evolve/ProgramCache.h"
+#include "evolve/RunQueue.h"
 #include "solver/InputError.h"
 #include "solver/Random.h"
 
@@ -70,9 +73,12 @@ std::shared_ptr<const dsl::CheckedProgram> checkSource(const std::string& source
   return program;
 }
 
-Evolution::Evolution(Archive& archive, EvolveConfig config, Generator& generator, Prescreener* prescreener, int workers)
+Evolution::Evolution(Archive& archive, EvolveConfig config, Generator& generator, Prescreener* prescreener, int workers,
+                     RunnerFactory runnerFactory)
     : archive_(archive), config_(std::move(config)), generator_(generator), prescreener_(prescreener),
-      workers_(std::max(1, workers)) {}
+      workers_(std::max(1, workers)), runnerFactory_(std::move(runnerFactory)) {}
+
+Evolution::~Evolution() = default;
 
 std::vector<Evolution::Member> Evolution::loadPopulation(int generation) {
   std::vector<Member> members;
@@ -223,24 +229,7 @@ void Evolution::screen(int generation, const std::vector<Member>& population) {
   }
 }
 
-namespace {
-
-// The runs on the first instance (every seed) as (cost, iteration of the best):
-// two heuristics that agree on all of them made the same search, which the
-// probes can miss when they differ only in states the search never reaches.
-std::string trajectoryKey(const std::vector<const JobResult*>& runs) {
-  std::string key;
-  char part[64];
-  for (const JobResult* r : runs) {
-    std::snprintf(part, sizeof part, "%.6f@%lld;", r->cost, r->iterationOfBest);
-    key += part;
-  }
-  return key;
-}
-
-}  // namespace
-
-Evolution::Trajectories Evolution::earlierTrajectories(int generation) const {
+Trajectories Evolution::earlierTrajectories(int generation) const {
   Trajectories out;
   const std::size_t first = config_.seeds.size();
   for (const auto& c : archive_.candidates()) {
@@ -255,118 +244,79 @@ Evolution::Trajectories Evolution::earlierTrajectories(int generation) const {
   return out;
 }
 
-void Evolution::evaluateOne(CandidateRecord& c, const Member* worst, const std::vector<EvaluationRecord>& worstRuns,
-                            const Trajectories& earlier) {
-  auto program = checkSource(c.source, "candidate-" + std::to_string(c.id) + ".rh");
-  const bool jit = config_.backend == "jit";
-  // Holding one executable keeps the compiled code cached across the runs.
-  const auto pinned = app::makeExecutable(program, jit ? app::Backend::Jit : app::Backend::Interpreter);
-  std::map<int, EvaluationRecord> stored;
-  for (auto& e : archive_.evaluations(c.id)) stored[e.job] = e;
-  solver::Random stopDraws(streamSeed(config_.seed, c.generation, c.slot, kEarlyStop));
-  const auto& jobs = training_->jobs();
-  double sum = 0;
-  for (int i = 0; i < static_cast<int>(jobs.size()); ++i) {
-    if (stop_) return;
-    auto it = stored.find(i);
-    if (it == stored.end()) {
-      EvaluationRecord e{c.id, i, training_->describe(jobs[i].instance).name, jobs[i].seed,
-                         training_->run(program, jobs[i], config_.budget, jit)};
-      archive_.insertEvaluation(e);
-      it = stored.emplace(i, e).first;
-    }
-    const JobResult& r = it->second.result;
-    if (r.faulted()) {
-      c.status = CandidateStatus::kFaulty;
-      c.diagnostics = it->second.instance + " seed " + std::to_string(jobs[i].seed) + ": " +
-                      (!r.error.empty() ? r.error
-                                        : std::to_string(r.faults.faultedCalls) + " faulted and " +
-                                              std::to_string(r.faults.underfilled) + " short selections of " +
-                                              std::to_string(r.faults.calls) + " calls; last: " + r.lastFault);
-      archive_.updateCandidate(c);
-      return;
-    }
-    sum += r.gap;
-    const int done = i + 1;
-    if (done == static_cast<int>(config_.seeds.size())) {
-      std::vector<const JobResult*> head;
-      for (int k = 0; k < done; ++k) head.push_back(&stored.at(k).result);
-      if (auto twin = earlier.find(trajectoryKey(head)); twin != earlier.end()) {
-        c.status = CandidateStatus::kDuplicate;
-        c.duplicateOf = twin->second;
-        c.diagnostics = "the same search on " + it->second.instance + " (every seed) as #" + std::to_string(twin->second);
-        archive_.updateCandidate(c);
-        return;
-      }
-    }
-    // The paper's early stopping: once the runs so far are worse on average
-    // than the worst member's same runs, the evaluation ends with probability
-    // min(p + 0.1, max(p, excess)), the excess in gap points. The first check
-    // comes after the first instance's seeds, so that one unlucky run does
-    // not decide.
-    if (worst && config_.earlyStop && done < static_cast<int>(jobs.size()) &&
-        done >= static_cast<int>(config_.seeds.size()) && done <= static_cast<int>(worstRuns.size())) {
-      double worstSum = 0;
-      for (int k = 0; k < done; ++k) worstSum += worstRuns[k].result.gap;
-      const double excess = (sum - worstSum) / done;
-      if (excess > 0) {
-        const double p = std::min(config_.earlyStopFloor + 0.1, std::max(config_.earlyStopFloor, excess));
-        if (stopDraws.uniform() < p) {
-          c.status = CandidateStatus::kEarlyStopped;
-          char text[200];
-          std::snprintf(text, sizeof text, "stopped after %d of %zu runs: mean gap %.3f%%, worst member #%lld had %.3f%% on them",
-                        done, jobs.size(), sum / done, worst->record.id, worstSum / done);
-          c.diagnostics = text;
-          archive_.updateCandidate(c);
-          return;
-        }
-      }
-    }
-  }
-  c.fitness = sum / static_cast<double>(jobs.size());
-  c.status = CandidateStatus::kEvaluated;
-  archive_.updateCandidate(c);
-}
-
 void Evolution::evaluate(int generation, const std::vector<Member>& population, const EvolutionHooks& hooks) {
-  std::vector<CandidateRecord> pending;
-  int done = 0;
-  for (auto& c : archive_.candidates()) {
-    if (c.generation != generation) continue;
-    if (c.status == CandidateStatus::kPending) pending.push_back(c);
-    else ++done;
-  }
   const Member* worst = population.empty() ? nullptr : &population.back();
   const std::optional<double> worstFitness = worst ? worst->record.fitness : std::nullopt;
   const std::vector<EvaluationRecord> worstRuns = worst ? archive_.evaluations(worst->record.id) : std::vector<EvaluationRecord>{};
   const Trajectories earlier = earlierTrajectories(generation);
-  std::atomic<int> finished{0};
-  std::exception_ptr failure;  // an archive that cannot be written stops the run
-  std::thread pool([&] {
-    try {
-      parallelFor(static_cast<int>(pending.size()), workers_, [&](int i) {
-        try {
-          evaluateOne(pending[i], worst, worstRuns, earlier);
-        } catch (const std::exception& e) {
-          pending[i].status = CandidateStatus::kFaulty;
-          pending[i].diagnostics = e.what();
-          archive_.updateCandidate(pending[i]);
-        }
-        ++finished;
-      });
-    } catch (...) {
-      failure = std::current_exception();
-      stop_ = true;
+  const JudgeContext context{config_, *training_, worst ? &worst->record : nullptr, worstRuns, earlier};
+  RunQueue queue(*training_);
+  int done = 0;
+  int pending = 0;
+  for (CandidateRecord& c : archive_.candidates()) {
+    if (c.generation != generation) continue;
+    if (c.status != CandidateStatus::kPending) {
+      ++done;
+      continue;
     }
-  });
-  while (finished < static_cast<int>(pending.size()) && !stop_) {
-    report(hooks, generation, done + finished, static_cast<int>(pending.size()) - finished, worstFitness);
-    for (int k = 0; k < 10 && finished < static_cast<int>(pending.size()); ++k)
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    CandidateJudge judge(c, context, streamSeed(config_.seed, c.generation, c.slot, kEarlyStop));
+    for (const auto& run : archive_.evaluations(c.id)) judge.add(run);
+    if (judge.settled()) {  // killed between its last run and its verdict
+      archive_.settleCandidate(judge.record(), judge.used());
+      ++done;
+      continue;
+    }
+    auto source = std::make_shared<const CandidateSource>(CandidateSource{"candidate-" + std::to_string(c.id) + ".rh", c.source});
+    std::uint64_t hash = 0;
+    try {
+      hash = programHash(checkSource(source->text, source->fileName)->canonical);
+    } catch (const std::exception& e) {
+      c.status = CandidateStatus::kFaulty;
+      c.diagnostics = e.what();
+      archive_.updateCandidate(c);
+      ++done;
+      continue;
+    }
+    queue.add(std::move(judge), hash, std::move(source));
+    ++pending;
   }
-  pool.join();
-  if (failure) std::rethrow_exception(failure);
-  report(hooks, generation, done + finished, static_cast<int>(pending.size()) - finished, worstFitness);
+  int settled = 0;
+  const auto next = [&]() -> std::optional<EvaluationTask> {
+    if (stop_) return std::nullopt;
+    return queue.next();
+  };
+  auto lastReport = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  while ((settled < pending && !stop_) || runner_->inFlight() > 0) {
+    RunnerStep step = runner_->step(next, std::chrono::milliseconds(100));
+    for (const auto& lost : step.lost) queue.handBack(lost);
+    for (const auto& finished : step.finished) {
+      CandidateJudge* judge = queue.judge(finished.candidate);
+      if (!judge || judge->settled() || judge->has(finished.job)) {
+        ++discarded_.runs;
+        discarded_.cpuSeconds += finished.result.cpuSeconds;
+        continue;
+      }
+      const Job& job = training_->jobs()[finished.job];
+      const EvaluationRecord run{finished.candidate, finished.job, training_->describe(job.instance).name, job.seed,
+                                 finished.result};
+      archive_.insertEvaluation(run);
+      judge->add(run);
+      if (judge->settled()) {
+        // Runs made ahead of the verdict and not used leave the archive, so
+        // that it holds what a one-thread run would.
+        archive_.settleCandidate(judge->record(), judge->used());
+        ++settled;
+      }
+    }
+    if (step.finished.empty() && step.lost.empty() && runner_->inFlight() == 0 && settled < pending && !stop_)
+      throw std::logic_error("evaluation stalled: no run to hand out and none under way");
+    const auto now = std::chrono::steady_clock::now();
+    if (now - lastReport >= std::chrono::seconds(1)) {
+      report(hooks, generation, done + settled, pending - settled, worstFitness);
+      lastReport = now;
+    }
+  }
+  report(hooks, generation, done + settled, pending - settled, worstFitness);
 }
 
 std::vector<long long> Evolution::updatePopulation(int generation, const std::vector<Member>& previous) {
@@ -417,7 +367,7 @@ void Evolution::report(const EvolutionHooks& hooks, int generation, int done, in
   const int total = std::max(config_.populationSize, static_cast<int>(config_.seedSources.size())) +
                     config_.generations * config_.offspringPerGeneration();
   if (totals.settled > 0)
-    p.secondsLeft = p.cpuSeconds / totals.settled * std::max(0, total - totals.settled) / workers_;
+    p.secondsLeft = p.cpuSeconds / totals.settled * std::max(0, total - totals.settled) / runner_->slots();
   hooks.progress(p);
 }
 
@@ -425,6 +375,8 @@ void Evolution::run(const EvolutionHooks& hooks) {
   if (config_.instances.empty()) throw solver::InputError("no training instances");
   training_ = std::make_unique<TrainingSet>(config_.instances, config_.seeds);
   probes_ = std::make_unique<ProbeSet>(training_->instance(0));
+  runner_ = runnerFactory_ ? runnerFactory_(*training_, config_)
+                           : std::make_unique<LocalRunner>(*training_, config_.budget, config_.backend == "jit", workers_);
   for (int g = 0; g <= config_.generations && !stop_; ++g) {
     if (archive_.population(g)) continue;
     const std::vector<Member> previous = g == 0 ? std::vector<Member>{} : loadPopulation(g - 1);

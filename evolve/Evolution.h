@@ -12,8 +12,10 @@
 // records): a killed run resumes exactly, and a replay reproduces it.
 
 #include "evolve/Archive.h"
+#include "evolve/CandidateJudge.h"
 #include "evolve/EvolveConfig.h"
 #include "evolve/Generator.h"
+#include "evolve/JobRunner.h"
 #include "evolve/Probe.h"
 
 #include <atomic>
@@ -63,13 +65,25 @@ struct EvolutionHooks {
   std::function<long long()> tokens;
 };
 
+// Runs made ahead of a verdict that did not need them (see RunQueue).
+struct DiscardedRuns {
+  long long runs = 0;
+  double cpuSeconds = 0;
+};
+
+// Where the runs happen; by default `workers` threads of this process.
+using RunnerFactory = std::function<std::unique_ptr<JobRunner>(const TrainingSet&, const EvolveConfig&)>;
+
 class Evolution {
  public:
-  Evolution(Archive& archive, EvolveConfig config, Generator& generator, Prescreener* prescreener, int workers);
+  Evolution(Archive& archive, EvolveConfig config, Generator& generator, Prescreener* prescreener, int workers,
+            RunnerFactory runnerFactory = {});
+  ~Evolution();
   // Runs (or continues) until the last generation's population is stored.
   void run(const EvolutionHooks& hooks = {});
   // Stop after the evaluations under way (a signal handler may call this).
   void requestStop() { stop_ = true; }
+  const DiscardedRuns& discarded() const { return discarded_; }
 
  private:
   struct Member {
@@ -82,10 +96,7 @@ class Evolution {
   void screen(int generation, const std::vector<Member>& population);
   void evaluate(int generation, const std::vector<Member>& population, const EvolutionHooks& hooks);
   // Searches of earlier generations by what their first instance's runs found (see trajectoryKey).
-  using Trajectories = std::map<std::string, long long>;
   Trajectories earlierTrajectories(int generation) const;
-  void evaluateOne(CandidateRecord& candidate, const Member* worst, const std::vector<EvaluationRecord>& worstRuns,
-                   const Trajectories& earlier);
   std::vector<long long> updatePopulation(int generation, const std::vector<Member>& previous);
   GenerationRequest request(int generation, int slot, const std::vector<Member>& population) const;
   void report(const EvolutionHooks& hooks, int generation, int done, int queued, std::optional<double> worst);
@@ -95,8 +106,11 @@ class Evolution {
   Generator& generator_;
   Prescreener* prescreener_;
   int workers_;
+  RunnerFactory runnerFactory_;
   std::unique_ptr<TrainingSet> training_;
   std::unique_ptr<ProbeSet> probes_;
+  std::unique_ptr<JobRunner> runner_;  // after training_, which it uses
+  DiscardedRuns discarded_;
   std::atomic<bool> stop_{false};
 };
 

@@ -1,0 +1,57 @@
+#pragma once
+// The verdict on one candidate, from its runs taken in the training set's job
+// order whatever order they finish in: a fault disqualifies it, the same
+// search as an earlier generation's candidate makes it a duplicate, the
+// paper's early stopping ends it, else its fitness is the mean gap. Runs
+// made ahead of the verdict wait until the runs before them are in, so the
+// verdict and the runs it used are the same on one thread, many threads or
+// many ranks.
+
+#include "evolve/Archive.h"
+#include "evolve/EvolveConfig.h"
+#include "solver/Random.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace ails::evolve {
+
+// Searches of earlier generations, by what their first instance's runs found.
+using Trajectories = std::map<std::string, long long>;
+// The runs on the first instance (every seed) as (cost, iteration of the best).
+std::string trajectoryKey(const std::vector<const JobResult*>& runs);
+
+struct JudgeContext {
+  const EvolveConfig& config;
+  const TrainingSet& training;
+  const CandidateRecord* worst;                    // the population's worst member, if any
+  const std::vector<EvaluationRecord>& worstRuns;  // its runs, in job order
+  const Trajectories& earlier;
+};
+
+class CandidateJudge {
+ public:
+  CandidateJudge(CandidateRecord candidate, const JudgeContext& context, std::uint64_t earlyStopSeed);
+
+  // Takes a run (ignored when the verdict is in or the job is already there)
+  // and applies every run now in order. True when the run was taken.
+  bool add(const EvaluationRecord& run);
+  bool settled() const { return settled_; }
+  bool has(int job) const { return runs_.count(job) > 0; }
+  int used() const { return used_; }  // runs the verdict rests on: jobs [0, used)
+  const CandidateRecord& record() const { return candidate_; }
+
+ private:
+  void decide(int job);  // applies run `job`, the next in order
+
+  CandidateRecord candidate_;
+  JudgeContext context_;
+  solver::Random stopDraws_;
+  std::map<int, EvaluationRecord> runs_;
+  int used_ = 0;
+  double sum_ = 0;
+  bool settled_ = false;
+};
+
+}  // namespace ails::evolve

@@ -1,0 +1,60 @@
+#include "evolve/ProgramCache.h"
+
+#include "app/HeuristicLoader.h"
+#include "evolve/Evolution.h"
+#include "solver/InputError.h"
+
+namespace ails::evolve {
+
+std::uint64_t programHash(const std::string& canonical) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : canonical) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+ProgramCache::ProgramCache(bool jit, std::size_t compiledLimit) : jit_(jit), compiledLimit_(std::max<std::size_t>(1, compiledLimit)) {}
+
+bool ProgramCache::knows(std::uint64_t hash) const {
+  std::lock_guard lock(mutex_);
+  return sources_.count(hash) > 0;
+}
+
+int ProgramCache::compilations() const {
+  std::lock_guard lock(mutex_);
+  return compilations_;
+}
+
+std::shared_ptr<const dsl::CheckedProgram> ProgramCache::program(std::uint64_t hash, const CandidateSource* source) {
+  CandidateSource text;
+  {
+    std::lock_guard lock(mutex_);
+    if (source) sources_.emplace(hash, *source);
+    if (auto it = compiled_.find(hash); it != compiled_.end()) {
+      recency_.splice(recency_.begin(), recency_, it->second.recency);
+      return it->second.program;
+    }
+    auto known = sources_.find(hash);
+    if (known == sources_.end()) throw solver::InputError("no source was sent for candidate hash " + std::to_string(hash));
+    text = known->second;
+  }
+  // Checked and compiled outside the lock: other threads' runs go on meanwhile.
+  auto checked = checkSource(text.text, text.fileName);
+  if (programHash(checked->canonical) != hash)
+    throw solver::InputError("the candidate's source does not have the hash it was sent with (" + std::to_string(hash) + ")");
+  std::shared_ptr<dsl::Executable> pinned = app::makeExecutable(checked, jit_ ? app::Backend::Jit : app::Backend::Interpreter);
+  std::lock_guard lock(mutex_);
+  ++compilations_;
+  if (auto it = compiled_.find(hash); it != compiled_.end()) return it->second.program;  // another thread was first
+  recency_.push_front(hash);
+  compiled_.emplace(hash, Compiled{checked, std::move(pinned), recency_.begin()});
+  while (compiled_.size() > compiledLimit_) {
+    compiled_.erase(recency_.back());
+    recency_.pop_back();
+  }
+  return checked;
+}
+
+}  // namespace ails::evolve

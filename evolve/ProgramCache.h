@@ -1,0 +1,49 @@
+#pragma once
+// The candidates a process evaluates, checked and compiled once each and
+// kept by the hash of their canonical form; the most recently used stay
+// compiled (each holds its JIT code), every source stays known. Thread-safe.
+
+#include "dsl/Executable.h"
+#include "dsl/Frontend.h"
+#include "evolve/JobRunner.h"
+
+#include <cstdint>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace ails::evolve {
+
+// FNV-1a, 64 bits, of a candidate's canonical text: the key it is cached by.
+std::uint64_t programHash(const std::string& canonical);
+
+class ProgramCache {
+ public:
+  ProgramCache(bool jit, std::size_t compiledLimit = 256);
+
+  // The program with this hash: from `source` when given (it is then
+  // remembered), else from a source given before. Throws InputError when
+  // there is none, when it does not check, or when its canonical form has
+  // another hash.
+  std::shared_ptr<const dsl::CheckedProgram> program(std::uint64_t hash, const CandidateSource* source);
+  bool knows(std::uint64_t hash) const;
+  int compilations() const;
+
+ private:
+  struct Compiled {
+    std::shared_ptr<const dsl::CheckedProgram> program;
+    std::shared_ptr<dsl::Executable> pinned;  // keeps the JIT's code for the program's runs
+    std::list<std::uint64_t>::iterator recency;
+  };
+  bool jit_;
+  std::size_t compiledLimit_;
+  mutable std::mutex mutex_;
+  std::map<std::uint64_t, CandidateSource> sources_;
+  std::map<std::uint64_t, Compiled> compiled_;
+  std::list<std::uint64_t> recency_;  // most recent first
+  int compilations_ = 0;
+};
+
+}  // namespace ails::evolve
