@@ -40,6 +40,16 @@ if(AILS_WITH_JIT)
   endif()
 endif()
 
+# MPI (Open MPI) lets `ails evolve` spread evaluations over many machines.
+option(AILS_WITH_MPI "Build MPI support into ails evolve" ON)
+if(AILS_WITH_MPI)
+  find_package(MPI COMPONENTS C)
+  if(NOT MPI_C_FOUND)
+    message(WARNING "MPI not found: building ails evolve for a single machine")
+    set(AILS_WITH_MPI OFF)
+  endif()
+endif()
+
 add_subdirectory(solver)
 add_subdirectory(dsl)
 if(AILS_WITH_JIT)

@@ -23,6 +23,9 @@ add_executable(ails
   main.cpp
 )
 target_link_libraries(ails PRIVATE ails_evolve ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+if(AILS_WITH_MPI)
+  target_link_libraries(ails PRIVATE ails_evolve_mpi)
+endif()
 
 add_executable(ails-dsl DslMain.cpp)
 target_link_libraries(ails-dsl PRIVATE ails_loader CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -12,6 +12,9 @@
 #include "evolve/OfflineGenerator.h"
 #include "evolve/SeedHeuristics.h"
 #include "solver/InputError.h"
+#ifdef AILS_HAVE_MPI
+#include "evolve/mpi/Coordinator.h"
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -55,6 +58,23 @@ void drawProgress(const evolve::EvolutionProgress& p) {
                p.tokens, formatClock(p.cpuSeconds).c_str(), formatClock(p.secondsLeft).c_str(), terminal ? "" : "\n");
   std::fflush(stderr);
 }
+
+#ifdef AILS_HAVE_MPI
+std::string describeMpiRun(const evolve::mpi::CoordinatorStats& s) {
+  const auto mean = [](long long bytes, long long count) { return count > 0 ? static_cast<double>(bytes) / static_cast<double>(count) : 0.0; };
+  char text[600];
+  std::snprintf(text, sizeof text,
+                "MPI: %d evaluator ranks started, %d lost (%lld runs handed out again)\n"
+                "messages: %lld tasks of %.0f bytes on average (%lld carried a candidate's source, %.0f bytes each), "
+                "%lld results of %.0f bytes\n"
+                "coordinator CPU per task: %.0f us handing out, %.0f us receiving; %.1f s polling while nothing came\n",
+                s.evaluators, s.lostEvaluators, s.lostRuns, s.tasks, mean(s.taskBytes, s.tasks), s.sourcesSent,
+                mean(s.sourceBytes, s.sourcesSent), s.results, mean(s.resultBytes, s.results),
+                1e6 * s.dispatchCpuSeconds / std::max(1.0, static_cast<double>(s.tasks)),
+                1e6 * s.receiveCpuSeconds / std::max(1.0, static_cast<double>(s.tasks)), s.idleCpuSeconds);
+  return text;
+}
+#endif
 
 // Resolves names, budgets and seed heuristics into the configuration the archive stores.
 evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
@@ -142,7 +162,10 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   cmd->add_option("--seed-heuristic", a.seedHeuristics,
                   "Initial .rh heuristics (repeatable; default: the paper's seed, which is AILS-II's concentric and sequential in one function, and each of them alone)");
   cmd->add_option("--seed", c.seed, "Seed of the evolution's own random choices")->capture_default_str();
-  cmd->add_option("--jobs,-j", a.jobs, "Parallel evaluations (default: one per core)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--jobs,-j", a.jobs, "Parallel evaluations (default: one per core); under MPI, threads per evaluator rank (default: its share of its node's cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--mpi-timeout", a.mpiTimeout,
+                  "Under MPI: seconds without a message after which a rank is taken as lost and its runs go to other ranks")
+      ->capture_default_str()->check(CLI::Range(1.0, 86400.0));
   cmd->add_option("--llm-url", c.llm.baseUrl,
                   "OpenAI-compatible endpoint, e.g. http://127.0.0.1:8080/v1 (llama.cpp), http://127.0.0.1:11434/v1 "
                   "(Ollama), a vLLM server or a hosted API; without it the offline generator is used");
@@ -215,8 +238,19 @@ int runEvolve(EvolveArgs& a) {
   if (!config.llm.baseUrl.empty()) llm = std::make_unique<evolve::LlmGenerator>(config, *archive);
   else generator = std::make_unique<evolve::OfflineGenerator>();
   const int workers = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  evolve::RunnerFactory runners;
+#ifdef AILS_HAVE_MPI
+  const evolve::mpi::Coordinator* coordinator = nullptr;
+  if (auto* session = evolve::mpi::Session::current(); session && session->size() > 1)
+    runners = [&, session](const evolve::TrainingSet&, const evolve::EvolveConfig& c) {
+      const evolve::mpi::CoordinatorOptions options{a.jobs, a.mpiTimeout, std::min(2.0, a.mpiTimeout / 4)};
+      auto runner = std::make_unique<evolve::mpi::Coordinator>(*session, c, options);
+      coordinator = runner.get();
+      return runner;
+    };
+#endif
   evolve::Evolution evolution(*archive, config, llm ? static_cast<evolve::Generator&>(*llm) : *generator,
-                              llm ? llm.get() : nullptr, workers);
+                              llm ? llm.get() : nullptr, workers, runners);
   runningEvolution = &evolution;
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
@@ -228,6 +262,15 @@ int runEvolve(EvolveArgs& a) {
   runningEvolution = nullptr;
   if (show && ::isatty(2)) std::fputc('\n', stderr);
   std::cout << summarizeEvolution(*archive);
+  const evolve::EvaluationStats& stats = evolution.evaluationStats();
+  if (stats.runsTaken > 0)
+    std::printf("evaluation loop: %lld runs taken, %lld made ahead and not needed (%.1f CPU s); per run taken: %.0f us of CPU storing and judging, %.0f us in all\n",
+                stats.runsTaken, stats.runsDiscarded, stats.discardedCpuSeconds,
+                1e6 * stats.resultCpuSeconds / static_cast<double>(stats.runsTaken),
+                1e6 * stats.loopCpuSeconds / static_cast<double>(stats.runsTaken));
+#ifdef AILS_HAVE_MPI
+  if (coordinator) std::cout << describeMpiRun(coordinator->stats());
+#endif
   return 0;
 }
 

@@ -22,6 +22,7 @@ struct EvolveArgs {
   long long iterations = 1000;
   double seconds = 0;
   int jobs = 0;
+  double mpiTimeout = 60;
   bool noEarlyStop = false;
   bool quiet = false;
   // report / export

@@ -8,11 +8,20 @@
 #include "solver/InputError.h"
 
 #include <CLI/CLI.hpp>
+#ifdef AILS_HAVE_MPI
+#include "evolve/mpi/EvaluatorRank.h"
+#include "evolve/mpi/Session.h"
+#endif
 
 #include <iostream>
 
 int main(int argc, char** argv) {
   using namespace ails::app;
+#ifdef AILS_HAVE_MPI
+  // Under mpirun or srun, ranks other than 0 evaluate for rank 0's `ails evolve`.
+  const auto mpi = ails::evolve::mpi::Session::startIfLaunched(argc, argv);
+  if (mpi && mpi->rank() > 0) return runReportingErrors([&] { return ails::evolve::mpi::runEvaluatorRank(*mpi); });
+#endif
   CLI::App app{"AILS-AHD: a CVRP solver (Adaptive Iterated Local Search) with pluggable ruin heuristics"};
   app.require_subcommand(1);
   SolveArgs solve;

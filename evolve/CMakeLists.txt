@@ -48,3 +48,10 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/PromptTexts.cpp.new "${content}")
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/PromptTexts.cpp.new ${CMAKE_CURRENT_BINARY_DIR}/PromptTexts.cpp COPYONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${prompt_sources})
 target_sources(ails_evolve PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/PromptTexts.cpp)
+
+if(AILS_WITH_MPI)
+  add_library(ails_evolve_mpi STATIC mpi/Coordinator.cpp mpi/EvaluatorRank.cpp mpi/Messages.cpp mpi/Session.cpp)
+  target_link_libraries(ails_evolve_mpi PUBLIC ails_evolve MPI::MPI_C)
+  # The C API only: the deprecated C++ bindings would need their own library.
+  target_compile_definitions(ails_evolve_mpi PUBLIC AILS_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+endif()

@@ -9,15 +9,12 @@
 #include <ctime>
 
 namespace ails::evolve {
-namespace {
 
 double threadCpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
 }
-
-}  // namespace
 
 TrainingSet::TrainingSet(std::vector<TrainingInstance> instances, std::vector<std::uint64_t> seeds)
     : instances_(std::move(instances)) {

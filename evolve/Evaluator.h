@@ -51,6 +51,9 @@ struct Job {
   std::uint64_t seed = 0;
 };
 
+// CPU time of the calling thread.
+double threadCpuSeconds();
+
 class TrainingSet {
  public:
   // Reads every instance once; the instances and their neighbour lists are

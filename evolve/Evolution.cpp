@@ -269,7 +269,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
     auto source = std::make_shared<const CandidateSource>(CandidateSource{"candidate-" + std::to_string(c.id) + ".rh", c.source});
     std::uint64_t hash = 0;
     try {
-      hash = programHash(checkSource(source->text, source->fileName)->canonical);
+      hash = contentHash(checkSource(source->text, source->fileName)->canonical);
     } catch (const std::exception& e) {
       c.status = CandidateStatus::kFaulty;
       c.diagnostics = e.what();
@@ -281,6 +281,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
     ++pending;
   }
   int settled = 0;
+  const double cpuStart = threadCpuSeconds();
   const auto next = [&]() -> std::optional<EvaluationTask> {
     if (stop_) return std::nullopt;
     return queue.next();
@@ -288,12 +289,13 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
   auto lastReport = std::chrono::steady_clock::now() - std::chrono::hours(1);
   while ((settled < pending && !stop_) || runner_->inFlight() > 0) {
     RunnerStep step = runner_->step(next, std::chrono::milliseconds(100));
+    const double handlingStart = threadCpuSeconds();
     for (const auto& lost : step.lost) queue.handBack(lost);
     for (const auto& finished : step.finished) {
       CandidateJudge* judge = queue.judge(finished.candidate);
       if (!judge || judge->settled() || judge->has(finished.job)) {
-        ++discarded_.runs;
-        discarded_.cpuSeconds += finished.result.cpuSeconds;
+        ++stats_.runsDiscarded;
+        stats_.discardedCpuSeconds += finished.result.cpuSeconds;
         continue;
       }
       const Job& job = training_->jobs()[finished.job];
@@ -301,6 +303,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
                                  finished.result};
       archive_.insertEvaluation(run);
       judge->add(run);
+      ++stats_.runsTaken;
       if (judge->settled()) {
         // Runs made ahead of the verdict and not used leave the archive, so
         // that it holds what a one-thread run would.
@@ -308,6 +311,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
         ++settled;
       }
     }
+    stats_.resultCpuSeconds += threadCpuSeconds() - handlingStart;
     if (step.finished.empty() && step.lost.empty() && runner_->inFlight() == 0 && settled < pending && !stop_)
       throw std::logic_error("evaluation stalled: no run to hand out and none under way");
     const auto now = std::chrono::steady_clock::now();
@@ -316,6 +320,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
       lastReport = now;
     }
   }
+  stats_.loopCpuSeconds += threadCpuSeconds() - cpuStart;
   report(hooks, generation, done + settled, pending - settled, worstFitness);
 }
 

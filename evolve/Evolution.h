@@ -65,10 +65,13 @@ struct EvolutionHooks {
   std::function<long long()> tokens;
 };
 
-// Runs made ahead of a verdict that did not need them (see RunQueue).
-struct DiscardedRuns {
-  long long runs = 0;
-  double cpuSeconds = 0;
+// What the evaluation loop did in this session.
+struct EvaluationStats {
+  long long runsTaken = 0;        // stored and given to their candidate's verdict
+  long long runsDiscarded = 0;    // made ahead of a verdict that did not need them (see RunQueue)
+  double discardedCpuSeconds = 0;
+  double loopCpuSeconds = 0;      // of the loop's own thread, waiting included
+  double resultCpuSeconds = 0;    // of that, storing the runs and judging
 };
 
 // Where the runs happen; by default `workers` threads of this process.
@@ -83,7 +86,7 @@ class Evolution {
   void run(const EvolutionHooks& hooks = {});
   // Stop after the evaluations under way (a signal handler may call this).
   void requestStop() { stop_ = true; }
-  const DiscardedRuns& discarded() const { return discarded_; }
+  const EvaluationStats& evaluationStats() const { return stats_; }
 
  private:
   struct Member {
@@ -110,7 +113,7 @@ class Evolution {
   std::unique_ptr<TrainingSet> training_;
   std::unique_ptr<ProbeSet> probes_;
   std::unique_ptr<JobRunner> runner_;  // after training_, which it uses
-  DiscardedRuns discarded_;
+  EvaluationStats stats_;
   std::atomic<bool> stop_{false};
 };
 

@@ -6,9 +6,9 @@
 
 namespace ails::evolve {
 
-std::uint64_t programHash(const std::string& canonical) {
+std::uint64_t contentHash(std::string_view bytes) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : canonical) {
+  for (unsigned char c : bytes) {
     h ^= c;
     h *= 0x100000001b3ULL;
   }
@@ -42,7 +42,7 @@ std::shared_ptr<const dsl::CheckedProgram> ProgramCache::program(std::uint64_t h
   }
   // Checked and compiled outside the lock: other threads' runs go on meanwhile.
   auto checked = checkSource(text.text, text.fileName);
-  if (programHash(checked->canonical) != hash)
+  if (contentHash(checked->canonical) != hash)
     throw solver::InputError("the candidate's source does not have the hash it was sent with (" + std::to_string(hash) + ")");
   std::shared_ptr<dsl::Executable> pinned = app::makeExecutable(checked, jit_ ? app::Backend::Jit : app::Backend::Interpreter);
   std::lock_guard lock(mutex_);

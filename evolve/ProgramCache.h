@@ -13,11 +13,13 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
 
 namespace ails::evolve {
 
-// FNV-1a, 64 bits, of a candidate's canonical text: the key it is cached by.
-std::uint64_t programHash(const std::string& canonical);
+// FNV-1a, 64 bits: the key a candidate's canonical text is cached by, and
+// the check that every rank reads the same instance files.
+std::uint64_t contentHash(std::string_view bytes);
 
 class ProgramCache {
  public:
