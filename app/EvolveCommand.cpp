@@ -263,11 +263,11 @@ int runEvolve(EvolveArgs& a) {
   if (show && ::isatty(2)) std::fputc('\n', stderr);
   std::cout << summarizeEvolution(*archive);
   const evolve::EvaluationStats& stats = evolution.evaluationStats();
-  if (stats.runsTaken > 0)
-    std::printf("evaluation loop: %lld runs taken, %lld made ahead and not needed (%.1f CPU s); per run taken: %.0f us of CPU storing and judging, %.0f us in all\n",
-                stats.runsTaken, stats.runsDiscarded, stats.discardedCpuSeconds,
-                1e6 * stats.resultCpuSeconds / static_cast<double>(stats.runsTaken),
-                1e6 * stats.loopCpuSeconds / static_cast<double>(stats.runsTaken));
+  if (stats.runsMade > 0)
+    std::printf("evaluation loop: %lld runs made, %lld of them ahead of a verdict that did not need them (%.1f CPU s); per run: %.0f us of CPU storing and judging, %.0f us in all\n",
+                stats.runsMade, stats.runsNotNeeded, stats.notNeededCpuSeconds,
+                1e6 * stats.resultCpuSeconds / static_cast<double>(stats.runsMade),
+                1e6 * stats.loopCpuSeconds / static_cast<double>(stats.runsMade));
 #ifdef AILS_HAVE_MPI
   if (coordinator) std::cout << describeMpiRun(coordinator->stats());
 #endif

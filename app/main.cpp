@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   CLI::App* checkCommand = addCheckSolutionCommand(app, check);
   const EvolveCommands evolveCommands = addEvolveCommands(app, evolve);
   CLI11_PARSE(app, argc, argv);
-  return runReportingErrors([&] {
+  const int exitCode = runReportingErrors([&] {
     if (solveCommand->parsed()) return runSolve(solve);
     if (benchCommand->parsed()) return runBench(bench);
     if (checkCommand->parsed()) return runCheckSolution(check);
@@ -42,4 +42,8 @@ int main(int argc, char** argv) {
     if (evolveCommands.run->parsed()) return runEvolve(evolve);
     return 0;
   });
+#ifdef AILS_HAVE_MPI
+  if (mpi) return mpi->end(exitCode);
+#endif
+  return exitCode;
 }

@@ -29,6 +29,12 @@ bool CandidateJudge::add(const EvaluationRecord& run) {
   return true;
 }
 
+double CandidateJudge::unusedCpuSeconds() const {
+  double sum = 0;
+  for (auto it = runs_.lower_bound(used_); it != runs_.end(); ++it) sum += it->second.result.cpuSeconds;
+  return sum;
+}
+
 void CandidateJudge::decide(int job) {
   const EvolveConfig& config = context_.config;
   const int jobs = static_cast<int>(context_.training.jobs().size());

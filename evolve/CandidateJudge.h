@@ -40,6 +40,9 @@ class CandidateJudge {
   bool settled() const { return settled_; }
   bool has(int job) const { return runs_.count(job) > 0; }
   int used() const { return used_; }  // runs the verdict rests on: jobs [0, used)
+  // Runs in past the verdict's: made ahead of it and not needed.
+  int unused() const { return static_cast<int>(runs_.size()) - used_; }
+  double unusedCpuSeconds() const;
   const CandidateRecord& record() const { return candidate_; }
 
  private:

@@ -292,10 +292,11 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
     const double handlingStart = threadCpuSeconds();
     for (const auto& lost : step.lost) queue.handBack(lost);
     for (const auto& finished : step.finished) {
+      ++stats_.runsMade;
       CandidateJudge* judge = queue.judge(finished.candidate);
       if (!judge || judge->settled() || judge->has(finished.job)) {
-        ++stats_.runsDiscarded;
-        stats_.discardedCpuSeconds += finished.result.cpuSeconds;
+        ++stats_.runsNotNeeded;
+        stats_.notNeededCpuSeconds += finished.result.cpuSeconds;
         continue;
       }
       const Job& job = training_->jobs()[finished.job];
@@ -303,8 +304,9 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
                                  finished.result};
       archive_.insertEvaluation(run);
       judge->add(run);
-      ++stats_.runsTaken;
       if (judge->settled()) {
+        stats_.runsNotNeeded += judge->unused();
+        stats_.notNeededCpuSeconds += judge->unusedCpuSeconds();
         // Runs made ahead of the verdict and not used leave the archive, so
         // that it holds what a one-thread run would.
         archive_.settleCandidate(judge->record(), judge->used());

@@ -67,9 +67,9 @@ struct EvolutionHooks {
 
 // What the evaluation loop did in this session.
 struct EvaluationStats {
-  long long runsTaken = 0;        // stored and given to their candidate's verdict
-  long long runsDiscarded = 0;    // made ahead of a verdict that did not need them (see RunQueue)
-  double discardedCpuSeconds = 0;
+  long long runsMade = 0;         // results that came back
+  long long runsNotNeeded = 0;    // made ahead of a verdict that did not need them (see RunQueue)
+  double notNeededCpuSeconds = 0;
   double loopCpuSeconds = 0;      // of the loop's own thread, waiting included
   double resultCpuSeconds = 0;    // of that, storing the runs and judging
 };

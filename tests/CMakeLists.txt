@@ -69,6 +69,7 @@ add_executable(evolve_tests
   dsl/DslTestSupport.cpp
   dsl/GbnfRecognizer.cpp
   evolve/EvolutionTest.cpp
+  evolve/EvolveTestSupport.cpp
   evolve/LlmClientTest.cpp
   evolve/LoopbackServer.cpp
   evolve/OfflineGeneratorTest.cpp
@@ -79,6 +80,14 @@ target_compile_definitions(evolve_tests PRIVATE AILS_INSTANCES_DIR="${PROJECT_SO
                                                 AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AILS_BINARY="$<TARGET_FILE:ails>")
 add_dependencies(evolve_tests ails)
 gtest_discover_tests(evolve_tests DISCOVERY_TIMEOUT 60)
+if(AILS_WITH_MPI)
+  add_executable(mpi_tests evolve/EvolveTestSupport.cpp evolve/MpiTest.cpp)
+  target_link_libraries(mpi_tests PRIVATE ails_evolve_mpi GTest::gtest GTest::gtest_main)
+  target_compile_definitions(mpi_tests PRIVATE AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances"
+                                               AILS_BINARY="$<TARGET_FILE:ails>" MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(mpi_tests ails)
+  gtest_discover_tests(mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+endif()
 add_test(NAME cli.evolve_report_export_resume
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DDIR=${PROJECT_SOURCE_DIR}/instances
           -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)

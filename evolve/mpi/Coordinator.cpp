@@ -143,6 +143,7 @@ void Coordinator::receive(RunnerStep& out) {
 }
 
 void Coordinator::lose(Evaluator& e, const std::string& why, RunnerStep* out) {
+  session_.markRankLost();
   e.alive = false;
   aliveForBeats_[e.rank - 1] = false;
   ++stats_.lostEvaluators;

@@ -59,12 +59,23 @@ void Session::shutdownEvaluators() {
   }
 }
 
-Session::~Session() {
+int Session::end(int exitCode) {
+  if (ended_) return exitCode;
+  ended_ = true;
   if (rank_ == 0 && size_ > 1 && !used_ && !shutDown_)
     std::fprintf(stderr, "note: only `ails evolve` uses the other %d MPI ranks; they were not used\n", size_ - 1);
   shutdownEvaluators();
+  if (rankLost_) {
+    std::fprintf(stderr, "note: a rank was lost during the run: ending the MPI job with MPI_Abort (exit code %d), "
+                         "as MPI_Finalize would wait for it\n", exitCode);
+    std::fflush(nullptr);
+    MPI_Abort(MPI_COMM_WORLD, exitCode);
+  }
   MPI_Finalize();
   started = nullptr;
+  return exitCode;
 }
+
+Session::~Session() { end(0); }
 
 }  // namespace ails::evolve::mpi

@@ -15,7 +15,13 @@ class Session {
   // the process; nullptr otherwise.
   static std::unique_ptr<Session> startIfLaunched(int& argc, char**& argv);
   static Session* current();  // the one started, if any
-  ~Session();                 // rank 0 ends the evaluators still waiting; then MPI_Finalize
+  ~Session();                 // end(0), unless it was called
+
+  // Ends MPI for this process: rank 0 tells the evaluators still waiting to
+  // end, then MPI_Finalize; but after a rank was lost, MPI_Abort with
+  // `exitCode`, since MPI_Finalize waits for a rank that is stopped or cut
+  // off. Returns `exitCode`.
+  int end(int exitCode);
 
   int rank() const { return rank_; }
   int size() const { return size_; }
@@ -27,6 +33,7 @@ class Session {
   void shutdownEvaluators();
   // The evaluators were given work (else the session says they were not used).
   void markEvaluatorsUsed() { used_ = true; }
+  void markRankLost() { rankLost_ = true; }
 
  private:
   Session() = default;
@@ -36,6 +43,8 @@ class Session {
   bool threadMultiple_ = false;
   bool shutDown_ = false;
   bool used_ = false;
+  bool rankLost_ = false;
+  bool ended_ = false;
   std::string host_;
 };
 

@@ -8,6 +8,7 @@
 #include "evolve/OfflineGenerator.h"
 #include "evolve/SeedHeuristics.h"
 #include "solver/InputError.h"
+#include "tests/evolve/EvolveTestSupport.h"
 #include "tests/evolve/LoopbackServer.h"
 
 #include <gtest/gtest.h>
@@ -18,16 +19,12 @@
 #include <sstream>
 #include <thread>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
-
-extern char** environ;
 
 namespace ails::evolve {
 namespace {
 namespace fs = std::filesystem;
+using namespace ails::evolve::testing;
 
 double bestKnown(const std::string& name) {
   std::ifstream in(std::string(AILS_INSTANCES_DIR) + "/bks.csv");
@@ -53,31 +50,6 @@ EvolveConfig smallConfig() {
   }
   c.backend = app::jitAvailable() ? "jit" : "interp";
   return c;
-}
-
-std::string freshPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ails-evolve-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path path = dir / name;
-  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path.string() + suffix);
-  return path.string();
-}
-
-// What a run decided, without its timings.
-std::string fingerprint(const Archive& archive) {
-  std::ostringstream out;
-  for (const auto& c : archive.candidates()) {
-    out << c.generation << '/' << c.slot << ' ' << c.op << ' ' << c.status << ' ' << c.duplicateOf << ' ' << c.probe << ' '
-        << (c.fitness ? std::to_string(*c.fitness) : "-") << ' ' << c.parents.size() << '\n' << c.source << '\n';
-    for (const auto& e : archive.evaluations(c.id)) out << "  run " << e.job << ' ' << e.result.cost << ' ' << e.result.iterations << '\n';
-  }
-  for (int g = 0; g <= 10; ++g)
-    if (const auto members = archive.population(g)) {
-      out << "population " << g << ':';
-      for (long long id : *members) out << ' ' << id;
-      out << '\n';
-    }
-  return out.str();
 }
 
 std::string runOffline(const std::string& path, const EvolveConfig& config) {
@@ -165,7 +137,8 @@ TEST(Evolution, ACandidateThatFaultsEarnsNoFitness) {
 
 TEST(Evolution, ResumesAStoppedRunWithoutRedoingWork) {
   const EvolveConfig config = smallConfig();
-  const std::string reference = runOffline(freshPath("reference.sqlite"), config);
+  const std::string referencePath = freshPath("reference.sqlite");
+  const std::string reference = runOffline(referencePath, config);
 
   const std::string path = freshPath("stopped.sqlite");
   std::size_t runsBefore = 0;
@@ -191,33 +164,8 @@ TEST(Evolution, ResumesAStoppedRunWithoutRedoingWork) {
   EXPECT_EQ(fingerprint(archive), reference);
   // Every run stored before the stop is still there, unchanged (a second
   // evaluation of a run would also violate the archive's primary key).
-  const auto after = archive.allEvaluations();
-  EXPECT_GE(after.size(), runsBefore);
-  for (const auto& b : before) {
-    const auto it = std::find_if(after.begin(), after.end(), [&](const auto& a) { return a.candidate == b.candidate && a.job == b.job; });
-    ASSERT_NE(it, after.end());
-    EXPECT_EQ(it->result.seconds, b.result.seconds);
-  }
-}
-
-pid_t spawn(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-int waitFor(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return status;
+  EXPECT_GE(archive.allEvaluations().size(), runsBefore);
+  expectKeptAsTheyWere(before, archive.allEvaluations(), Archive::open(referencePath).allEvaluations());
 }
 
 TEST(Evolution, ResumesAfterKill9WithNothingLost) {
@@ -237,15 +185,7 @@ TEST(Evolution, ResumesAfterKill9WithNothingLost) {
 
   const std::string path = freshPath("killed.sqlite");
   const pid_t pid = spawn(withArchive(path, {}));
-  // Kill it in the middle of its evaluations.
-  std::size_t seen = 0;
-  for (int i = 0; i < 6000 && seen < 15; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    if (fs::exists(path)) try {
-        seen = Archive::open(path).allEvaluations().size();
-      } catch (const std::exception&) {
-      }
-  }
+  waitForRuns(path, 15, 30);  // then kill it in the middle of its evaluations
   ::kill(pid, SIGKILL);
   const int status = waitFor(pid);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
@@ -256,12 +196,7 @@ TEST(Evolution, ResumesAfterKill9WithNothingLost) {
   ASSERT_EQ(waitFor(spawn({AILS_BINARY, "evolve", "--resume", "--archive", path, "--quiet"})), 0);
   const Archive resumed = Archive::open(path);
   EXPECT_EQ(fingerprint(resumed), fingerprint(Archive::open(referencePath)));
-  const auto after = resumed.allEvaluations();
-  for (const auto& b : before) {
-    const auto it = std::find_if(after.begin(), after.end(), [&](const auto& a) { return a.candidate == b.candidate && a.job == b.job; });
-    ASSERT_NE(it, after.end());
-    EXPECT_EQ(it->result.seconds, b.result.seconds) << "run " << b.candidate << "/" << b.job << " was evaluated again";
-  }
+  expectKeptAsTheyWere(before, resumed.allEvaluations(), Archive::open(referencePath).allEvaluations());
   EXPECT_GE(resumed.candidates().size(), candidatesBefore.size());
 }
 
