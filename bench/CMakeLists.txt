@@ -9,3 +9,6 @@ if(AILS_WITH_JIT)
   target_link_libraries(jit_compile_benchmark PRIVATE ails_loader ails_jit)
   target_compile_definitions(jit_compile_benchmark PRIVATE AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+add_executable(evolve_scaling_simulation EvolveScalingSimulation.cpp)
+target_link_libraries(evolve_scaling_simulation PRIVATE ails_evolve CLI11::CLI11)

@@ -84,8 +84,10 @@ int runEvaluatorRank(Session& session) {
   }
   sendToCoordinator(kReady, encode(ready));
   if (!ready.error.empty()) {
-    while (!poll()) std::this_thread::sleep_for(std::chrono::milliseconds(20));  // rank 0 ends us
-    return 1;
+    // Rank 0 reports it and goes on without this rank; a non-zero exit would
+    // make mpirun end the whole job.
+    while (!poll()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return 0;
   }
 
   LocalRunner runner(*loaded.training, loaded.config.budget, loaded.config.backend == "jit", ready.threads);
