@@ -3,8 +3,10 @@
 // generation 0 is the seed heuristics plus O1 samples; each later generation
 // asks each operator for offspring from parents drawn from the population,
 // screens them (check, duplicate by canonical form and by probe signature,
-// probe faults, optional pre-screen vote), evaluates the rest in parallel
-// with the paper's early stopping, and keeps the best with some diversity.
+// probe faults, optional pre-screen vote), evaluates the rest run by run on
+// a runner (threads, or MPI ranks) with the paper's early stopping, each
+// verdict taken from the runs in job order, and keeps the best with some
+// diversity.
 //
 // Every random choice is drawn from a stream keyed by (run seed, generation,
 // slot), and the fitness uses an iteration budget, so a run is a function of
@@ -20,7 +22,6 @@
 
 #include <atomic>
 #include <functional>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>

@@ -1,5 +1,6 @@
 #include "evolve/RunQueue.h"
 
+#include <algorithm>
 #include <tuple>
 
 namespace ails::evolve {

@@ -39,14 +39,16 @@ void sendToCoordinator(int tag, const std::vector<char>& bytes) {
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD);
 }
 
-// Threads for this rank: the cores it is bound to, or else its share of the
-// node's cores among the evaluators there.
+// Threads for this rank: its share of the node's cores among the evaluators
+// there, and no more than the cores it is bound to (one, under srun
+// --cpus-per-task=1; a socket's, under mpirun's default binding).
 int defaultThreads(const Session& session) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int share = std::max(1, cores / std::max(1, session.evaluatorsOnNode()));
   cpu_set_t set;
   CPU_ZERO(&set);
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) < cores) return CPU_COUNT(&set);
-  return std::max(1, cores / std::max(1, session.evaluatorsOnNode()));
+  if (sched_getaffinity(0, sizeof set, &set) == 0) share = std::min(share, std::max(1, CPU_COUNT(&set)));
+  return share;
 }
 
 struct Loaded {
