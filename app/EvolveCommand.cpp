@@ -20,6 +20,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -207,6 +208,12 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
 }
 
 int runEvolve(EvolveArgs& a) {
+#ifndef AILS_HAVE_MPI
+  // Every rank would run its own evolution into the same archive.
+  for (const char* size : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* value = std::getenv(size); value && std::atoi(value) > 1)
+      throw solver::InputError("this ails was built without MPI (AILS_WITH_MPI=OFF): run `ails evolve` without mpirun");
+#endif
   std::optional<evolve::Archive> archive;
   evolve::EvolveConfig config;
   if (a.resume) {
