@@ -22,11 +22,10 @@ std::string trajectoryKey(const std::vector<const JobResult*>& runs) {
 CandidateJudge::CandidateJudge(CandidateRecord candidate, const JudgeContext& context, std::uint64_t earlyStopSeed)
     : candidate_(std::move(candidate)), context_(context), stopDraws_(earlyStopSeed) {}
 
-bool CandidateJudge::add(const EvaluationRecord& run) {
-  if (settled_ || runs_.count(run.job)) return false;
+void CandidateJudge::add(const EvaluationRecord& run) {
+  if (settled_ || runs_.count(run.job)) return;
   runs_.emplace(run.job, run);
   while (!settled_ && runs_.count(used_)) decide(used_);
-  return true;
 }
 
 double CandidateJudge::unusedCpuSeconds() const {

@@ -35,8 +35,8 @@ class CandidateJudge {
   CandidateJudge(CandidateRecord candidate, const JudgeContext& context, std::uint64_t earlyStopSeed);
 
   // Takes a run (ignored when the verdict is in or the job is already there)
-  // and applies every run now in order. True when the run was taken.
-  bool add(const EvaluationRecord& run);
+  // and applies every run now in order.
+  void add(const EvaluationRecord& run);
   bool settled() const { return settled_; }
   bool has(int job) const { return runs_.count(job) > 0; }
   int used() const { return used_; }  // runs the verdict rests on: jobs [0, used)

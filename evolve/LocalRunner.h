@@ -20,7 +20,6 @@ class LocalRunner final : public JobRunner {
   RunnerStep step(const TaskSource& next, std::chrono::milliseconds wait) override;
   int slots() const override { return static_cast<int>(threads_.size()); }
   int inFlight() const override;
-  ProgramCache& cache() { return cache_; }
 
  private:
   void work();

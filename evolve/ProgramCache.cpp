@@ -17,16 +17,6 @@ std::uint64_t contentHash(std::string_view bytes) {
 
 ProgramCache::ProgramCache(bool jit, std::size_t compiledLimit) : jit_(jit), compiledLimit_(std::max<std::size_t>(1, compiledLimit)) {}
 
-bool ProgramCache::knows(std::uint64_t hash) const {
-  std::lock_guard lock(mutex_);
-  return sources_.count(hash) > 0;
-}
-
-int ProgramCache::compilations() const {
-  std::lock_guard lock(mutex_);
-  return compilations_;
-}
-
 std::shared_ptr<const dsl::CheckedProgram> ProgramCache::program(std::uint64_t hash, const CandidateSource* source) {
   CandidateSource text;
   {
@@ -46,7 +36,6 @@ std::shared_ptr<const dsl::CheckedProgram> ProgramCache::program(std::uint64_t h
     throw solver::InputError("the candidate's source does not have the hash it was sent with (" + std::to_string(hash) + ")");
   std::shared_ptr<dsl::Executable> pinned = app::makeExecutable(checked, jit_ ? app::Backend::Jit : app::Backend::Interpreter);
   std::lock_guard lock(mutex_);
-  ++compilations_;
   if (auto it = compiled_.find(hash); it != compiled_.end()) return it->second.program;  // another thread was first
   recency_.push_front(hash);
   compiled_.emplace(hash, Compiled{checked, std::move(pinned), recency_.begin()});

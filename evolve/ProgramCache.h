@@ -30,8 +30,6 @@ class ProgramCache {
   // there is none, when it does not check, or when its canonical form has
   // another hash.
   std::shared_ptr<const dsl::CheckedProgram> program(std::uint64_t hash, const CandidateSource* source);
-  bool knows(std::uint64_t hash) const;
-  int compilations() const;
 
  private:
   struct Compiled {
@@ -45,7 +43,6 @@ class ProgramCache {
   std::map<std::uint64_t, CandidateSource> sources_;
   std::map<std::uint64_t, Compiled> compiled_;
   std::list<std::uint64_t> recency_;  // most recent first
-  int compilations_ = 0;
 };
 
 }  // namespace ails::evolve

@@ -29,8 +29,9 @@ std::optional<EvaluationTask> RunQueue::next() {
     if (e.judge.settled()) continue;
     const int job = firstNotHandedOut(e);
     if (job >= static_cast<int>(e.handedOut.size())) continue;
-    // How many verdicts stand between the runs in and this one.
-    const int ahead = job < std::max(certainRuns_, e.judge.used() + 1) ? 0 : job - e.judge.used();
+    // How many verdicts stand between the runs in and this one: none up to
+    // the next run in order, nor within the first instance's seeds.
+    const int ahead = std::max(0, job - std::max(certainRuns_ - 1, e.judge.used()));
     const int size = training_.instance(training_.jobs()[job].instance).numCustomers();
     const std::tuple<int, int> key{ahead, -size};
     if (!best || key < bestKey) {
@@ -56,12 +57,6 @@ CandidateJudge* RunQueue::judge(long long candidate) {
   for (Entry& e : entries_)
     if (e.judge.record().id == candidate) return &e.judge;
   return nullptr;
-}
-
-std::vector<CandidateJudge*> RunQueue::judges() {
-  std::vector<CandidateJudge*> out;
-  for (Entry& e : entries_) out.push_back(&e.judge);
-  return out;
 }
 
 }  // namespace ails::evolve

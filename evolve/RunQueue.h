@@ -25,7 +25,6 @@ class RunQueue {
   std::optional<EvaluationTask> next();
   void handBack(const EvaluationTask& task);  // a lost run, to be handed out again
   CandidateJudge* judge(long long candidate);
-  std::vector<CandidateJudge*> judges();
 
  private:
   struct Entry {
