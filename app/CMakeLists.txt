@@ -1,12 +1,4 @@
-# Loading heuristics (built-in names or .rh files) for both command lines.
-add_library(ails_loader STATIC HeuristicLoader.cpp)
-target_include_directories(ails_loader PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ails_loader PUBLIC ails_dsl)
-if(AILS_WITH_JIT)
-  target_link_libraries(ails_loader PUBLIC ails_jit)
-  target_compile_definitions(ails_loader PUBLIC AILS_HAVE_JIT)
-endif()
-
+# The command lines: `ails` (solve, check-solution, bench, evolve) and `ails-dsl`.
 add_executable(ails
   BenchCommand.cpp
   BenchReport.cpp

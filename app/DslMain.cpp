@@ -2,10 +2,12 @@
 // .rh language.
 
 #include "app/ErrorReporting.h"
-#include "app/HeuristicLoader.h"
 #include "dsl/Formatter.h"
 #include "dsl/Parser.h"
 #include "dsl/Reference.h"
+#include "loader/HeuristicLoader.h"
+#include "loader/ParameterBinding.h"
+#include "loader/ProgramLoader.h"
 #include "solver/CvrplibReader.h"
 #include "solver/InputError.h"
 #include "solver/StartingState.h"
@@ -28,7 +30,7 @@ int runCheck(const std::vector<std::string>& files, const std::string& format) {
   bool clean = true;
   nlohmann::json all = nlohmann::json::array();
   for (const auto& path : files) {
-    const dsl::SourceFile file(path, app::readHeuristicFile(path));
+    const dsl::SourceFile file(path, loader::readHeuristicFile(path));
     dsl::Diagnostics diagnostics;
     dsl::compileFrontEnd(file, diagnostics);
     clean &= diagnostics.empty();
@@ -60,9 +62,9 @@ int runOnce(const RunArgs& a) {
   const solver::WorkingSolution& solution = state.solution;
   solver::Random random(a.seed);
 
-  auto program = app::loadProgram(a.file);
-  dsl::DslRuin ruin(program, app::makeExecutable(program, app::parseBackend(a.backend)),
-                    dsl::bindParameters(program->program, a.params, "--param"), a.fuel, program->program.name);
+  auto program = loader::loadProgram(a.file);
+  dsl::DslRuin ruin(program, loader::makeExecutable(program, loader::parseBackend(a.backend)),
+                    loader::bindParameters(program->program, a.params, "--param"), a.fuel, program->program.name);
   std::vector<int> selected;
   ruin.select(state.view(), a.omega, random, selected);
   const dsl::RunOutcome& outcome = ruin.lastOutcome();
@@ -72,7 +74,7 @@ int runOnce(const RunArgs& a) {
     j["instance"] = instance.name();
     j["omega"] = a.omega;
     j["seed"] = a.seed;
-    j["backend"] = app::parseBackend(a.backend) == app::Backend::Jit ? "jit" : "interp";
+    j["backend"] = std::string(loader::backendName(loader::parseBackend(a.backend)));
     j["solution_cost"] = solution.cost();
     j["selection"] = selected;
     j["status"] = outcome.status == dsl::RuntimeStatus::Ok ? "ok" : dsl::statusCode(outcome.status);
@@ -91,7 +93,7 @@ int runOnce(const RunArgs& a) {
 
 int runIr(const std::string& path) {
 #ifdef AILS_HAVE_JIT
-  std::cout << jit::optimisedIr(*app::loadProgram(path));
+  std::cout << jit::optimisedIr(*loader::loadProgram(path));
   return 0;
 #else
   (void)path;
@@ -102,7 +104,7 @@ int runIr(const std::string& path) {
 // fmt: the canonical form on stdout, or in place with --write. Needs only a
 // syntactically valid file.
 int runFormat(const std::string& path, bool write) {
-  const dsl::SourceFile file(path, app::readHeuristicFile(path));
+  const dsl::SourceFile file(path, loader::readHeuristicFile(path));
   dsl::Diagnostics diagnostics;
   const auto program = file.text().size() > dsl::kMaxSourceBytes ? std::nullopt : dsl::parse(file, diagnostics);
   if (!program) {

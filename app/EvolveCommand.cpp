@@ -2,7 +2,6 @@
 
 #include "app/BestKnown.h"
 #include "app/EvolveReport.h"
-#include "app/HeuristicLoader.h"
 #include "app/InstancePaths.h"
 #include "app/ProgressLine.h"
 #include "app/Protocols.h"
@@ -11,6 +10,8 @@
 #include "evolve/LlmGenerator.h"
 #include "evolve/OfflineGenerator.h"
 #include "evolve/SeedHeuristics.h"
+#include "loader/Backend.h"
+#include "loader/ProgramLoader.h"
 #include "solver/InputError.h"
 #ifdef AILS_HAVE_MPI
 #include "evolve/mpi/Coordinator.h"
@@ -100,15 +101,15 @@ evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
     }
   } else {
     for (const auto& path : a.seedHeuristics) {
-      loadProgram(path);  // a seed that does not check is an error now, not a silent skip
+      loader::loadProgram(path);  // a seed that does not check is an error now, not a silent skip
       c.seedNames.push_back(fs::path(path).filename().string());
-      c.seedSources.push_back(readHeuristicFile(path));
+      c.seedSources.push_back(loader::readHeuristicFile(path));
     }
   }
   for (const auto& op : c.operators)
     if (!evolve::parseOperator(op)) throw solver::InputError("--operators: unknown operator " + op + " (O1, O2, O3, O4)");
   if (c.operators.empty()) throw solver::InputError("--operators: at least one operator");
-  if (c.backend == "jit" && !jitAvailable()) c.backend = "interp";
+  c.backend = a.backend == "jit" ? loader::defaultBackend() : loader::Backend::Interpreter;
   return c;
 }
 
@@ -155,7 +156,7 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--fuel", c.budget.fuel, "Loop back edges allowed per ruin call")->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--backend", c.backend, "jit (LLVM; falls back to interp when not built in) or interp (the reference interpreter)")->capture_default_str()->check(CLI::IsMember({"jit", "interp"}));
+  cmd->add_option("--backend", a.backend, "jit (LLVM; falls back to interp when not built in) or interp (the reference interpreter)")->capture_default_str()->check(CLI::IsMember({"jit", "interp"}));
   cmd->add_flag("--no-early-stop", a.noEarlyStop, "Evaluate every candidate on every run");
   cmd->add_option("--early-stop-floor", c.earlyStopFloor,
                   "The paper's p: runs worse on average than the worst member's stop the evaluation with probability in [p, p + 0.1]")
@@ -302,7 +303,7 @@ int runEvolveExport(const EvolveArgs& a) {
   fs::create_directories(a.outDir);
   for (int k = 0; k < std::min<int>(a.top, static_cast<int>(ranked.size())); ++k) {
     const auto& c = ranked[k];
-    const auto program = evolve::checkSource(c.source, "candidate.rh");
+    const auto program = loader::checkSource(c.source, "candidate.rh");
     const fs::path path = fs::path(a.outDir) / ("rank" + std::to_string(k + 1) + "-" + program->program.name + ".rh");
     std::ofstream out(path);
     char fitness[64];

@@ -24,6 +24,7 @@ struct EvolveArgs {
   int jobs = 0;
   double mpiTimeout = 60;
   bool noEarlyStop = false;
+  std::string backend = "jit";
   bool quiet = false;
   // report / export
   std::string target;

@@ -1,6 +1,7 @@
 #include "app/SearchOptions.h"
 
-#include "app/HeuristicLoader.h"
+#include "loader/HeuristicLoader.h"
+#include "loader/RuinSpec.h"
 #include "solver/BuiltinRuins.h"
 #include "solver/InputError.h"
 
@@ -38,10 +39,10 @@ void addSearchOptions(CLI::App& command, SearchOptions& o) {
 
 std::vector<std::unique_ptr<solver::RuinHeuristic>> makeRuins(const SearchOptions& options) {
   std::vector<std::unique_ptr<solver::RuinHeuristic>> ruins;
-  const Backend backend = parseBackend(options.backend);
+  const loader::Backend backend = loader::parseBackend(options.backend);
   for (const auto& name : options.ruins) {
-    if (isDslRuin(name)) {
-      ruins.push_back(loadDslRuin(name, backend, options.fuel));
+    if (loader::isDslRuin(name)) {
+      ruins.push_back(loader::loadDslRuin(name, backend, options.fuel));
       continue;
     }
     auto ruin = solver::makeBuiltinRuin(name);

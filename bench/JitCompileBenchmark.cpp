@@ -3,7 +3,7 @@
 //
 //   ./build/bin/jit_compile_benchmark [ROUNDS]   (default 1000 heuristics)
 
-#include "app/HeuristicLoader.h"
+#include "loader/ProgramLoader.h"
 #include "jit/Jit.h"
 
 #include <algorithm>
@@ -26,7 +26,7 @@ double residentMegabytes() {
 }
 
 std::string source(const std::string& name) {
-  return app::readHeuristicFile(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
+  return loader::readHeuristicFile(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
 }
 
 std::shared_ptr<const dsl::CheckedProgram> compileFront(const std::string& text) {

@@ -6,7 +6,7 @@
 //
 // DIR holds X/X-n1001-k43.vrp and AGS/Antwerp1.vrp (default ../shared/instances).
 
-#include "app/HeuristicLoader.h"
+#include "loader/HeuristicLoader.h"
 #include "solver/BuiltinRuins.h"
 #include "solver/CvrplibReader.h"
 #include "solver/StartingState.h"
@@ -34,8 +34,8 @@ enum class Kind { Builtin, Jit, Interpreter };
 
 std::unique_ptr<solver::RuinHeuristic> make(const std::string& heuristic, Kind kind) {
   if (kind == Kind::Builtin) return solver::makeBuiltinRuin(heuristic);
-  return app::loadDslRuin(std::string(AILS_SOURCE_DIR) + "/heuristics/" + heuristic + ".rh",
-                          kind == Kind::Jit ? app::Backend::Jit : app::Backend::Interpreter, dsl::kDefaultFuel);
+  return loader::loadDslRuin(std::string(AILS_SOURCE_DIR) + "/heuristics/" + heuristic + ".rh",
+                          kind == Kind::Jit ? loader::Backend::Jit : loader::Backend::Interpreter, dsl::kDefaultFuel);
 }
 
 void ruinCall(benchmark::State& bench, const std::string& instance, const std::string& heuristic, Kind kind) {

@@ -1,12 +1,15 @@
 #include "dsl/DslRuin.h"
 
-#include "solver/InputError.h"
+#include "dsl/Verifier.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdlib>
+#include <iterator>
 
 namespace ails::dsl {
+
+// A verified program has at most kMaxArrays arrays, and bind() gives each a slot of ctx.arrays.
+static_assert(kMaxArrays <= static_cast<int>(std::size(RhContext{}.arrays)),
+              "the verifier allows more arrays than the runtime context holds");
 
 DslRuin::DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code,
                  std::vector<double> params, std::int64_t fuel, std::string label)
@@ -89,35 +92,6 @@ std::string DslRuin::describe(const RunOutcome& outcome) const {
 
 std::string DslRuin::lastFault() const {
   return lastFault_.status == RuntimeStatus::Ok ? std::string() : describe(lastFault_);
-}
-
-std::vector<double> bindParameters(const Program& program, const std::vector<std::string>& assignments,
-                                   const std::string& context) {
-  std::vector<double> values;
-  for (const auto& p : program.params) values.push_back(p.defaultValue);
-  for (const auto& assignment : assignments) {
-    const auto eq = assignment.find('=');
-    if (eq == std::string::npos)
-      throw solver::InputError(context + ": parameter setting '" + assignment + "' is not name=value");
-    const std::string name = assignment.substr(0, eq);
-    const std::string text = assignment.substr(eq + 1);
-    std::size_t index = 0;
-    while (index < program.params.size() && program.params[index].name != name) ++index;
-    if (index == program.params.size()) {
-      std::string known;
-      for (const auto& p : program.params) known += (known.empty() ? "" : ", ") + p.name;
-      throw solver::InputError(context + ": '" + program.name + "' has no parameter '" + name + "' (it has: " +
-                               (known.empty() ? "none" : known) + ")");
-    }
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v))
-      throw solver::InputError(context + ": parameter " + name + " = '" + text + "' is not a number");
-    if (program.params[index].type == Type::Int && (v != std::floor(v) || std::fabs(v) > 9.0e15))
-      throw solver::InputError(context + ": parameter " + name + " is an int, not '" + text + "'");
-    values[index] = v;
-  }
-  return values;
 }
 
 }  // namespace ails::dsl

@@ -26,7 +26,7 @@ struct RunOutcome {
 
 class DslRuin : public solver::RuinHeuristic {
  public:
-  // `params` holds one value per declared parameter (see bindParameters).
+  // `params` holds one value per declared parameter, in declaration order.
   DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code,
           std::vector<double> params, std::int64_t fuel, std::string label);
 
@@ -60,10 +60,5 @@ class DslRuin : public solver::RuinHeuristic {
   std::vector<RhOffer> pool_;
   std::vector<std::uint64_t> arrayStorage_;
 };
-
-// Values for the declared parameters: the defaults, overridden by
-// "name=value" pairs. Throws solver::InputError naming the problem.
-std::vector<double> bindParameters(const Program& program, const std::vector<std::string>& assignments,
-                                   const std::string& context);
 
 }  // namespace ails::dsl

@@ -1,9 +1,11 @@
 #pragma once
 // The runtime ABI shared by the interpreter and the JIT: the context a
 // heuristic runs against (the solver's flat arrays, the selection, the fuel)
-// and the few functions compiled code may call. These functions are the only
-// symbols the JIT exposes to generated code. Generated code reads RhContext
-// through offsetof (jit/Lowering.cpp), so it must stay a standard-layout struct.
+// and the runtime functions below. The JIT exposes to generated code those of
+// them it calls (jit/Jit.cpp, runtimeSymbols) and memset, memcpy and memmove;
+// the interpreter alone uses ails_rh_random_below and ails_rh_random_float,
+// which JIT code draws inline. Generated code reads RhContext through offsetof
+// (jit/Lowering.cpp), so it must stay a standard-layout struct.
 
 #include <cstdint>
 

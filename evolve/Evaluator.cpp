@@ -1,6 +1,7 @@
 #include "evolve/Evaluator.h"
 
-#include "app/HeuristicLoader.h"
+#include "loader/HeuristicLoader.h"
+#include "loader/ParameterBinding.h"
 #include "solver/Ails.h"
 #include "solver/CvrplibReader.h"
 #include "solver/SolutionChecker.h"
@@ -29,14 +30,13 @@ TrainingSet::TrainingSet(std::vector<TrainingInstance> instances, std::vector<st
 }
 
 JobResult TrainingSet::run(const std::shared_ptr<const dsl::CheckedProgram>& program, const Job& job,
-                           const EvaluationBudget& budget, bool useJit) const {
+                           const EvaluationBudget& budget, loader::Backend backend) const {
   JobResult result;
   const double cpuStart = threadCpuSeconds();
   try {
     const solver::Instance& instance = *loaded_[job.instance].instance;
-    const auto backend = useJit ? app::Backend::Jit : app::Backend::Interpreter;
-    std::vector<double> params = dsl::bindParameters(program->program, {}, program->file.name());
-    dsl::DslRuin ruin(program, app::makeExecutable(program, backend), std::move(params), budget.fuel, program->program.name);
+    std::vector<double> params = loader::bindParameters(program->program, {}, program->file.name());
+    dsl::DslRuin ruin(program, loader::makeExecutable(program, backend), std::move(params), budget.fuel, program->program.name);
     solver::Ails ails(instance, *loaded_[job.instance].neighbours, params_, {&ruin}, job.seed);
     solver::StopRule stop;
     if (budget.iterations > 0) stop.iterations = budget.iterations;

@@ -6,6 +6,7 @@
 // by the independent checker.
 
 #include "dsl/Frontend.h"
+#include "loader/Backend.h"
 #include "solver/AilsParams.h"
 #include "solver/Instance.h"
 #include "solver/NeighbourLists.h"
@@ -64,9 +65,8 @@ class TrainingSet {
   const TrainingInstance& describe(int instance) const { return instances_[instance]; }
   const solver::Instance& instance(int index) const { return *loaded_[index].instance; }
 
-  // `useJit` false runs the reference interpreter.
   JobResult run(const std::shared_ptr<const dsl::CheckedProgram>& program, const Job& job,
-                const EvaluationBudget& budget, bool useJit) const;
+                const EvaluationBudget& budget, loader::Backend backend) const;
 
  private:
   struct Loaded {

@@ -1,11 +1,11 @@
 #include "evolve/Evolution.h"
 
-#include "app/HeuristicLoader.h"
-#include "dsl/Diagnostics.h"
+#include "evolve/ContentHash.h"
 #include "evolve/LocalRunner.h"
 #include "evolve/Probe.h"
 #include "evolve/ProgramCache.h"
 #include "evolve/RunQueue.h"
+#include "loader/ProgramLoader.h"
 #include "solver/InputError.h"
 #include "solver/Random.h"
 
@@ -65,13 +65,6 @@ std::string identityOf(const dsl::CheckedProgram& program) {
   return "ruin h" + text.substr(nameEnd);
 }
 
-std::shared_ptr<const dsl::CheckedProgram> checkSource(const std::string& source, const std::string& name) {
-  dsl::Diagnostics diagnostics;
-  const dsl::SourceFile file(name, source);
-  auto program = dsl::compileFrontEnd(file, diagnostics);
-  if (!program) throw solver::InputError(name + " does not check:\n" + dsl::renderText(file, diagnostics.list()));
-  return program;
-}
 
 Evolution::Evolution(Archive& archive, EvolveConfig config, Generator& generator, Prescreener* prescreener, int workers,
                      RunnerFactory runnerFactory)
@@ -88,7 +81,7 @@ std::vector<Evolution::Member> Evolution::loadPopulation(int generation) {
   for (auto& c : archive_.candidates()) byId[c.id] = c;
   for (long long id : *ids) {
     const CandidateRecord& r = byId.at(id);
-    members.push_back({r, checkSource(r.source, "candidate-" + std::to_string(id) + ".rh")});
+    members.push_back({r, loader::checkSource(r.source, "candidate-" + std::to_string(id) + ".rh")});
   }
   return members;
 }
@@ -147,7 +140,7 @@ void Evolution::produce(int generation, const std::vector<Member>& population) {
   if (generation == 0)
     for (int s = 0; s < seeds; ++s) {
       const CandidateRecord r = *archive_.candidate(0, s);
-      seedMembers.push_back({r, checkSource(r.source, "seed.rh")});
+      seedMembers.push_back({r, loader::checkSource(r.source, "seed.rh")});
     }
   const std::vector<Member>& parents = generation == 0 ? seedMembers : population;
   // Generated in parallel, stored in slot order, so that ids do not depend on timing.
@@ -183,9 +176,9 @@ void Evolution::screen(int generation, const std::vector<Member>& population) {
     if (c.status == CandidateStatus::kInvalid) continue;
     if (c.status == CandidateStatus::kGenerated) {
       if (stop_) return;
-      auto program = checkSource(c.source, "candidate-" + std::to_string(c.id) + ".rh");
+      auto program = loader::checkSource(c.source, "candidate-" + std::to_string(c.id) + ".rh");
       c.identity = identityOf(*program);
-      ProbeResult probe = probes_->run(program, config_.budget.fuel, config_.backend == "jit");
+      ProbeResult probe = probes_->run(program, config_.budget.fuel, config_.backend);
       c.probe = probe.signature;
       if (auto it = identities.find(c.identity); it != identities.end()) {
         c.status = CandidateStatus::kDuplicate;
@@ -269,7 +262,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
     auto source = std::make_shared<const CandidateSource>(CandidateSource{"candidate-" + std::to_string(c.id) + ".rh", c.source});
     std::uint64_t hash = 0;
     try {
-      hash = contentHash(checkSource(source->text, source->fileName)->canonical);
+      hash = contentHash(loader::checkSource(source->text, source->fileName)->canonical);
     } catch (const std::exception& e) {
       c.status = CandidateStatus::kFaulty;
       c.diagnostics = e.what();
@@ -383,7 +376,7 @@ void Evolution::run(const EvolutionHooks& hooks) {
   training_ = std::make_unique<TrainingSet>(config_.instances, config_.seeds);
   probes_ = std::make_unique<ProbeSet>(training_->instance(0));
   runner_ = runnerFactory_ ? runnerFactory_(*training_, config_)
-                           : std::make_unique<LocalRunner>(*training_, config_.budget, config_.backend == "jit", workers_);
+                           : std::make_unique<LocalRunner>(*training_, config_.budget, config_.backend, workers_);
   for (int g = 0; g <= config_.generations && !stop_; ++g) {
     if (archive_.population(g)) continue;
     const std::vector<Member> previous = g == 0 ? std::vector<Member>{} : loadPopulation(g - 1);

@@ -120,7 +120,5 @@ class Evolution {
 
 // The identity of a heuristic: its canonical text under a fixed name.
 std::string identityOf(const dsl::CheckedProgram& program);
-// Checks a candidate's source again (sources in the archive were valid when stored).
-std::shared_ptr<const dsl::CheckedProgram> checkSource(const std::string& source, const std::string& name);
 
 }  // namespace ails::evolve

@@ -19,7 +19,7 @@ std::string toJson(const EvolveConfig& c) {
       {"iterations", c.budget.iterations}, {"seconds", c.budget.seconds}, {"fuel", c.budget.fuel},
       {"early_stop", c.earlyStop}, {"early_stop_floor", c.earlyStopFloor},
       {"prescreen_votes", c.prescreenVotes}, {"prescreen_audit", c.prescreenAudit}, {"seed", c.seed},
-      {"seed_names", c.seedNames}, {"seed_sources", c.seedSources}, {"backend", c.backend},
+      {"seed_names", c.seedNames}, {"seed_sources", c.seedSources}, {"backend", std::string(loader::backendName(c.backend))},
       {"replay_from", c.replayFrom},
       {"llm", {{"base_url", l.baseUrl}, {"model", l.model}, {"api_key_env", l.apiKeyEnv},
                {"temperature", l.temperature}, {"max_tokens", l.maxTokens}, {"timeout", l.timeoutSeconds},
@@ -49,7 +49,9 @@ EvolveConfig configFromJson(const std::string& text) {
     c.seed = j.at("seed");
     c.seedNames = j.at("seed_names").get<std::vector<std::string>>();
     c.seedSources = j.at("seed_sources").get<std::vector<std::string>>();
-    c.backend = j.at("backend");
+    const std::string backend = j.at("backend");
+    if (backend != "jit" && backend != "interp") throw solver::InputError("the archive's backend '" + backend + "' is neither jit nor interp");
+    c.backend = backend == "jit" ? loader::Backend::Jit : loader::Backend::Interpreter;
     c.replayFrom = j.at("replay_from");
     const json& l = j.at("llm");
     c.llm = {l.at("base_url"), l.at("model"), l.at("api_key_env"), l.at("temperature"), l.at("max_tokens"),

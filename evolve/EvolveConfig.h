@@ -4,6 +4,7 @@
 // that the same configuration always gives the same archive.
 
 #include "evolve/Evaluator.h"
+#include "loader/Backend.h"
 
 #include <cstdint>
 #include <string>
@@ -43,7 +44,7 @@ struct EvolveConfig {
   std::uint64_t seed = 1;
   std::vector<std::string> seedNames;    // the seed heuristics, as given
   std::vector<std::string> seedSources;  // and their text
-  std::string backend = "jit";   // jit | interp
+  loader::Backend backend = loader::Backend::Jit;  // a build without the JIT runs the interpreter
   LlmSettings llm;
   std::string replayFrom;        // an archive whose LLM answers are replayed
 

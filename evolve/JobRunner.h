@@ -1,6 +1,6 @@
 #pragma once
 // Where evaluation runs happen: threads of this process (LocalRunner) or
-// evaluator ranks under MPI (MpiCoordinator). The evolution loop decides which
+// evaluator ranks under MPI (mpi::Coordinator). The evolution loop decides which
 // run comes next; a runner only keeps its slots busy and hands results back.
 
 #include "evolve/Evaluator.h"

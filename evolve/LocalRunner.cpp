@@ -4,8 +4,9 @@
 
 namespace ails::evolve {
 
-LocalRunner::LocalRunner(const TrainingSet& training, const EvaluationBudget& budget, bool jit, int threads)
-    : training_(training), budget_(budget), jit_(jit), cache_(jit) {
+LocalRunner::LocalRunner(const TrainingSet& training, const EvaluationBudget& budget, loader::Backend backend,
+                         int threads)
+    : training_(training), budget_(budget), backend_(backend), cache_(backend) {
   for (int t = 0; t < std::max(1, threads); ++t) threads_.emplace_back([this] { work(); });
 }
 
@@ -55,7 +56,7 @@ void LocalRunner::work() {
     TaskResult done{task.candidate, task.job, {}};
     try {
       const auto program = cache_.program(task.programHash, task.source.get());
-      done.result = training_.run(program, training_.jobs().at(static_cast<std::size_t>(task.job)), budget_, jit_);
+      done.result = training_.run(program, training_.jobs().at(static_cast<std::size_t>(task.job)), budget_, backend_);
     } catch (const std::exception& e) {
       done.result.error = e.what();
     }

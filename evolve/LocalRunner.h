@@ -14,7 +14,7 @@ namespace ails::evolve {
 
 class LocalRunner final : public JobRunner {
  public:
-  LocalRunner(const TrainingSet& training, const EvaluationBudget& budget, bool jit, int threads);
+  LocalRunner(const TrainingSet& training, const EvaluationBudget& budget, loader::Backend backend, int threads);
   ~LocalRunner() override;  // finishes the runs under way
 
   RunnerStep step(const TaskSource& next, std::chrono::milliseconds wait) override;
@@ -26,7 +26,7 @@ class LocalRunner final : public JobRunner {
 
   const TrainingSet& training_;
   EvaluationBudget budget_;
-  bool jit_;
+  loader::Backend backend_;
   ProgramCache cache_;
   mutable std::mutex mutex_;
   std::condition_variable taskReady_;

@@ -1,6 +1,8 @@
 #include "evolve/Probe.h"
 
-#include "app/HeuristicLoader.h"
+#include "evolve/ContentHash.h"
+#include "loader/HeuristicLoader.h"
+#include "loader/ParameterBinding.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -12,18 +14,11 @@ ProbeSet::ProbeSet(const solver::Instance& instance) {
   states_.push_back(std::make_unique<solver::StartingState>(instance, 2, false));
 }
 
-ProbeResult ProbeSet::run(const std::shared_ptr<const dsl::CheckedProgram>& program, std::int64_t fuel, bool useJit) const {
+ProbeResult ProbeSet::run(const std::shared_ptr<const dsl::CheckedProgram>& program, std::int64_t fuel, loader::Backend backend) const {
   ProbeResult result;
-  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a over the selections
-  auto mix = [&](std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) {
-      hash ^= (v >> (8 * i)) & 0xff;
-      hash *= 0x100000001b3ULL;
-    }
-  };
-  std::vector<double> params = dsl::bindParameters(program->program, {}, program->file.name());
-  dsl::DslRuin ruin(program, app::makeExecutable(program, useJit ? app::Backend::Jit : app::Backend::Interpreter),
-                    params, fuel, program->program.name);
+  ContentHash hash;  // over every selection, in order
+  std::vector<double> params = loader::bindParameters(program->program, {}, program->file.name());
+  dsl::DslRuin ruin(program, loader::makeExecutable(program, backend), params, fuel, program->program.name);
   std::vector<int> selected;
   for (const auto& state : states_) {
     const solver::SolutionView view = state->view();
@@ -39,13 +34,13 @@ ProbeResult ProbeSet::run(const std::shared_ptr<const dsl::CheckedProgram>& prog
                          " customers at omega " + std::to_string(omega);
         // The solver keeps the first omega (RuinHost): what lies beyond is not behaviour.
         if (static_cast<int>(selected.size()) > omega) selected.resize(static_cast<std::size_t>(omega));
-        mix(static_cast<std::uint64_t>(omega));
-        for (int c : selected) mix(static_cast<std::uint64_t>(c));
+        hash.add(static_cast<std::uint64_t>(omega));
+        for (int c : selected) hash.add(static_cast<std::uint64_t>(c));
       }
     }
   }
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash.value()));
   result.signature = hex;
   return result;
 }

@@ -6,6 +6,7 @@
 // there disqualifies it at once.
 
 #include "dsl/Frontend.h"
+#include "loader/Backend.h"
 #include "solver/StartingState.h"
 
 #include <cstdint>
@@ -23,7 +24,7 @@ struct ProbeResult {
 class ProbeSet {
  public:
   explicit ProbeSet(const solver::Instance& instance);
-  ProbeResult run(const std::shared_ptr<const dsl::CheckedProgram>& program, std::int64_t fuel, bool useJit) const;
+  ProbeResult run(const std::shared_ptr<const dsl::CheckedProgram>& program, std::int64_t fuel, loader::Backend backend) const;
 
  private:
   std::vector<std::unique_ptr<solver::StartingState>> states_;

@@ -1,21 +1,16 @@
 #include "evolve/ProgramCache.h"
 
-#include "app/HeuristicLoader.h"
-#include "evolve/Evolution.h"
+#include "evolve/ContentHash.h"
+#include "loader/HeuristicLoader.h"
+#include "loader/ProgramLoader.h"
 #include "solver/InputError.h"
+
+#include <algorithm>
 
 namespace ails::evolve {
 
-std::uint64_t contentHash(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-ProgramCache::ProgramCache(bool jit, std::size_t compiledLimit) : jit_(jit), compiledLimit_(std::max<std::size_t>(1, compiledLimit)) {}
+ProgramCache::ProgramCache(loader::Backend backend, std::size_t compiledLimit)
+    : backend_(backend), compiledLimit_(std::max<std::size_t>(1, compiledLimit)) {}
 
 std::shared_ptr<const dsl::CheckedProgram> ProgramCache::program(std::uint64_t hash, const CandidateSource* source) {
   CandidateSource text;
@@ -31,10 +26,10 @@ std::shared_ptr<const dsl::CheckedProgram> ProgramCache::program(std::uint64_t h
     text = known->second;
   }
   // Checked and compiled outside the lock: other threads' runs go on meanwhile.
-  auto checked = checkSource(text.text, text.fileName);
+  auto checked = loader::checkSource(text.text, text.fileName);
   if (contentHash(checked->canonical) != hash)
     throw solver::InputError("the candidate's source does not have the hash it was sent with (" + std::to_string(hash) + ")");
-  std::shared_ptr<dsl::Executable> pinned = app::makeExecutable(checked, jit_ ? app::Backend::Jit : app::Backend::Interpreter);
+  std::shared_ptr<dsl::Executable> pinned = loader::makeExecutable(checked, backend_);
   std::lock_guard lock(mutex_);
   if (auto it = compiled_.find(hash); it != compiled_.end()) return it->second.program;  // another thread was first
   recency_.push_front(hash);

@@ -6,6 +6,7 @@
 #include "dsl/Executable.h"
 #include "dsl/Frontend.h"
 #include "evolve/JobRunner.h"
+#include "loader/Backend.h"
 
 #include <cstdint>
 #include <list>
@@ -13,17 +14,12 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <string_view>
 
 namespace ails::evolve {
 
-// FNV-1a, 64 bits: the key a candidate's canonical text is cached by, and
-// the check that every rank reads the same instance files.
-std::uint64_t contentHash(std::string_view bytes);
-
 class ProgramCache {
  public:
-  ProgramCache(bool jit, std::size_t compiledLimit = 256);
+  explicit ProgramCache(loader::Backend backend, std::size_t compiledLimit = 256);
 
   // The program with this hash: from `source` when given (it is then
   // remembered), else from a source given before. Throws InputError when
@@ -37,7 +33,7 @@ class ProgramCache {
     std::shared_ptr<dsl::Executable> pinned;  // keeps the JIT's code for the program's runs
     std::list<std::uint64_t>::iterator recency;
   };
-  bool jit_;
+  loader::Backend backend_;
   std::size_t compiledLimit_;
   mutable std::mutex mutex_;
   std::map<std::uint64_t, CandidateSource> sources_;

@@ -92,7 +92,7 @@ int runEvaluatorRank(Session& session) {
     return 0;
   }
 
-  LocalRunner runner(*loaded.training, loaded.config.budget, loaded.config.backend == "jit", ready.threads);
+  LocalRunner runner(*loaded.training, loaded.config.budget, loaded.config.backend, ready.threads);
   std::deque<EvaluationTask> tasks;
   const auto heartbeat = std::chrono::duration<double>(message.heartbeatSeconds);
   const auto timeout = std::chrono::duration<double>(message.timeoutSeconds);

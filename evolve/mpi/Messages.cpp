@@ -1,6 +1,6 @@
 #include "evolve/mpi/Messages.h"
 
-#include "evolve/ProgramCache.h"
+#include "evolve/ContentHash.h"
 #include "solver/InputError.h"
 
 #include <cstring>

@@ -12,8 +12,8 @@
 namespace ails::dsl::testing {
 namespace {
 
-void expectSameAsBuiltin(const std::string& name, app::Backend backend) {
-  const auto program = app::loadProgram(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
+void expectSameAsBuiltin(const std::string& name, loader::Backend backend) {
+  const auto program = loader::loadProgram(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
   auto builtin = solver::makeBuiltinRuin(name);
   std::deque<solver::StartingState> states;
   states.emplace_back(readInstance("X-n101-k25.vrp"), 1, true);
@@ -38,11 +38,11 @@ void expectSameAsBuiltin(const std::string& name, app::Backend backend) {
   EXPECT_EQ(compared, 3 * 7 * 15);
 }
 
-TEST(BuiltinEquivalenceTest, ConcentricInterpreter) { expectSameAsBuiltin("concentric", app::Backend::Interpreter); }
-TEST(BuiltinEquivalenceTest, SequentialInterpreter) { expectSameAsBuiltin("sequential", app::Backend::Interpreter); }
+TEST(BuiltinEquivalenceTest, ConcentricInterpreter) { expectSameAsBuiltin("concentric", loader::Backend::Interpreter); }
+TEST(BuiltinEquivalenceTest, SequentialInterpreter) { expectSameAsBuiltin("sequential", loader::Backend::Interpreter); }
 #ifdef AILS_HAVE_JIT
-TEST(BuiltinEquivalenceTest, ConcentricJit) { expectSameAsBuiltin("concentric", app::Backend::Jit); }
-TEST(BuiltinEquivalenceTest, SequentialJit) { expectSameAsBuiltin("sequential", app::Backend::Jit); }
+TEST(BuiltinEquivalenceTest, ConcentricJit) { expectSameAsBuiltin("concentric", loader::Backend::Jit); }
+TEST(BuiltinEquivalenceTest, SequentialJit) { expectSameAsBuiltin("sequential", loader::Backend::Jit); }
 #endif
 
 }  // namespace

@@ -29,10 +29,10 @@ std::string describe(const RunRecord& r) {
   return s + " next-random " + std::to_string(r.randomAfter);
 }
 
-RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, app::Backend backend, const solver::StartingState& state,
+RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, loader::Backend backend, const solver::StartingState& state,
                 int omega, std::uint64_t seed, std::int64_t fuel, std::vector<double> params) {
-  if (params.empty()) params = bindParameters(program->program, {}, "test");
-  DslRuin ruin(program, app::makeExecutable(program, backend), params, fuel, program->program.name);
+  if (params.empty()) params = loader::bindParameters(program->program, {}, "test");
+  DslRuin ruin(program, loader::makeExecutable(program, backend), params, fuel, program->program.name);
   solver::Random random(seed);
   std::vector<int> selected;
   ruin.select(state.view(), omega, random, selected);

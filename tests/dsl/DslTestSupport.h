@@ -2,7 +2,9 @@
 // Shared by the DSL tests: solution states to run heuristics against, and a
 // run of a program on one back end with everything observable recorded.
 
-#include "app/HeuristicLoader.h"
+#include "loader/HeuristicLoader.h"
+#include "loader/ParameterBinding.h"
+#include "loader/ProgramLoader.h"
 #include "dsl/Frontend.h"
 #include "solver/StartingState.h"
 
@@ -28,7 +30,7 @@ struct RunRecord {
 };
 std::string describe(const RunRecord& r);
 
-RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, app::Backend backend, const solver::StartingState& state,
+RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, loader::Backend backend, const solver::StartingState& state,
                 int omega, std::uint64_t seed, std::int64_t fuel, std::vector<double> params = {});
 
 // The checked program, or null with the diagnostics in brief form in `errors`.

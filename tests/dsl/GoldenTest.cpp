@@ -58,9 +58,9 @@ std::string outcomeText(const RunRecord& r, const CheckedProgram& program) {
   return s + "\n";
 }
 
-std::vector<app::Backend> backends() {
-  std::vector<app::Backend> all{app::Backend::Interpreter};
-  if (app::jitAvailable()) all.push_back(app::Backend::Jit);
+std::vector<loader::Backend> backends() {
+  std::vector<loader::Backend> all{loader::Backend::Interpreter};
+  if (loader::jitAvailable()) all.push_back(loader::Backend::Jit);
   return all;
 }
 

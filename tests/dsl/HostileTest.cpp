@@ -21,9 +21,9 @@ void expectError(const std::string& text, const std::string& code) {
   EXPECT_NE(errors.find("error[" + code + "]"), std::string::npos) << errors << "\nfor: " << text.substr(0, 200);
 }
 
-std::vector<app::Backend> backends() {
-  std::vector<app::Backend> all{app::Backend::Interpreter};
-  if (app::jitAvailable()) all.push_back(app::Backend::Jit);
+std::vector<loader::Backend> backends() {
+  std::vector<loader::Backend> all{loader::Backend::Interpreter};
+  if (loader::jitAvailable()) all.push_back(loader::Backend::Jit);
   return all;
 }
 

@@ -49,13 +49,13 @@ TEST(JitTest, IdenticalHeuristicsShareCodeAndDroppedCodeIsFreed) {
   EXPECT_EQ(jit::jitCacheStats().live, before.live);
   // Compiling again after the drop is a fresh compilation that works.
   const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
-  const RunRecord r = runOn(compileText(source), app::Backend::Jit, state, 1, 1, 100);
+  const RunRecord r = runOn(compileText(source), loader::Backend::Jit, state, 1, 1, 100);
   EXPECT_EQ(r.selection.size(), 1u);
   EXPECT_EQ(jit::jitCacheStats().compilations, before.compilations + 2);
 }
 
 TEST(JitTest, OptimisedIrHasTheHotQueriesInline) {
-  const auto program = app::loadProgram(std::string(AILS_SOURCE_DIR) + "/heuristics/concentric.rh");
+  const auto program = loader::loadProgram(std::string(AILS_SOURCE_DIR) + "/heuristics/concentric.rh");
   const std::string ir = jit::optimisedIr(*program);
   EXPECT_NE(ir.find("define void @ails_rh_concentric"), std::string::npos);
   // The random draw, the neighbour walk and select() are loads and stores:

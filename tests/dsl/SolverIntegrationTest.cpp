@@ -20,8 +20,8 @@ solver::SearchResult search(const solver::Instance& instance, std::vector<solver
   return ails.run(stop, nullptr);
 }
 
-std::unique_ptr<DslRuin> load(const std::string& file, app::Backend backend) {
-  return app::loadDslRuin(std::string(AILS_SOURCE_DIR) + "/heuristics/" + file, backend, kDefaultFuel);
+std::unique_ptr<DslRuin> load(const std::string& file, loader::Backend backend) {
+  return loader::loadDslRuin(std::string(AILS_SOURCE_DIR) + "/heuristics/" + file, backend, kDefaultFuel);
 }
 
 TEST(SolverIntegrationTest, RhSeedsReproduceTheBuiltInRunExactly) {
@@ -29,8 +29,8 @@ TEST(SolverIntegrationTest, RhSeedsReproduceTheBuiltInRunExactly) {
   solver::ConcentricRuin concentric;
   solver::SequentialRuin sequential;
   const solver::SearchResult builtin = search(instance, {&concentric, &sequential});
-  for (const auto backend : {app::Backend::Interpreter, app::Backend::Jit}) {
-    if (backend == app::Backend::Jit && !app::jitAvailable()) continue;
+  for (const auto backend : {loader::Backend::Interpreter, loader::Backend::Jit}) {
+    if (backend == loader::Backend::Jit && !loader::jitAvailable()) continue;
     auto c = load("concentric.rh", backend);
     auto s = load("sequential.rh", backend);
     const solver::SearchResult dsl = search(instance, {c.get(), s.get()});
@@ -44,7 +44,7 @@ TEST(SolverIntegrationTest, RhSeedsReproduceTheBuiltInRunExactly) {
 TEST(SolverIntegrationTest, PaperHeuristicsRunInsideAilsWithoutFaults) {
   const solver::Instance instance = readInstance("X-n148-k46.vrp");
   for (const char* file : {"en.rh", "ddd.rh", "pfd.rh"}) {
-    auto ruin = load(file, app::jitAvailable() ? app::Backend::Jit : app::Backend::Interpreter);
+    auto ruin = load(file, loader::jitAvailable() ? loader::Backend::Jit : loader::Backend::Interpreter);
     const solver::SearchResult r = search(instance, {ruin.get()});
     EXPECT_TRUE(solver::checkSolution(instance, r.best, r.cost).feasible) << file;
     EXPECT_EQ(r.ruins[0].faults.faultedCalls, 0) << file;
@@ -57,7 +57,7 @@ TEST(SolverIntegrationTest, FaultingHeuristicIsCountedAndCompleted) {
   const solver::Instance instance = readInstance("X-n101-k25.vrp");
   const auto program = compileText("ruin flaky() {\n  select(random_customer())\n  while true { }\n}\n", nullptr,
                                    "flaky.rh");
-  DslRuin ruin(program, app::makeExecutable(program, app::Backend::Interpreter), {}, 1000, "flaky");
+  DslRuin ruin(program, loader::makeExecutable(program, loader::Backend::Interpreter), {}, 1000, "flaky");
   const solver::SearchResult r = search(instance, {&ruin});
   EXPECT_TRUE(solver::checkSolution(instance, r.best, r.cost).feasible);
   EXPECT_EQ(r.ruins[0].faults.faultedCalls, r.ruins[0].uses);

@@ -2,7 +2,7 @@
 // offline, reproducible, resumable after a stop and after kill -9, and with
 // an LLM on loopback whose recorded run a replay reproduces exactly.
 
-#include "app/HeuristicLoader.h"
+#include "loader/HeuristicLoader.h"
 #include "evolve/Evolution.h"
 #include "evolve/LlmGenerator.h"
 #include "evolve/OfflineGenerator.h"
@@ -48,7 +48,7 @@ EvolveConfig smallConfig() {
     c.seedNames.push_back(s.name);
     c.seedSources.push_back(s.text);
   }
-  c.backend = app::jitAvailable() ? "jit" : "interp";
+  c.backend = loader::defaultBackend();
   return c;
 }
 

@@ -2,7 +2,8 @@
 // (which must round-trip), compile with the JIT, run on both back ends (which
 // must agree). Any crash, sanitizer report or disagreement is a finding.
 
-#include "app/HeuristicLoader.h"
+#include "loader/HeuristicLoader.h"
+#include "loader/ParameterBinding.h"
 #include "dsl/DslRuin.h"
 #include "dsl/Formatter.h"
 #include "dsl/Parser.h"
@@ -24,10 +25,10 @@ struct Outcome {
   bool operator==(const Outcome&) const = default;
 };
 
-Outcome runOnce(const std::shared_ptr<const dsl::CheckedProgram>& program, app::Backend backend, const solver::StartingState& state,
+Outcome runOnce(const std::shared_ptr<const dsl::CheckedProgram>& program, loader::Backend backend, const solver::StartingState& state,
                 int omega) {
-  dsl::DslRuin ruin(program, app::makeExecutable(program, backend),
-                    dsl::bindParameters(program->program, {}, "fuzz"), 20'000, "fuzz");
+  dsl::DslRuin ruin(program, loader::makeExecutable(program, backend),
+                    loader::bindParameters(program->program, {}, "fuzz"), 20'000, "fuzz");
   solver::Random random(7);
   std::vector<int> selected;
   ruin.select(state.view(), omega, random, selected);
@@ -61,8 +62,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (reformatted->canonical != program->canonical) finding("canonical form is not a fixed point", source);
 
   const int omega = 1 + static_cast<int>(size % 40);
-  const Outcome interpreted = runOnce(program, app::Backend::Interpreter, state, omega);
-  const Outcome compiled = runOnce(program, app::Backend::Jit, state, omega);
+  const Outcome interpreted = runOnce(program, loader::Backend::Interpreter, state, omega);
+  const Outcome compiled = runOnce(program, loader::Backend::Jit, state, omega);
   if (!(interpreted == compiled)) finding("interpreter and JIT disagree", source);
   return 0;
 }

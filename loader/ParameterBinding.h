@@ -1,0 +1,18 @@
+#pragma once
+// Values for a program's declared parameters: the defaults, overridden by
+// "name=value" settings from a command line or a `--ruin` value.
+
+#include "dsl/Ast.h"
+
+#include <string>
+#include <vector>
+
+namespace ails::loader {
+
+// One value per declared parameter, in declaration order. Throws
+// solver::InputError naming `context` and the problem: a setting that is not
+// name=value, an unknown name, a value that is not a number, a non-integral int.
+std::vector<double> bindParameters(const dsl::Program& program, const std::vector<std::string>& assignments,
+                                   const std::string& context);
+
+}  // namespace ails::loader

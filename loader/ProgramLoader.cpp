@@ -1,0 +1,42 @@
+#include "loader/ProgramLoader.h"
+
+#include "solver/InputError.h"
+
+#include <filesystem>
+#include <fstream>
+
+namespace ails::loader {
+
+std::string readHeuristicFile(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw solver::InputError(path + ": " + (std::filesystem::exists(path, error) ? "not a regular file" : "no such file"));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw solver::InputError(path + ": cannot open the heuristic file");
+  std::string text;
+  text.resize(dsl::kMaxSourceBytes + 1);
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
+}
+
+std::shared_ptr<const dsl::CheckedProgram> checkProgram(const dsl::SourceFile& file) {
+  dsl::Diagnostics diagnostics;
+  auto program = dsl::compileFrontEnd(file, diagnostics);
+  if (!program) {
+    std::string rendered = dsl::renderText(file, diagnostics.list());
+    if (!rendered.empty() && rendered.back() == '\n') rendered.pop_back();
+    throw solver::InputError(std::to_string(diagnostics.size()) + " error(s) in " + file.name() + "\n" + rendered);
+  }
+  return program;
+}
+
+std::shared_ptr<const dsl::CheckedProgram> checkSource(const std::string& source, const std::string& name) {
+  return checkProgram(dsl::SourceFile(name, source));
+}
+
+std::shared_ptr<const dsl::CheckedProgram> loadProgram(const std::string& path) {
+  return checkProgram(dsl::SourceFile(path, readHeuristicFile(path)));
+}
+
+}  // namespace ails::loader
