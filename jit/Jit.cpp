@@ -20,8 +20,6 @@
 namespace ails::jit {
 namespace {
 
-using EntryPoint = void (*)(dsl::RhContext*);
-
 std::string describe(llvm::Error error) {
   std::string text;
   llvm::raw_string_ostream out(text);
@@ -162,13 +160,13 @@ class Engine {
 // heuristic using it is dropped.
 class CompiledCode {
  public:
-  CompiledCode(llvm::orc::ResourceTrackerSP tracker, EntryPoint entry) : tracker_(std::move(tracker)), entry_(entry) {}
+  CompiledCode(llvm::orc::ResourceTrackerSP tracker, dsl::NativeEntry entry) : tracker_(std::move(tracker)), entry_(entry) {}
   ~CompiledCode() { Engine::instance().release(std::move(tracker_)); }
-  EntryPoint entry() const { return entry_; }
+  dsl::NativeEntry entry() const { return entry_; }
 
  private:
   llvm::orc::ResourceTrackerSP tracker_;
-  EntryPoint entry_;
+  dsl::NativeEntry entry_;
 };
 
 std::shared_ptr<CompiledCode> Engine::get(const std::shared_ptr<const dsl::CheckedProgram>& program) {
@@ -194,7 +192,7 @@ std::shared_ptr<CompiledCode> Engine::get(const std::shared_ptr<const dsl::Check
     if (auto error = tracker->remove()) llvm::consumeError(std::move(error));
     throw std::runtime_error("JIT: linking " + name + ": " + why);
   }
-  auto code = std::make_shared<CompiledCode>(tracker, address->toPtr<EntryPoint>());
+  auto code = std::make_shared<CompiledCode>(tracker, address->toPtr<dsl::NativeEntry>());
   cache_[program->canonical] = code;
   ++stats_.compilations;
   ++stats_.live;
@@ -217,7 +215,7 @@ class JitHeuristic : public dsl::Executable {
  private:
   std::shared_ptr<const dsl::CheckedProgram> program_;
   std::shared_ptr<CompiledCode> code_;
-  EntryPoint entry_;
+  dsl::NativeEntry entry_;
 };
 
 }  // namespace

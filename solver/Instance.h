@@ -28,7 +28,6 @@ class Instance {
   int capacity() const { return capacity_; }
   int demand(int node) const { return demand_[node]; }
   const std::vector<int>& demands() const { return demand_; }
-  long long totalDemand() const { return totalDemand_; }
   // Minimum number of routes, ceil(sum q / Q).
   int minRoutes() const;
   bool hasCoordinates() const { return coords_.rows() == numNodes(); }

@@ -226,7 +226,7 @@ double LocalSearch::relocateCost(const Endpoint& U, const Gap& g) const {
 void LocalSearch::applyRelocate(int u, int v, int rv) {
   const int ru = s_->routeOf(u);
   s_->remove(u);
-  s_->insertAt(u, rv, v ? s_->position(v) + 1 : 0);
+  s_->insertAfter(u, rv, v);
   stamp(ru);
   stamp(rv);
   ++stats_.relocate;

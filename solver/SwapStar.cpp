@@ -170,7 +170,9 @@ double LocalSearch::swapStarMove(int r1, int r2) {
     const int qu = instance_->demand(u), qv = instance_->demand(v);
     const double pen = penalty(l1 - qu + qv) + penalty(l2 - qv + qu) - basePenalty;
     const double partial = pen + removalGain(u) + removalGain(v);
-    if (partial >= bestDelta) return;  // insertions cost at least zero (triangle inequality)
+    // Insertions cost at least zero where the triangle inequality holds; EXPLICIT and rounded
+    // instances can break it, so this prunes a few improving pairs there (never a wrong delta).
+    if (partial >= bestDelta) return;
     const Insertion iu = bestInsertionWithout(u, v), iv = bestInsertionWithout(v, u);
     const double delta = partial + iu.cost + iv.cost;
     if (delta < bestDelta) bestDelta = delta, bestU = u, bestV = v, insU = iu, insV = iv;
@@ -210,8 +212,8 @@ double LocalSearch::swapStarMove(int r1, int r2) {
 
   if (bestU) s_->remove(bestU);
   if (bestV) s_->remove(bestV);
-  if (bestU) s_->insertAt(bestU, r2, insU.after ? s_->position(insU.after) + 1 : 0);
-  if (bestV) s_->insertAt(bestV, r1, insV.after ? s_->position(insV.after) + 1 : 0);
+  if (bestU) s_->insertAfter(bestU, r2, insU.after);
+  if (bestV) s_->insertAfter(bestV, r1, insV.after);
   stamp(r1);
   stamp(r2);
   ++stats_.swapStar;

@@ -47,7 +47,8 @@ class WorkingSolution {
   // mark those routes as touched (read and cleared by the local search).
   void remove(int u);
   void insertAt(int u, int r, int position);
-  void insertAfter(int u, int v) { insertAt(u, routeOf_[v], position_[v] + 1); }
+  // After `after` in route r, or first in r when `after` is the depot (0).
+  void insertAfter(int u, int r, int after) { insertAt(u, r, after ? position_[after] + 1 : 0); }
   int addEmptyRoute();
   void removeEmptyRoutes();
   void setRoute(int r, std::vector<int> nodes);
