@@ -62,7 +62,7 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
   cmd->add_option("--protocol,-p", a.protocol, "Q11, Q3, TRAIN10, X100, AGS or L1")->capture_default_str();
   cmd->add_option("--instance", a.instances, "Instance names or .vrp paths (instead of the protocol's list)");
   cmd->add_option("--instances-dir", a.instancesDir,
-                  "Folder with X/, AGS/ and bks.csv (default: $AILS_INSTANCES or ../shared/instances)");
+                  "Folder with X/, AGS/ and bks.csv (default: $AILS_INSTANCES, else ../shared/instances, ../../shared/instances or instances)");
   cmd->add_option("--factor", a.factor, "Seconds per unit of n (default: the protocol's, 0.1)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--iterations", a.iterations, "An iteration budget per run instead of time")

@@ -148,7 +148,7 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--instance", a.instanceNames, "Training instances (default: the paper's 10, protocol TRAIN10)")
       ->delimiter(',');
-  cmd->add_option("--instances-dir", a.instancesDir, "Folder with X/ and bks.csv (default: $AILS_INSTANCES or ../shared/instances)");
+  cmd->add_option("--instances-dir", a.instancesDir, "Folder with X/ and bks.csv (default: $AILS_INSTANCES, else ../shared/instances, ../../shared/instances or instances)");
   cmd->add_option("--seeds", c.seeds, "Solver seeds per training instance")->delimiter(',')->capture_default_str();
   cmd->add_option("--iterations", a.iterations, "AILS iterations per evaluation run (reproducible fitness)")
       ->capture_default_str()->check(CLI::PositiveNumber);
