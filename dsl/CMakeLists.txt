@@ -1,4 +1,5 @@
 add_library(ails_dsl STATIC
+  AstClone.cpp
   Builtins.cpp
   Checker.cpp
   Diagnostics.cpp

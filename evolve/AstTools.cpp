@@ -5,49 +5,9 @@ using dsl::Block;
 using dsl::Expr;
 using dsl::ExprPtr;
 using dsl::Stmt;
-using dsl::StmtPtr;
 using dsl::Type;
 
-ExprPtr cloneExpr(const Expr& e) {
-  auto copy = std::make_unique<Expr>();
-  copy->kind = e.kind;
-  copy->range = e.range;
-  copy->intValue = e.intValue;
-  copy->floatValue = e.floatValue;
-  copy->boolValue = e.boolValue;
-  copy->name = e.name;
-  copy->op = e.op;
-  copy->height = e.height;
-  copy->type = e.type;
-  copy->operandType = e.operandType;
-  copy->slot = e.slot;
-  copy->builtin = e.builtin;
-  copy->site = e.site;
-  for (const auto& a : e.args) copy->args.push_back(cloneExpr(*a));
-  return copy;
-}
-
 namespace {
-
-StmtPtr cloneStmt(const Stmt& s) {
-  auto copy = std::make_unique<Stmt>();
-  copy->kind = s.kind;
-  copy->range = s.range;
-  copy->name = s.name;
-  copy->nameRange = s.nameRange;
-  copy->op = s.op;
-  if (s.value) copy->value = cloneExpr(*s.value);
-  if (s.index) copy->index = cloneExpr(*s.index);
-  copy->body = cloneBlock(s.body);
-  copy->elseBody = cloneBlock(s.elseBody);
-  copy->loopFunction = s.loopFunction;
-  for (const auto& a : s.loopArgs) copy->loopArgs.push_back(cloneExpr(*a));
-  copy->loopRange = s.loopRange;
-  copy->slot = s.slot;
-  copy->site = s.site;
-  copy->loopSource = s.loopSource;
-  return copy;
-}
 
 Type loopVariableType(dsl::LoopSource source) {
   return source == dsl::LoopSource::Range ? Type::Int : Type::Customer;
@@ -123,25 +83,6 @@ class SiteCollector {
 };
 
 }  // namespace
-
-Block cloneBlock(const Block& block) {
-  Block copy;
-  for (const auto& s : block) copy.push_back(cloneStmt(*s));
-  return copy;
-}
-
-dsl::Program cloneProgram(const dsl::Program& program) {
-  dsl::Program copy;
-  copy.name = program.name;
-  copy.nameRange = program.nameRange;
-  copy.params = program.params;
-  copy.body = cloneBlock(program.body);
-  copy.slotTypes = program.slotTypes;
-  copy.sites = program.sites;
-  copy.numArrays = program.numArrays;
-  copy.arrayIndexOfSlot = program.arrayIndexOfSlot;
-  return copy;
-}
 
 TreeSites collectSites(dsl::Program& program) {
   TreeSites sites;

@@ -1,8 +1,8 @@
 #pragma once
-// Editing a checked syntax tree for the offline generator: deep copies, and
-// the places where an expression can be replaced together with the variables
-// in scope there. The edited tree is printed (dsl::format) and checked again
-// from its text, so an edit never has to keep the checker's annotations right.
+// Editing a checked syntax tree for the offline generator: the places where
+// an expression can be replaced, together with the variables in scope there.
+// The edited tree is printed (dsl::format) and checked again from its text, so
+// an edit never has to keep the checker's annotations right.
 
 #include "dsl/Ast.h"
 
@@ -10,10 +10,6 @@
 #include <vector>
 
 namespace ails::evolve {
-
-dsl::ExprPtr cloneExpr(const dsl::Expr& e);
-dsl::Block cloneBlock(const dsl::Block& block);
-dsl::Program cloneProgram(const dsl::Program& program);
 
 struct ScopedVar {
   std::string name;

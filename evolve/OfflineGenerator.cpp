@@ -1,5 +1,6 @@
 #include "evolve/OfflineGenerator.h"
 
+#include "dsl/AstClone.h"
 #include "dsl/Formatter.h"
 #include "dsl/Parser.h"
 #include "evolve/AstTools.h"
@@ -169,7 +170,7 @@ dsl::Block parseStatements(const std::string& text) {
 ExprPtr withHole(const std::string& pattern, const Expr& filling) {
   ExprPtr e = parseExpr(pattern);
   std::function<void(ExprPtr&)> fill = [&](ExprPtr& node) {
-    if (node->kind == Expr::Kind::Variable && node->name == "hole_") node = cloneExpr(filling);
+    if (node->kind == Expr::Kind::Variable && node->name == "hole_") node = dsl::cloneExpr(filling);
     else
       for (auto& a : node->args) fill(a);
   };
@@ -321,7 +322,7 @@ std::string newForm(solver::Random& random) {
 
 // O4: every numeric literal and parameter default moved with some probability.
 std::string resampleConstants(const dsl::Program& parent, solver::Random& random) {
-  dsl::Program p = cloneProgram(parent);
+  dsl::Program p = dsl::cloneProgram(parent);
   TreeSites sites = collectSites(p);
   std::vector<Expr*> literals;
   for (auto& site : sites.exprs) {
@@ -389,7 +390,7 @@ TokenKind flipped(TokenKind op, solver::Random& random) {
 
 // O3: one structural edit of one parent.
 std::string mutateStructure(const dsl::Program& parent, solver::Random& random, std::string& what) {
-  dsl::Program p = cloneProgram(parent);
+  dsl::Program p = dsl::cloneProgram(parent);
   TreeSites sites = collectSites(p);
   std::vector<ExprSite*> editable;
   for (auto& site : sites.exprs)
@@ -475,8 +476,8 @@ void freeVariables(const Expr& e, std::set<std::string>& out) {
 // type matches and its variables are in scope (the second's parameters are
 // carried over when it needs them).
 std::string crossover(const dsl::Program& first, const dsl::Program& second, solver::Random& random, std::string& what) {
-  dsl::Program a = cloneProgram(first);
-  dsl::Program b = cloneProgram(second);
+  dsl::Program a = dsl::cloneProgram(first);
+  dsl::Program b = dsl::cloneProgram(second);
   TreeSites sa = collectSites(a);
   TreeSites sb = collectSites(b);
   if (sa.exprs.empty() || sb.exprs.empty()) return {};
@@ -505,7 +506,7 @@ std::string crossover(const dsl::Program& first, const dsl::Program& second, sol
     }
     if (!fits) continue;
     for (const dsl::Param* q : carried) a.params.push_back(*q);
-    *host.slot = cloneExpr(**donor.slot);
+    *host.slot = dsl::cloneExpr(**donor.slot);
     what = "grafted an expression of the second parent into the first";
     return dsl::format(a);
   }

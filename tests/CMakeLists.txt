@@ -17,6 +17,7 @@ target_compile_definitions(solver_tests PRIVATE AILS_INSTANCES_DIR="${PROJECT_SO
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(dsl_tests
+  dsl/AstCloneTest.cpp
   dsl/BuiltinEquivalenceTest.cpp
   dsl/DifferentialTest.cpp
   dsl/DslTestSupport.cpp
