@@ -43,8 +43,8 @@ int precedence(const Expr& e) {
 
 class Formatter {
  public:
-  std::string run(const Program& p) {
-    out_ = "ruin " + p.name + "(";
+  std::string run(const Program& p, const std::string& name) {
+    out_ = "ruin " + name + "(";
     for (std::size_t i = 0; i < p.params.size(); ++i) {
       const Param& param = p.params[i];
       if (i) out_ += ", ";
@@ -175,6 +175,8 @@ class Formatter {
 
 }  // namespace
 
-std::string format(const Program& program) { return Formatter().run(program); }
+std::string format(const Program& program) { return format(program, program.name); }
+
+std::string format(const Program& program, const std::string& name) { return Formatter().run(program, name); }
 
 }  // namespace ails::dsl

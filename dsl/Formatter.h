@@ -11,5 +11,7 @@
 namespace ails::dsl {
 
 std::string format(const Program& program);
+// The canonical text as if the program were called `name`.
+std::string format(const Program& program, const std::string& name);
 
 }  // namespace ails::dsl

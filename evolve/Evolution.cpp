@@ -2,6 +2,7 @@
 
 #include "app/HeuristicLoader.h"
 #include "dsl/Diagnostics.h"
+#include "dsl/Formatter.h"
 #include "evolve/LocalRunner.h"
 #include "evolve/Probe.h"
 #include "evolve/ProgramCache.h"
@@ -59,11 +60,7 @@ void parallelFor(int count, int threads, Work work) {
 
 }  // namespace
 
-std::string identityOf(const dsl::CheckedProgram& program) {
-  const std::string& text = program.canonical;
-  const std::size_t nameEnd = 5 + program.program.name.size();  // "ruin " + name
-  return "ruin h" + text.substr(nameEnd);
-}
+std::string identityOf(const dsl::CheckedProgram& program) { return dsl::format(program.program, "h"); }
 
 std::shared_ptr<const dsl::CheckedProgram> checkSource(const std::string& source, const std::string& name) {
   dsl::Diagnostics diagnostics;

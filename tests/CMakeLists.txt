@@ -21,6 +21,7 @@ add_executable(dsl_tests
   dsl/BuiltinEquivalenceTest.cpp
   dsl/DifferentialTest.cpp
   dsl/DslTestSupport.cpp
+  dsl/FormatterTest.cpp
   dsl/GbnfRecognizer.cpp
   dsl/GoldenTest.cpp
   dsl/GrammarTest.cpp
