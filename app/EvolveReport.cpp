@@ -2,7 +2,6 @@
 
 #include "app/Svg.h"
 #include "evolve/EvolveConfig.h"
-#include "evolve/Evolution.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -47,7 +46,7 @@ RunFigures gather(const evolve::Archive& archive) {
   return f;
 }
 
-int countStatus(const RunFigures& f, const char* status) {
+int countStatus(const RunFigures& f, evolve::CandidateStatus status) {
   return static_cast<int>(std::count_if(f.candidates.begin(), f.candidates.end(), [&](const auto& c) { return c.status == status; }));
 }
 
@@ -59,13 +58,13 @@ std::string summarizeEvolution(const evolve::Archive& archive) {
   const evolve::CandidateRecord* best = nullptr;
   for (const auto& c : f.candidates)
     if (c.fitness && (!best || *c.fitness < *best->fitness)) best = &c;
-  out << f.candidates.size() << " candidates: " << countStatus(f, evolve::CandidateStatus::kEvaluated) << " evaluated, "
-      << countStatus(f, evolve::CandidateStatus::kEarlyStopped) << " stopped early, "
-      << countStatus(f, evolve::CandidateStatus::kDuplicate) << " duplicates, "
-      << countStatus(f, evolve::CandidateStatus::kFaulty) << " faulty, "
-      << countStatus(f, evolve::CandidateStatus::kInvalid) << " invalid, "
-      << countStatus(f, evolve::CandidateStatus::kRejected) << " rejected by the pre-screen, "
-      << countStatus(f, evolve::CandidateStatus::kPending) + countStatus(f, evolve::CandidateStatus::kGenerated)
+  out << f.candidates.size() << " candidates: " << countStatus(f, evolve::CandidateStatus::Evaluated) << " evaluated, "
+      << countStatus(f, evolve::CandidateStatus::EarlyStopped) << " stopped early, "
+      << countStatus(f, evolve::CandidateStatus::Duplicate) << " duplicates, "
+      << countStatus(f, evolve::CandidateStatus::Faulty) << " faulty, "
+      << countStatus(f, evolve::CandidateStatus::Invalid) << " invalid, "
+      << countStatus(f, evolve::CandidateStatus::Rejected) << " rejected by the pre-screen, "
+      << countStatus(f, evolve::CandidateStatus::Pending) + countStatus(f, evolve::CandidateStatus::Generated)
       << " not finished; " << f.runs << " solver runs, " << format("%.2f", f.cpu / 3600.0) << " CPU-hours\n";
   if (best)
     out << "best: #" << best->id << " (generation " << best->generation << ", " << best->op << ") "
@@ -98,7 +97,7 @@ std::string evolutionReport(const evolve::Archive& archive) {
     for (const auto& c : f.candidates) {
       if (c.generation != g) continue;
       ++made;
-      if (c.status == evolve::CandidateStatus::kEvaluated) ++evaluated;
+      if (c.status == evolve::CandidateStatus::Evaluated) ++evaluated;
       if (auto it = f.cpuByCandidate.find(c.id); it != f.cpuByCandidate.end()) cpu += it->second;
     }
     out << "| " << g << " | " << members->size() << " | " << format("%.4f", best) << " | "
@@ -119,11 +118,11 @@ std::string evolutionReport(const evolve::Archive& archive) {
     for (const auto& c : f.candidates) {
       if (c.op != op) continue;
       ++made;
-      const bool ok = c.status != evolve::CandidateStatus::kInvalid && c.status != evolve::CandidateStatus::kFaulty;
+      const bool ok = c.status != evolve::CandidateStatus::Invalid && c.status != evolve::CandidateStatus::Faulty;
       valid += ok;
-      duplicates += c.status == evolve::CandidateStatus::kDuplicate;
-      early += c.status == evolve::CandidateStatus::kEarlyStopped;
-      if (c.status != evolve::CandidateStatus::kEvaluated) continue;
+      duplicates += c.status == evolve::CandidateStatus::Duplicate;
+      early += c.status == evolve::CandidateStatus::EarlyStopped;
+      if (c.status != evolve::CandidateStatus::Evaluated) continue;
       ++evaluated;
       joined += entered.count(c.id) > 0;
       double bestParent = std::numeric_limits<double>::infinity();
@@ -140,10 +139,10 @@ std::string evolutionReport(const evolve::Archive& archive) {
   }
 
   const double hours = f.cpu / 3600.0;
-  const int evaluated = countStatus(f, evolve::CandidateStatus::kEvaluated);
-  const int early = countStatus(f, evolve::CandidateStatus::kEarlyStopped);
-  const int duplicates = countStatus(f, evolve::CandidateStatus::kDuplicate);
-  const int screenedOut = duplicates + countStatus(f, evolve::CandidateStatus::kFaulty) + countStatus(f, evolve::CandidateStatus::kInvalid);
+  const int evaluated = countStatus(f, evolve::CandidateStatus::Evaluated);
+  const int early = countStatus(f, evolve::CandidateStatus::EarlyStopped);
+  const int duplicates = countStatus(f, evolve::CandidateStatus::Duplicate);
+  const int screenedOut = duplicates + countStatus(f, evolve::CandidateStatus::Faulty) + countStatus(f, evolve::CandidateStatus::Invalid);
   out << "\n## Cost\n\n"
       << "- evaluation CPU time: " << format("%.2f", hours) << " h over " << f.runs << " solver runs\n"
       << "- candidates settled per CPU-hour: " << (hours > 0 ? format("%.1f", (evaluated + early + screenedOut) / hours) : "-")

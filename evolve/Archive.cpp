@@ -103,7 +103,7 @@ CandidateRecord readCandidate(const Statement& s) {
   r.source = s.text(5);
   r.description = s.text(6);
   r.identity = s.text(7);
-  r.status = s.text(8);
+  r.status = statusNamed(s.text(8));
   r.diagnostics = s.text(9);
   r.probe = s.text(10);
   r.duplicateOf = s.integer(11);
@@ -144,7 +144,8 @@ constexpr const char* kEvaluationColumns =
 // The fields a screened or judged candidate changes.
 void writeCandidateUpdate(sqlite3* db, const CandidateRecord& r) {
   Statement s(db, "UPDATE candidates SET status = ?, diagnostics = ?, probe = ?, duplicate_of = ?, fitness = ? WHERE id = ?");
-  s.bind(1, r.status).bind(2, r.diagnostics).bind(3, r.probe).bind(4, r.duplicateOf).bind(5, r.fitness).bind(6, r.id);
+  s.bind(1, statusName(r.status)).bind(2, r.diagnostics).bind(3, r.probe).bind(4, r.duplicateOf).bind(5, r.fitness);
+  s.bind(6, r.id);
   s.step();
 }
 
@@ -210,9 +211,9 @@ long long Archive::insertCandidate(const CandidateRecord& r) {
               "INSERT INTO candidates(generation, slot, operator, parents, source, description, identity, status, "
               "diagnostics, probe, duplicate_of, attempts, fitness) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)");
   s.bind(1, static_cast<long long>(r.generation)).bind(2, static_cast<long long>(r.slot)).bind(3, r.op);
-  s.bind(4, parentsJson(r.parents)).bind(5, r.source).bind(6, r.description).bind(7, r.identity).bind(8, r.status);
-  s.bind(9, r.diagnostics).bind(10, r.probe).bind(11, r.duplicateOf).bind(12, static_cast<long long>(r.attempts));
-  s.bind(13, r.fitness);
+  s.bind(4, parentsJson(r.parents)).bind(5, r.source).bind(6, r.description).bind(7, r.identity);
+  s.bind(8, statusName(r.status)).bind(9, r.diagnostics).bind(10, r.probe).bind(11, r.duplicateOf);
+  s.bind(12, static_cast<long long>(r.attempts)).bind(13, r.fitness);
   s.step();
   return sqlite3_last_insert_rowid(db_);
 }
@@ -256,7 +257,8 @@ std::vector<CandidateRecord> Archive::candidates() const {
 ArchiveTotals Archive::totals() const {
   std::lock_guard lock(mutex_);
   ArchiveTotals t;
-  Statement c(db_, "SELECT count(*), sum(status NOT IN ('generated', 'pending')), min(fitness) FROM candidates");
+  Statement c(db_, "SELECT count(*), sum(status NOT IN (?, ?)), min(fitness) FROM candidates");
+  c.bind(1, statusName(CandidateStatus::Generated)).bind(2, statusName(CandidateStatus::Pending));
   c.step();
   t.candidates = static_cast<int>(c.integer(0));
   t.settled = static_cast<int>(c.integer(1));

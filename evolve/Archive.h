@@ -5,6 +5,7 @@
 // generation's population. Each record is committed when it is made, so a
 // run killed at any moment resumes from what is there. Thread-safe.
 
+#include "evolve/CandidateRecord.h"
 #include "evolve/Evaluator.h"
 
 #include <mutex>
@@ -15,23 +16,6 @@
 struct sqlite3;
 
 namespace ails::evolve {
-
-struct CandidateRecord {
-  long long id = 0;
-  int generation = 0;
-  int slot = 0;
-  std::string op;                 // O1..O4, or "seed"
-  std::vector<long long> parents;
-  std::string source;             // empty when the generator gave nothing valid
-  std::string description;
-  std::string identity;           // canonical text under a fixed name
-  std::string status;             // see CandidateStatus in Evolution.h
-  std::string diagnostics;        // check errors or the fault that disqualified it
-  std::string probe;              // behavioural signature
-  long long duplicateOf = 0;
-  int attempts = 0;
-  std::optional<double> fitness;  // mean gap %, only for fully evaluated candidates
-};
 
 struct EvaluationRecord {
   long long candidate = 0;

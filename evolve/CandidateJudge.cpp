@@ -1,7 +1,5 @@
 #include "evolve/CandidateJudge.h"
 
-#include "evolve/Evolution.h"
-
 #include <algorithm>
 #include <cstdio>
 
@@ -42,7 +40,7 @@ void CandidateJudge::decide(int job) {
   const JobResult& r = run.result;
   used_ = job + 1;
   if (r.faulted()) {
-    candidate_.status = CandidateStatus::kFaulty;
+    candidate_.status = CandidateStatus::Faulty;
     candidate_.diagnostics = run.instance + " seed " + std::to_string(run.seed) + ": " +
                              (!r.error.empty() ? r.error
                                                : std::to_string(r.faults.faultedCalls) + " faulted and " +
@@ -57,7 +55,7 @@ void CandidateJudge::decide(int job) {
     std::vector<const JobResult*> head;
     for (int k = 0; k < done; ++k) head.push_back(&runs_.at(k).result);
     if (auto twin = context_.earlier.find(trajectoryKey(head)); twin != context_.earlier.end()) {
-      candidate_.status = CandidateStatus::kDuplicate;
+      candidate_.status = CandidateStatus::Duplicate;
       candidate_.duplicateOf = twin->second;
       candidate_.diagnostics = "the same search on " + run.instance + " (every seed) as #" + std::to_string(twin->second);
       settled_ = true;
@@ -77,7 +75,7 @@ void CandidateJudge::decide(int job) {
     if (excess > 0) {
       const double p = std::min(config.earlyStopFloor + 0.1, std::max(config.earlyStopFloor, excess));
       if (stopDraws_.uniform() < p) {
-        candidate_.status = CandidateStatus::kEarlyStopped;
+        candidate_.status = CandidateStatus::EarlyStopped;
         char text[200];
         std::snprintf(text, sizeof text, "stopped after %d of %d runs: mean gap %.3f%%, worst member #%lld had %.3f%% on them",
                       done, jobs, sum_ / done, context_.worst->id, worstSum / done);
@@ -89,7 +87,7 @@ void CandidateJudge::decide(int job) {
   }
   if (done == jobs) {
     candidate_.fitness = sum_ / static_cast<double>(jobs);
-    candidate_.status = CandidateStatus::kEvaluated;
+    candidate_.status = CandidateStatus::Evaluated;
     settled_ = true;
   }
 }

@@ -133,7 +133,7 @@ void Evolution::produce(int generation, const std::vector<Member>& population) {
     r.op = "seed";
     r.source = config_.seedSources[s];
     r.description = "seed heuristic " + config_.seedNames[s];
-    r.status = CandidateStatus::kGenerated;
+    r.status = CandidateStatus::Generated;
     archive_.insertCandidate(r);
   }
   std::vector<int> missing;
@@ -163,7 +163,7 @@ void Evolution::produce(int generation, const std::vector<Member>& population) {
     r.description = out.description;
     r.diagnostics = out.diagnostics;
     r.attempts = out.attempts;
-    r.status = out.source.empty() ? CandidateStatus::kInvalid : CandidateStatus::kGenerated;
+    r.status = out.source.empty() ? CandidateStatus::Invalid : CandidateStatus::Generated;
   });
   if (stop_) return;
   for (const auto& r : made) archive_.insertCandidate(r);
@@ -177,26 +177,26 @@ void Evolution::screen(int generation, const std::vector<Member>& population) {
   std::map<std::string, long long> identities;
   std::map<std::string, long long> signatures;
   for (CandidateRecord& c : all) {
-    if (c.status == CandidateStatus::kInvalid) continue;
-    if (c.status == CandidateStatus::kGenerated) {
+    if (c.status == CandidateStatus::Invalid) continue;
+    if (c.status == CandidateStatus::Generated) {
       if (stop_) return;
       auto program = checkSource(c.source, "candidate-" + std::to_string(c.id) + ".rh");
       c.identity = identityOf(*program);
       ProbeResult probe = probes_->run(program, config_.budget.fuel, config_.backend == "jit");
       c.probe = probe.signature;
       if (auto it = identities.find(c.identity); it != identities.end()) {
-        c.status = CandidateStatus::kDuplicate;
+        c.status = CandidateStatus::Duplicate;
         c.duplicateOf = it->second;
         c.diagnostics = "the same canonical form as #" + std::to_string(it->second);
       } else if (!probe.fault.empty()) {
-        c.status = CandidateStatus::kFaulty;
+        c.status = CandidateStatus::Faulty;
         c.diagnostics = "on a probe state: " + probe.fault;
       } else if (auto sig = signatures.find(c.probe); sig != signatures.end()) {
-        c.status = CandidateStatus::kDuplicate;
+        c.status = CandidateStatus::Duplicate;
         c.duplicateOf = sig->second;
         c.diagnostics = "the same selections on every probe state as #" + std::to_string(sig->second);
       } else {
-        c.status = CandidateStatus::kPending;
+        c.status = CandidateStatus::Pending;
         if (prescreener_ && config_.prescreenVotes > 0 && !population.empty() && generation > 0) {
           const Member& worst = population.back();
           const GenerationRequest req = request(generation, c.slot, population);
@@ -209,7 +209,7 @@ void Evolution::screen(int generation, const std::vector<Member>& population) {
             solver::Random audit(streamSeed(config_.seed, generation, c.slot, kAudit));
             vote.audited = audit.uniform() < config_.prescreenAudit;
             if (!vote.audited) {
-              c.status = CandidateStatus::kRejected;
+              c.status = CandidateStatus::Rejected;
               c.diagnostics = "the pre-screen vote: " + std::to_string(yes) + " of " +
                               std::to_string(config_.prescreenVotes) + " expect it to beat the worst member";
             }
@@ -219,9 +219,9 @@ void Evolution::screen(int generation, const std::vector<Member>& population) {
       }
       archive_.updateCandidate(c);
     }
-    if (c.status == CandidateStatus::kInvalid || c.identity.empty()) continue;
+    if (c.status == CandidateStatus::Invalid || c.identity.empty()) continue;
     identities.emplace(c.identity, c.id);
-    if (c.status != CandidateStatus::kFaulty && c.status != CandidateStatus::kDuplicate && !c.probe.empty())
+    if (c.status != CandidateStatus::Faulty && c.status != CandidateStatus::Duplicate && !c.probe.empty())
       signatures.emplace(c.probe, c.id);
   }
 }
@@ -230,7 +230,7 @@ Trajectories Evolution::earlierTrajectories(int generation) const {
   Trajectories out;
   const std::size_t first = config_.seeds.size();
   for (const auto& c : archive_.candidates()) {
-    if (c.generation >= generation || c.status == CandidateStatus::kDuplicate) continue;
+    if (c.generation >= generation || c.status == CandidateStatus::Duplicate) continue;
     const auto runs = archive_.evaluations(c.id);
     if (runs.size() < first) continue;
     std::vector<const JobResult*> head;
@@ -252,7 +252,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
   int pending = 0;
   for (CandidateRecord& c : archive_.candidates()) {
     if (c.generation != generation) continue;
-    if (c.status != CandidateStatus::kPending) {
+    if (c.status != CandidateStatus::Pending) {
       ++done;
       continue;
     }
@@ -268,7 +268,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
     try {
       hash = contentHash(checkSource(source->text, source->fileName)->canonical);
     } catch (const std::exception& e) {
-      c.status = CandidateStatus::kFaulty;
+      c.status = CandidateStatus::Faulty;
       c.diagnostics = e.what();
       archive_.updateCandidate(c);
       ++done;
@@ -327,7 +327,7 @@ std::vector<long long> Evolution::updatePopulation(int generation, const std::ve
   std::vector<std::pair<double, long long>> pool;
   for (const auto& m : previous) pool.push_back({*m.record.fitness, m.record.id});
   for (const auto& c : archive_.candidates())
-    if (c.generation == generation && c.status == CandidateStatus::kEvaluated) pool.push_back({*c.fitness, c.id});
+    if (c.generation == generation && c.status == CandidateStatus::Evaluated) pool.push_back({*c.fitness, c.id});
   std::sort(pool.begin(), pool.end());
   // EoH's diversity rule: one member per fitness value.
   std::vector<long long> distinct;

@@ -29,17 +29,6 @@
 
 namespace ails::evolve {
 
-namespace CandidateStatus {
-constexpr const char* kGenerated = "generated";       // stored, not yet screened
-constexpr const char* kInvalid = "invalid";           // no program that checks
-constexpr const char* kDuplicate = "duplicate";       // same canonical form, probe signature or search as an earlier one
-constexpr const char* kFaulty = "faulty";             // faulted, or left selections short, on a probe or a run
-constexpr const char* kRejected = "rejected";         // the pre-screen vote said it would not enter
-constexpr const char* kPending = "pending";           // to be evaluated
-constexpr const char* kEarlyStopped = "early_stopped";
-constexpr const char* kEvaluated = "evaluated";
-}  // namespace CandidateStatus
-
 // The pre-screen: how many of `votes` judges expect `candidate` to beat `worst`.
 class Prescreener {
  public:

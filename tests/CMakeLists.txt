@@ -70,6 +70,7 @@ add_test(NAME cli.dsl_tool_and_solve_with_rh
 add_executable(evolve_tests
   dsl/DslTestSupport.cpp
   dsl/GbnfRecognizer.cpp
+  evolve/CandidateStatusTest.cpp
   evolve/EvolutionTest.cpp
   evolve/EvolveTestSupport.cpp
   evolve/LlmClientTest.cpp

@@ -67,22 +67,22 @@ TEST(Evolution, OfflineRunEndsWithAPopulationOfEvaluatedHeuristics) {
   const auto candidates = archive.candidates();
   ASSERT_EQ(candidates.size(), 4u + 2u * 8u);  // the initial population, then 4 operators x 2 per generation
   for (const auto& c : candidates) {
-    EXPECT_NE(c.status, CandidateStatus::kGenerated);
-    EXPECT_NE(c.status, CandidateStatus::kPending);
+    EXPECT_NE(c.status, CandidateStatus::Generated);
+    EXPECT_NE(c.status, CandidateStatus::Pending);
     const auto runs = archive.evaluations(c.id);
-    if (c.status == CandidateStatus::kEvaluated) {
+    if (c.status == CandidateStatus::Evaluated) {
       EXPECT_EQ(runs.size(), 4u);
       ASSERT_TRUE(c.fitness);
       double sum = 0;
       for (const auto& r : runs) sum += r.result.gap;
       EXPECT_NEAR(*c.fitness, sum / 4, 1e-12);
     } else {
-      EXPECT_FALSE(c.fitness) << c.status;
+      EXPECT_FALSE(c.fitness) << statusName(c.status);
     }
-    if (c.status == CandidateStatus::kEarlyStopped) {
+    if (c.status == CandidateStatus::EarlyStopped) {
       EXPECT_LT(runs.size(), 4u);
     }
-    if (c.status == CandidateStatus::kDuplicate) {
+    if (c.status == CandidateStatus::Duplicate) {
       // Screened out before any run, or after the first instance's two runs
       // repeated those of a candidate of an earlier generation.
       ASSERT_TRUE(runs.empty() || runs.size() == 2u) << runs.size();
@@ -127,7 +127,7 @@ TEST(Evolution, ACandidateThatFaultsEarnsNoFitness) {
   runOffline(path, config);
   const Archive archive = Archive::open(path);
   for (const auto& c : archive.candidates()) {
-    EXPECT_EQ(c.status, CandidateStatus::kFaulty) << c.source;
+    EXPECT_EQ(c.status, CandidateStatus::Faulty) << c.source;
     EXPECT_FALSE(c.fitness);
     EXPECT_FALSE(c.diagnostics.empty());
   }

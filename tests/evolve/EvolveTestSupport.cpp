@@ -29,8 +29,8 @@ std::string freshPath(const std::string& name) {
 std::string fingerprint(const Archive& archive) {
   std::ostringstream out;
   for (const auto& c : archive.candidates()) {
-    out << c.generation << '/' << c.slot << ' ' << c.op << ' ' << c.status << ' ' << c.duplicateOf << ' ' << c.probe << ' '
-        << (c.fitness ? std::to_string(*c.fitness) : "-") << ' ' << c.parents.size() << '\n' << c.source << '\n';
+    out << c.generation << '/' << c.slot << ' ' << c.op << ' ' << statusName(c.status) << ' ' << c.duplicateOf << ' '
+        << c.probe << ' ' << (c.fitness ? std::to_string(*c.fitness) : "-") << ' ' << c.parents.size() << '\n' << c.source << '\n';
     for (const auto& e : archive.evaluations(c.id)) out << "  run " << e.job << ' ' << e.result.cost << ' ' << e.result.iterations << '\n';
   }
   for (int g = 0; g <= 10; ++g)
