@@ -17,9 +17,11 @@ target_compile_definitions(solver_tests PRIVATE AILS_INSTANCES_DIR="${PROJECT_SO
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(dsl_tests
+  dsl/AstCloneTest.cpp
   dsl/BuiltinEquivalenceTest.cpp
   dsl/DifferentialTest.cpp
   dsl/DslTestSupport.cpp
+  dsl/FormatterTest.cpp
   dsl/GbnfRecognizer.cpp
   dsl/GoldenTest.cpp
   dsl/GrammarTest.cpp
@@ -68,6 +70,7 @@ add_test(NAME cli.dsl_tool_and_solve_with_rh
 add_executable(evolve_tests
   dsl/DslTestSupport.cpp
   dsl/GbnfRecognizer.cpp
+  evolve/CandidateStatusTest.cpp
   evolve/EvolutionTest.cpp
   evolve/EvolveTestSupport.cpp
   evolve/LlmClientTest.cpp
