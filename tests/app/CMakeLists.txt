@@ -1,0 +1,29 @@
+# The command lines end to end, each a CMake script that runs them and checks what they print and write.
+set(X101 ${PROJECT_SOURCE_DIR}/instances/X-n101-k25.vrp)
+set(WORK ${CMAKE_CURRENT_BINARY_DIR})
+if(AILS_WITH_JIT)
+  set(HAVE_JIT ON)
+else()
+  set(HAVE_JIT OFF)
+endif()
+
+# Solve, then the independent checker on the written file.
+add_test(NAME cli.solve_writes_checked_solution
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DINSTANCE=${X101} -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_solve_and_check.cmake)
+add_test(NAME cli.check_solution_rejects_bad_file
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DINSTANCE=${X101} -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check_rejects.cmake)
+add_test(NAME cli.bad_instance_is_a_clear_error
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_instance.cmake)
+add_test(NAME cli.bench_runs_and_checks
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench.cmake)
+add_test(NAME cli.dsl_tool_and_solve_with_rh
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DINSTANCE=${X101}
+          -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK} -DHAVE_JIT=${HAVE_JIT}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_dsl.cmake)
+add_test(NAME cli.evolve_report_export_resume
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DDIR=${PROJECT_SOURCE_DIR}/instances
+          -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)

@@ -1,0 +1,20 @@
+# Archives in a temporary folder, `ails` as a child process, an HTTP server on loopback.
+add_library(ails_evolve_test_support STATIC EvolveTestSupport.cpp LoopbackServer.cpp)
+target_link_libraries(ails_evolve_test_support PUBLIC ails_evolve GTest::gtest PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(ails_evolve_test_support PUBLIC AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances"
+                                                           AILS_BINARY="$<TARGET_FILE:ails>")
+
+add_executable(evolve_tests
+  EvolutionTest.cpp
+  LlmClientTest.cpp
+  OfflineGeneratorTest.cpp
+  PromptsTest.cpp
+)
+target_link_libraries(evolve_tests PRIVATE ails_evolve_test_support ails_dsl_test_support nlohmann_json::nlohmann_json
+                                           GTest::gtest_main)
+add_dependencies(evolve_tests ails)
+gtest_discover_tests(evolve_tests DISCOVERY_TIMEOUT 60)
+
+if(AILS_WITH_MPI)
+  add_subdirectory(mpi)
+endif()

@@ -1,0 +1,6 @@
+add_executable(jit_tests
+  DifferentialTest.cpp
+  JitTest.cpp
+)
+target_link_libraries(jit_tests PRIVATE ails_dsl_test_support GTest::gtest GTest::gtest_main)
+gtest_discover_tests(jit_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,17 @@
+# The bundled instances and random solutions, shared by the test folders.
+add_library(ails_solver_test_support STATIC TestData.cpp)
+target_link_libraries(ails_solver_test_support PUBLIC ails_solver GTest::gtest)
+target_compile_definitions(ails_solver_test_support PUBLIC AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances")
+
+add_executable(solver_tests
+  CheckerTest.cpp
+  ConstructionTest.cpp
+  DeterminismTest.cpp
+  EndToEndTest.cpp
+  LocalSearchDeltaTest.cpp
+  ReaderTest.cpp
+  RuinHostTest.cpp
+  SolutionIoTest.cpp
+)
+target_link_libraries(solver_tests PRIVATE ails_solver_test_support GTest::gtest_main)
+gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
