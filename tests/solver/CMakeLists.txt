@@ -4,13 +4,12 @@ target_link_libraries(ails_solver_test_support PUBLIC ails_solver GTest::gtest)
 target_compile_definitions(ails_solver_test_support PUBLIC AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances")
 
 add_executable(solver_tests
-  CheckerTest.cpp
+  AilsTest.cpp
   ConstructionTest.cpp
-  DeterminismTest.cpp
-  EndToEndTest.cpp
-  LocalSearchDeltaTest.cpp
-  ReaderTest.cpp
+  CvrplibReaderTest.cpp
+  LocalSearchTest.cpp
   RuinHostTest.cpp
+  SolutionCheckerTest.cpp
   SolutionIoTest.cpp
 )
 target_link_libraries(solver_tests PRIVATE ails_solver_test_support GTest::gtest_main)
