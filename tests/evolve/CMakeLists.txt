@@ -5,6 +5,7 @@ target_compile_definitions(ails_evolve_test_support PUBLIC AILS_INSTANCES_DIR="$
                                                            AILS_BINARY="$<TARGET_FILE:ails>")
 
 add_executable(evolve_tests
+  ArchiveTest.cpp
   EvolutionTest.cpp
   LlmClientTest.cpp
   OfflineGeneratorTest.cpp

@@ -271,15 +271,5 @@ TEST(Evolution, AReplayOfARunWithoutTheAnswerIsAClearError) {
   EXPECT_THROW(Evolution(archive, config, llm, &llm, 1).run(), solver::InputError);
 }
 
-TEST(Archive, RefusesToOverwriteAndToOpenWhatIsNotThere) {
-  const std::string path = freshPath("once.sqlite");
-  Archive::create(path, "{}");
-  EXPECT_THROW(Archive::create(path, "{}"), solver::InputError);
-  EXPECT_THROW(Archive::open(freshPath("missing.sqlite")), solver::InputError);
-  const std::string junk = freshPath("junk.sqlite");
-  std::ofstream(junk) << "not a database at all, just text long enough to be read as a header of one......";
-  EXPECT_THROW(Archive::open(junk), solver::InputError);
-}
-
 }  // namespace
 }  // namespace ails::evolve

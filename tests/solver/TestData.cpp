@@ -1,9 +1,13 @@
 #include "TestData.h"
 
+#include "solver/Construction.h"
 #include "solver/CvrplibReader.h"
 #include "solver/Recreate.h"
 
+#include <gtest/gtest.h>
+
 #include <numeric>
+#include <set>
 #include <sstream>
 
 namespace ails::test {
@@ -35,6 +39,15 @@ std::string randomInstanceText(int customers, int capacity, std::uint64_t seed) 
   for (int i = 2; i <= customers + 1; ++i) out << i << ' ' << 1 + random.below(capacity / 3) << '\n';
   out << "DEPOT_SECTION\n1\n-1\nEOF\n";
   return out.str();
+}
+
+GreedyX101::GreedyX101() { buildGreedySolution(solution, neighbours, random); }
+
+void expectValidSelection(const std::vector<int>& selection, int omega) {
+  EXPECT_EQ(static_cast<int>(selection.size()), omega);
+  std::set<int> distinct(selection.begin(), selection.end());
+  EXPECT_EQ(distinct.size(), selection.size());
+  for (int c : selection) EXPECT_TRUE(c >= 1 && c <= 100) << c;
 }
 
 }  // namespace ails::test

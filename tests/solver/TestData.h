@@ -2,10 +2,13 @@
 // Shared fixtures: the bundled instances and random solutions for the tests.
 
 #include "solver/Instance.h"
+#include "solver/NeighbourLists.h"
 #include "solver/Random.h"
 #include "solver/Solution.h"
+#include "solver/WorkingSolution.h"
 
 #include <string>
+#include <vector>
 
 namespace ails::test {
 
@@ -15,5 +18,16 @@ const solver::Instance& x101();
 solver::Solution randomSolution(const solver::Instance& instance, int routes, solver::Random& random);
 // A small random EUC_2D instance as CVRPLIB text.
 std::string randomInstanceText(int customers, int capacity, std::uint64_t seed);
+
+// X-n101-k25, its 100 nearest neighbours and a greedy solution (seed 5): what a ruin heuristic selects from.
+struct GreedyX101 {
+  GreedyX101();
+  const solver::Instance& instance = x101();
+  solver::NeighbourLists neighbours{instance, 100};
+  solver::WorkingSolution solution{instance};
+  solver::Random random{5};
+};
+// `omega` distinct customers of X-n101-k25.
+void expectValidSelection(const std::vector<int>& selection, int omega);
 
 }  // namespace ails::test

@@ -1,4 +1,4 @@
-add_executable(mpi_tests MpiTest.cpp)
+add_executable(mpi_tests MessagesTest.cpp MpiTest.cpp)
 target_link_libraries(mpi_tests PRIVATE ails_evolve_test_support ails_evolve_mpi GTest::gtest_main)
 target_compile_definitions(mpi_tests PRIVATE MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(mpi_tests ails)
