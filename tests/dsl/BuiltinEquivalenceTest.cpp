@@ -9,8 +9,10 @@
 
 #include <deque>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 namespace {
+
+using namespace dsl;
 
 void expectSameAsBuiltin(const std::string& name, app::Backend backend) {
   const auto program = app::loadProgram(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
@@ -46,4 +48,4 @@ TEST(BuiltinEquivalenceTest, SequentialJit) { expectSameAsBuiltin("sequential", 
 #endif
 
 }  // namespace
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

@@ -1,8 +1,7 @@
 # Programs to run and the states to run them on, shared with the JIT and evolve tests.
 add_library(ails_dsl_test_support STATIC DslTestSupport.cpp GbnfRecognizer.cpp ProgramGenerator.cpp)
-target_link_libraries(ails_dsl_test_support PUBLIC ails_loader)
-target_compile_definitions(ails_dsl_test_support PUBLIC AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances"
-                                                        AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(ails_dsl_test_support PUBLIC ails_loader ails_solver_test_support)
+target_compile_definitions(ails_dsl_test_support PUBLIC AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(dsl_tests
   BuiltinEquivalenceTest.cpp

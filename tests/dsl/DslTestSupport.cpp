@@ -1,15 +1,10 @@
 #include "tests/dsl/DslTestSupport.h"
 
 #include "dsl/DslRuin.h"
-#include "solver/CvrplibReader.h"
 
 #include <stdexcept>
 
-namespace ails::dsl::testing {
-
-std::string instancePath(const std::string& name) { return std::string(AILS_INSTANCES_DIR) + "/" + name; }
-
-solver::Instance readInstance(const std::string& name) { return solver::readCvrplib(instancePath(name)); }
+namespace ails::test {
 
 solver::Instance withoutDenseMatrix(const solver::Instance& instance) {
   Eigen::Matrix<double, Eigen::Dynamic, 2> coords(instance.numNodes(), 2);
@@ -23,30 +18,30 @@ solver::Instance withoutDenseMatrix(const solver::Instance& instance) {
 }
 
 std::string describe(const RunRecord& r) {
-  std::string s = std::string("status ") + statusCode(r.status) + " site " + std::to_string(r.site) + " fuel " +
+  std::string s = std::string("status ") + dsl::statusCode(r.status) + " site " + std::to_string(r.site) + " fuel " +
                   std::to_string(r.fuelUsed) + " selection";
   for (int c : r.selection) s.append(" ").append(std::to_string(c));
   return s + " next-random " + std::to_string(r.randomAfter);
 }
 
-RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, app::Backend backend, const solver::StartingState& state,
-                int omega, std::uint64_t seed, std::int64_t fuel, std::vector<double> params) {
-  if (params.empty()) params = bindParameters(program->program, {}, "test");
-  DslRuin ruin(program, app::makeExecutable(program, backend), params, fuel, program->program.name);
+RunRecord runOn(const std::shared_ptr<const dsl::CheckedProgram>& program, app::Backend backend,
+                const solver::StartingState& state, int omega, std::uint64_t seed, std::int64_t fuel, std::vector<double> params) {
+  if (params.empty()) params = dsl::bindParameters(program->program, {}, "test");
+  dsl::DslRuin ruin(program, app::makeExecutable(program, backend), params, fuel, program->program.name);
   solver::Random random(seed);
   std::vector<int> selected;
   ruin.select(state.view(), omega, random, selected);
-  const RunOutcome& outcome = ruin.lastOutcome();
+  const dsl::RunOutcome& outcome = ruin.lastOutcome();
   return {outcome.status, outcome.site, outcome.fuelUsed, selected, random.next()};
 }
 
-std::shared_ptr<const CheckedProgram> compileText(const std::string& text, std::string* errors,
-                                                  const std::string& name) {
-  const SourceFile file(name, text);
-  Diagnostics diagnostics;
-  auto program = compileFrontEnd(file, diagnostics);
-  if (errors) *errors = renderBrief(file, diagnostics.list());
+std::shared_ptr<const dsl::CheckedProgram> compileText(const std::string& text, std::string* errors,
+                                                       const std::string& name) {
+  const dsl::SourceFile file(name, text);
+  dsl::Diagnostics diagnostics;
+  auto program = dsl::compileFrontEnd(file, diagnostics);
+  if (errors) *errors = dsl::renderBrief(file, diagnostics.list());
   return program;
 }
 
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

@@ -5,20 +5,19 @@
 #include "app/HeuristicLoader.h"
 #include "dsl/Frontend.h"
 #include "solver/StartingState.h"
+#include "tests/solver/TestData.h"
 
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 
-std::string instancePath(const std::string& name);  // in the repository's instances/
-solver::Instance readInstance(const std::string& name);
 // The same instance with distances computed from coordinates (no dense matrix).
 solver::Instance withoutDenseMatrix(const solver::Instance& instance);
 
 struct RunRecord {
-  RuntimeStatus status;
+  dsl::RuntimeStatus status;
   int site;
   std::int64_t fuelUsed;
   std::vector<int> selection;
@@ -28,11 +27,11 @@ struct RunRecord {
 };
 std::string describe(const RunRecord& r);
 
-RunRecord runOn(const std::shared_ptr<const CheckedProgram>& program, app::Backend backend, const solver::StartingState& state,
-                int omega, std::uint64_t seed, std::int64_t fuel, std::vector<double> params = {});
+RunRecord runOn(const std::shared_ptr<const dsl::CheckedProgram>& program, app::Backend backend,
+                const solver::StartingState& state, int omega, std::uint64_t seed, std::int64_t fuel, std::vector<double> params = {});
 
 // The checked program, or null with the diagnostics in brief form in `errors`.
-std::shared_ptr<const CheckedProgram> compileText(const std::string& text, std::string* errors = nullptr,
-                                                  const std::string& name = "test.rh");
+std::shared_ptr<const dsl::CheckedProgram> compileText(const std::string& text, std::string* errors = nullptr,
+                                                       const std::string& name = "test.rh");
 
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

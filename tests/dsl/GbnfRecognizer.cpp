@@ -3,7 +3,7 @@
 #include <cctype>
 #include <stdexcept>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 
 namespace {
 
@@ -226,4 +226,4 @@ bool GbnfGrammar::accepts(const std::string& input, const std::string& root) con
   return ends.count(input.size()) > 0;
 }
 
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 
 class GbnfGrammar {
  public:
@@ -35,4 +35,4 @@ class GbnfGrammar {
   std::map<std::string, Alternatives> rules_;
 };
 
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

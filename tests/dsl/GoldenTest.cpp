@@ -14,9 +14,10 @@
 #include <fstream>
 #include <sstream>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 namespace {
 
+using namespace dsl;
 namespace fs = std::filesystem;
 
 std::string slurp(const fs::path& path) {
@@ -96,4 +97,4 @@ TEST(GoldenTest, EveryGoldenFileMatchesOnBothBackEnds) {
 }
 
 }  // namespace
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

@@ -11,8 +11,10 @@
 #include <fstream>
 #include <sstream>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 namespace {
+
+using namespace dsl;
 
 std::string slurp(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -97,4 +99,4 @@ TEST(GrammarTest, KeywordsAsNamesAreTheKnownDifference) {
 }
 
 }  // namespace
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 namespace {
+
+using namespace dsl;
 
 std::string errorsOf(const std::string& text) {
   std::string errors;
@@ -166,4 +168,4 @@ TEST(HostileTest, RandomBytesNeverCrashTheFrontEnd) {
 }
 
 }  // namespace
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 namespace {
 
 enum class T { Int, Float, Bool, Customer, Route };
@@ -264,4 +264,4 @@ class Generator {
 
 std::string generateProgram(std::uint64_t seed) { return Generator(seed).run(); }
 
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

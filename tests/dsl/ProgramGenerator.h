@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 
 std::string generateProgram(std::uint64_t seed);
 
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 namespace {
+
+using namespace dsl;
 
 solver::SearchResult search(const solver::Instance& instance, std::vector<solver::RuinHeuristic*> ruins) {
   const solver::AilsParams params;
@@ -66,4 +68,4 @@ TEST(SolverIntegrationTest, FaultingHeuristicIsCountedAndCompleted) {
 }
 
 }  // namespace
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

@@ -8,10 +8,10 @@
 
 #include <fstream>
 
-namespace ails::evolve {
+namespace ails::test {
 namespace {
 
-using namespace ails::evolve::testing;
+using namespace evolve;
 
 TEST(Archive, RefusesToOverwriteAndToOpenWhatIsNotThere) {
   const std::string path = freshPath("once.sqlite");
@@ -24,4 +24,4 @@ TEST(Archive, RefusesToOverwriteAndToOpenWhatIsNotThere) {
 }
 
 }  // namespace
-}  // namespace ails::evolve
+}  // namespace ails::test

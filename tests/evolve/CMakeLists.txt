@@ -1,8 +1,8 @@
 # Archives in a temporary folder, `ails` as a child process, an HTTP server on loopback.
 add_library(ails_evolve_test_support STATIC EvolveTestSupport.cpp LoopbackServer.cpp)
-target_link_libraries(ails_evolve_test_support PUBLIC ails_evolve GTest::gtest PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(ails_evolve_test_support PUBLIC AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances"
-                                                           AILS_BINARY="$<TARGET_FILE:ails>")
+target_link_libraries(ails_evolve_test_support PUBLIC ails_evolve ails_solver_test_support
+                                               PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(ails_evolve_test_support PUBLIC AILS_BINARY="$<TARGET_FILE:ails>")
 
 add_executable(evolve_tests
   ArchiveTest.cpp

@@ -21,10 +21,11 @@
 
 #include <sys/wait.h>
 
-namespace ails::evolve {
+namespace ails::test {
 namespace {
+
+using namespace evolve;
 namespace fs = std::filesystem;
-using namespace ails::evolve::testing;
 
 double bestKnown(const std::string& name) {
   std::ifstream in(std::string(AILS_INSTANCES_DIR) + "/bks.csv");
@@ -202,13 +203,13 @@ TEST(Evolution, ResumesAfterKill9WithNothingLost) {
 
 // A scripted model: new programs (some that do not check at first), repairs,
 // and pre-screen verdicts.
-testing::CannedResponse scriptedModel(const std::string& body) {
+CannedResponse scriptedModel(const std::string& body) {
   static std::atomic<int> counter{0};
   const int k = counter++;
   const auto request = nlohmann::json::parse(body);
   const std::string last = request["messages"].back()["content"];
   if (last.find("VERDICT") != std::string::npos)
-    return {200, testing::chatReply(k % 3 == 0 ? "It scatters removals.\nVERDICT: NO" : "Looks promising.\nVERDICT: YES"), {}, 0};
+    return {200, chatReply(k % 3 == 0 ? "It scatters removals.\nVERDICT: NO" : "Looks promising.\nVERDICT: YES"), {}, 0};
   const std::string valid = "{Takes the " + std::to_string(k % 7 + 2) +
                             " nearest customers of random centres.}\n```rh\nruin centres(run: int = " + std::to_string(k % 7 + 2) +
                             ") {\n    let target = min(omega, num_customers())\n    while count() < target {\n"
@@ -216,14 +217,14 @@ testing::CannedResponse scriptedModel(const std::string& body) {
                             "        for c in neighbours(centre) {\n            if taken >= run or count() >= target {\n"
                             "                break\n            }\n            if select(c) {\n                taken += 1\n"
                             "            }\n        }\n    }\n}\n```\n";
-  if (last.find("does not pass the .rh checker") != std::string::npos) return {200, testing::chatReply(valid), {}, 0};
-  if (k % 4 == 1) return {200, testing::chatReply("{Broken.}\n```rh\nruin broken() {\n    let x = 1 + true\n}\n```"), {}, 0};
+  if (last.find("does not pass the .rh checker") != std::string::npos) return {200, chatReply(valid), {}, 0};
+  if (k % 4 == 1) return {200, chatReply("{Broken.}\n```rh\nruin broken() {\n    let x = 1 + true\n}\n```"), {}, 0};
   if (k % 9 == 5) return {503, "overloaded", {}, 0};
-  return {200, testing::chatReply(valid, 100 + k, 50), {}, 0};
+  return {200, chatReply(valid, 100 + k, 50), {}, 0};
 }
 
 TEST(Evolution, AnLlmRunIsRecordedAndItsReplayReproducesIt) {
-  testing::LoopbackServer server;
+  LoopbackServer server;
   server.setResponder(scriptedModel);
   EvolveConfig config = smallConfig();
   config.llm.baseUrl = server.baseUrl();
@@ -272,4 +273,4 @@ TEST(Evolution, AReplayOfARunWithoutTheAnswerIsAClearError) {
 }
 
 }  // namespace
-}  // namespace ails::evolve
+}  // namespace ails::test

@@ -15,7 +15,11 @@
 
 extern char** environ;
 
-namespace ails::evolve::testing {
+namespace ails::test {
+
+using evolve::Archive;
+using evolve::EvaluationRecord;
+
 namespace fs = std::filesystem;
 
 std::string freshPath(const std::string& name) {
@@ -90,4 +94,4 @@ void expectKeptAsTheyWere(const std::vector<EvaluationRecord>& before, const std
   }
 }
 
-}  // namespace ails::evolve::testing
+}  // namespace ails::test

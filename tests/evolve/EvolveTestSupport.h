@@ -8,12 +8,12 @@
 #include <sys/types.h>
 #include <vector>
 
-namespace ails::evolve::testing {
+namespace ails::test {
 
 // A path in this test process's own temporary folder, with no archive there.
 std::string freshPath(const std::string& name);
 // What a run decided, without its timings.
-std::string fingerprint(const Archive& archive);
+std::string fingerprint(const evolve::Archive& archive);
 // Starts a program (output to /dev/null) and waits for it: the wait status.
 pid_t spawn(const std::vector<std::string>& args);
 int waitFor(pid_t pid);
@@ -24,7 +24,8 @@ std::size_t waitForRuns(const std::string& path, std::size_t runs, double second
 // archive resumed) unchanged, not made again; unless the uninterrupted run
 // `reference` has no such run either: one made ahead of a verdict that did
 // not need it, which the verdict drops.
-void expectKeptAsTheyWere(const std::vector<EvaluationRecord>& before, const std::vector<EvaluationRecord>& after,
-                          const std::vector<EvaluationRecord>& reference);
+void expectKeptAsTheyWere(const std::vector<evolve::EvaluationRecord>& before,
+                          const std::vector<evolve::EvaluationRecord>& after,
+                          const std::vector<evolve::EvaluationRecord>& reference);
 
-}  // namespace ails::evolve::testing
+}  // namespace ails::test

@@ -8,12 +8,10 @@
 #include <chrono>
 #include <cstdlib>
 
-namespace ails::evolve {
+namespace ails::test {
 namespace {
 
-using testing::CannedResponse;
-using testing::chatReply;
-using testing::LoopbackServer;
+using namespace evolve;
 
 LlmSettings settingsFor(const LoopbackServer& server) {
   LlmSettings s;
@@ -136,4 +134,4 @@ TEST(LlmClient, SendsTheGrammarInTheFieldTheServerExpects) {
 }
 
 }  // namespace
-}  // namespace ails::evolve
+}  // namespace ails::test

@@ -12,7 +12,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace ails::evolve::testing {
+namespace ails::test {
 
 std::string chatReply(const std::string& content, int promptTokens, int completionTokens) {
   return nlohmann::json{{"id", "test"},
@@ -125,4 +125,4 @@ void LoopbackServer::handle(int client) {
   }
 }
 
-}  // namespace ails::evolve::testing
+}  // namespace ails::test

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-namespace ails::evolve::testing {
+namespace ails::test {
 
 struct CannedResponse {
   int status = 200;
@@ -51,4 +51,4 @@ class LoopbackServer {
   std::thread thread_;
 };
 
-}  // namespace ails::evolve::testing
+}  // namespace ails::test

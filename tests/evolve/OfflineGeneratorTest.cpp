@@ -10,8 +10,10 @@
 #include <set>
 #include <sstream>
 
-namespace ails::evolve {
+namespace ails::test {
 namespace {
+
+using namespace evolve;
 
 std::vector<ParentInfo> shippedHeuristics() {
   std::vector<ParentInfo> parents;
@@ -20,7 +22,7 @@ std::vector<ParentInfo> shippedHeuristics() {
     std::ifstream in(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
     std::stringstream text;
     text << in.rdbuf();
-    auto program = dsl::testing::compileText(text.str());
+    auto program = compileText(text.str());
     EXPECT_TRUE(program) << name;
     parents.push_back({id++, program, name, 1.0});
   }
@@ -44,7 +46,7 @@ TEST_P(OfflineOperators, MakeNewProgramsThatCheck) {
     if (out.source.empty()) continue;
     ++valid;
     std::string errors;
-    ASSERT_TRUE(dsl::testing::compileText(out.source, &errors)) << errors << "\n" << out.source;
+    ASSERT_TRUE(compileText(out.source, &errors)) << errors << "\n" << out.source;
     for (const auto& p : r.parents) EXPECT_NE(out.source, p.program->canonical);
     EXPECT_EQ(out.description.substr(0, 2), operatorName(r.op));
     distinct.insert(out.source);
@@ -59,4 +61,4 @@ INSTANTIATE_TEST_SUITE_P(All, OfflineOperators, ::testing::Values(Operator::O1, 
                          [](const auto& info) { return std::string(operatorName(info.param)); });
 
 }  // namespace
-}  // namespace ails::evolve
+}  // namespace ails::test

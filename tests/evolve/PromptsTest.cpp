@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
-namespace ails::evolve {
+namespace ails::test {
 namespace {
+
+using namespace evolve;
 
 TEST(Prompts, TheSystemPromptCarriesTheCheckersReference) {
   const std::string system = systemPrompt();
@@ -19,7 +21,7 @@ TEST(Prompts, TheSystemPromptCarriesTheCheckersReference) {
 TEST(Prompts, AGenerationPromptShowsParentsOperatorAndFormat) {
   GenerationRequest r;
   r.op = Operator::O2;
-  auto parent = dsl::testing::compileText("ruin p() {\n    select(random_customer())\n}\n");
+  auto parent = compileText("ruin p() {\n    select(random_customer())\n}\n");
   r.parents.push_back({7, parent, "takes one random customer", 0.4567});
   const std::string prompt = generationPrompt(r);
   EXPECT_NE(prompt.find("0.457"), std::string::npos);
@@ -54,9 +56,9 @@ TEST(Prompts, ReadsTheLastVerdict) {
 TEST(Prompts, TheAnswerGrammarAcceptsAnAnswerInTheAskedForm) {
   const std::string grammar = answerGrammar();
   const std::string answer = "{Takes one customer.}\n```rh\nruin a() {\n    select(random_customer())\n}\n```";
-  EXPECT_TRUE(dsl::testing::GbnfGrammar(grammar).accepts(answer)) << grammar.substr(0, 200);
-  EXPECT_FALSE(dsl::testing::GbnfGrammar(grammar).accepts("ruin a() {\n}\n"));
+  EXPECT_TRUE(GbnfGrammar(grammar).accepts(answer)) << grammar.substr(0, 200);
+  EXPECT_FALSE(GbnfGrammar(grammar).accepts("ruin a() {\n}\n"));
 }
 
 }  // namespace
-}  // namespace ails::evolve
+}  // namespace ails::test

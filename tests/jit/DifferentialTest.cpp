@@ -8,13 +8,13 @@
 #include <gtest/gtest.h>
 
 #include <deque>
-
 #include <map>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 namespace {
 
-#ifdef AILS_HAVE_JIT
+using namespace dsl;
+
 TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) {
   std::deque<solver::StartingState> states;
   states.emplace_back(readInstance("X-n101-k25.vrp"), 1, true);
@@ -47,7 +47,6 @@ TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) {
   EXPECT_GE(outcomes.size(), 5u) << "too few distinct fault kinds";
   EXPECT_GT(selected, programs * 6 * 5);
 }
-#endif
 
 }  // namespace
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

@@ -8,8 +8,10 @@
 
 #include <sstream>
 
-namespace ails::dsl::testing {
+namespace ails::test {
 namespace {
+
+using namespace dsl;
 
 const char* callOutside(const char* symbol) {
   static std::string ir;
@@ -69,4 +71,4 @@ TEST(JitTest, OptimisedIrHasTheHotQueriesInline) {
 }
 
 }  // namespace
-}  // namespace ails::dsl::testing
+}  // namespace ails::test

@@ -1,15 +1,17 @@
-#include "TestData.h"
 #include "solver/Ails.h"
 #include "solver/BuiltinRuins.h"
 #include "solver/SolutionChecker.h"
+#include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
 
-using namespace ails::solver;
-
+namespace ails::test {
 namespace {
+
+using namespace solver;
+
 SearchResult solve(std::uint64_t seed, long long iterations) {
-  const Instance& x = ails::test::x101();
+  const Instance& x = x101();
   NeighbourLists nb(x, 100);
   ConcentricRuin concentric;
   SequentialRuin sequential;
@@ -18,10 +20,9 @@ SearchResult solve(std::uint64_t seed, long long iterations) {
   stop.iterations = iterations;
   return ails.run(stop);
 }
-}  // namespace
 
 TEST(EndToEnd, SolvesXn101k25CloseToTheBestKnownAndTheCheckerAgrees) {
-  const Instance& x = ails::test::x101();
+  const Instance& x = x101();
   NeighbourLists nb(x, 100);
   ConcentricRuin concentric;
   SequentialRuin sequential;
@@ -39,7 +40,7 @@ TEST(EndToEnd, SolvesXn101k25CloseToTheBestKnownAndTheCheckerAgrees) {
 }
 
 TEST(EndToEnd, TargetCostStopsTheSearch) {
-  const Instance& x = ails::test::x101();
+  const Instance& x = x101();
   NeighbourLists nb(x, 100);
   ConcentricRuin concentric;
   Ails ails(x, nb, AilsParams{}, {&concentric}, 4);
@@ -63,3 +64,6 @@ TEST(Determinism, DifferentSeedsExploreDifferently) {
   const SearchResult a = solve(1, 200), b = solve(2, 200);
   EXPECT_NE(a.best.routes, b.best.routes);
 }
+
+}  // namespace
+}  // namespace ails::test

@@ -1,12 +1,13 @@
-#include "TestData.h"
 #include "solver/BuiltinRuins.h"
 #include "solver/RuinHost.h"
+#include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
 
-using namespace ails::solver;
-using ails::test::expectValidSelection;
-using ails::test::GreedyX101;
+namespace ails::test {
+namespace {
+
+using namespace solver;
 
 TEST(BuiltinRuins, ConcentricTakesTheNearestNeighboursOfOneCustomer) {
   GreedyX101 f;
@@ -40,3 +41,6 @@ TEST(BuiltinRuins, SequentialTakesStringsOfConsecutiveCustomers) {
   }
   EXPECT_EQ(stats.underfilled, 0);
 }
+
+}  // namespace
+}  // namespace ails::test

@@ -1,13 +1,16 @@
-#include "TestData.h"
 #include "solver/Construction.h"
 #include "solver/SolutionChecker.h"
+#include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
 
-using namespace ails::solver;
+namespace ails::test {
+namespace {
+
+using namespace solver;
 
 TEST(Construction, GreedyIsFeasibleAndStartsFromTheMinimumRouteCount) {
-  const Instance& x = ails::test::x101();
+  const Instance& x = x101();
   NeighbourLists nb(x, 100);
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     Random random(seed);
@@ -19,3 +22,6 @@ TEST(Construction, GreedyIsFeasibleAndStartsFromTheMinimumRouteCount) {
     EXPECT_TRUE(checkSolution(x, s.toSolution(), s.cost()).feasible);
   }
 }
+
+}  // namespace
+}  // namespace ails::test

@@ -1,14 +1,15 @@
-#include "TestData.h"
 #include "solver/CvrplibReader.h"
 #include "solver/InputError.h"
+#include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-using namespace ails::solver;
-
+namespace ails::test {
 namespace {
+
+using namespace solver;
 
 const char* kHeader = "NAME : tiny\nTYPE : CVRP\nDIMENSION : 4\nCAPACITY : 10\n";
 
@@ -28,10 +29,8 @@ void expectError(const std::string& text, std::initializer_list<std::string> fra
   }
 }
 
-}  // namespace
-
 TEST(Reader, ReadsTheBundledXInstance) {
-  const Instance& x = ails::test::x101();
+  const Instance& x = x101();
   EXPECT_EQ(x.name(), "X-n101-k25");
   EXPECT_EQ(x.numCustomers(), 100);
   EXPECT_EQ(x.capacity(), 206);
@@ -159,7 +158,7 @@ TEST(Reader, ErrorsNameTheFileAndLine) {
 
 TEST(Reader, RandomGarbageNeverCrashes) {
   Random random(7);
-  const std::string good = ails::test::randomInstanceText(20, 50, 3);
+  const std::string good = randomInstanceText(20, 50, 3);
   for (int trial = 0; trial < 2000; ++trial) {
     std::string text = good;
     const int edits = 1 + random.below(4);
@@ -178,3 +177,6 @@ TEST(Reader, RandomGarbageNeverCrashes) {
     }
   }
 }
+
+}  // namespace
+}  // namespace ails::test

@@ -2,19 +2,20 @@
 // objective, on random (mostly infeasible) solutions, and the incremental
 // per-node arrays against a rebuild from scratch.
 
-#include "TestData.h"
 #include "solver/CvrplibReader.h"
 #include "solver/LocalSearch.h"
 #include "solver/SolutionChecker.h"
+#include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
-using namespace ails::solver;
-
+namespace ails::test {
 namespace {
+
+using namespace solver;
 
 void expectConsistent(const WorkingSolution& s) {
   WorkingSolution fresh(s.instance());
@@ -37,9 +38,9 @@ struct Case {
 
 std::vector<Case> cases() {
   std::vector<Case> c;
-  c.push_back({"X-n101-k25", ails::test::x101()});
-  c.push_back({"random-real", parseCvrplib(ails::test::randomInstanceText(60, 40, 11), "r.vrp", {false})});
-  c.push_back({"random-rounded", parseCvrplib(ails::test::randomInstanceText(30, 20, 12), "r.vrp")});
+  c.push_back({"X-n101-k25", x101()});
+  c.push_back({"random-real", parseCvrplib(randomInstanceText(60, 40, 11), "r.vrp", {false})});
+  c.push_back({"random-rounded", parseCvrplib(randomInstanceText(30, 20, 12), "r.vrp")});
   return c;
 }
 
@@ -60,8 +61,6 @@ void check(const Instance& instance, const NeighbourLists& nb, const WorkingSolu
   ++applied;
 }
 
-}  // namespace
-
 TEST(LocalSearchDelta, EveryMoveMatchesFullRecomputation) {
   for (const Case& c : cases()) {
     const Instance& inst = c.instance;
@@ -70,7 +69,7 @@ TEST(LocalSearchDelta, EveryMoveMatchesFullRecomputation) {
     int applied = 0;
     for (int trial = 0; trial < 60; ++trial) {
       WorkingSolution s(inst);
-      s.assign(ails::test::randomSolution(inst, 2 + random.below(8), random));
+      s.assign(randomSolution(inst, 2 + random.below(8), random));
       s.addEmptyRoute();
       const int n = inst.numCustomers();
       for (int k = 0; k < 40; ++k) {
@@ -118,7 +117,7 @@ TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
     Random random(3);
     for (int trial = 0; trial < 5; ++trial) {
       WorkingSolution s(inst);
-      s.assign(ails::test::randomSolution(inst, 1 + random.below(4), random));
+      s.assign(randomSolution(inst, 1 + random.below(4), random));
       s.markAllTouched();
       LocalSearch ls(inst, nb, 40);
       const double start = ls.objective(s);
@@ -151,3 +150,6 @@ TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
     }
   }
 }
+
+}  // namespace
+}  // namespace ails::test

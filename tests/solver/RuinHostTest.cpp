@@ -1,13 +1,12 @@
-#include "TestData.h"
 #include "solver/RuinHost.h"
+#include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
 
-using namespace ails::solver;
-using ails::test::expectValidSelection;
-using ails::test::GreedyX101;
-
+namespace ails::test {
 namespace {
+
+using namespace solver;
 
 // Returns whatever it was given: the host must cope with any of it.
 class ScriptedRuin : public RuinHeuristic {
@@ -22,8 +21,6 @@ class ScriptedRuin : public RuinHeuristic {
  private:
   std::vector<int> output_;
 };
-
-}  // namespace
 
 TEST(RuinHost, DropsInvalidIdsAndCompletesShortSelections) {
   GreedyX101 f;
@@ -51,3 +48,6 @@ TEST(RuinHost, TruncatesOverlongSelectionsAndClampsOmega) {
   expectValidSelection(host.select(greedy, f.solution, -3, f.random, stats), 1);
   EXPECT_EQ(stats.underfilled, 0);
 }
+
+}  // namespace
+}  // namespace ails::test

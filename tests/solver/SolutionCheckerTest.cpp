@@ -1,30 +1,31 @@
-#include "TestData.h"
 #include "solver/SolutionChecker.h"
 #include "solver/SolutionIo.h"
+#include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
 
-using namespace ails::solver;
-
+namespace ails::test {
 namespace {
+
+using namespace solver;
+
 bool mentions(const CheckReport& r, const std::string& fragment) {
   for (const auto& v : r.violations)
     if (v.find(fragment) != std::string::npos) return true;
   return false;
 }
-}  // namespace
 
 TEST(Checker, AcceptsTheBestKnownSolutionAndRecomputesItsCost) {
-  const SolutionFile bks = readSolution(ails::test::instancePath("X-n101-k25.sol"));
-  const CheckReport r = checkSolution(ails::test::x101(), bks.solution, bks.cost);
+  const SolutionFile bks = readSolution(instancePath("X-n101-k25.sol"));
+  const CheckReport r = checkSolution(x101(), bks.solution, bks.cost);
   EXPECT_TRUE(r.feasible);
   EXPECT_DOUBLE_EQ(r.cost, 27591);
   EXPECT_EQ(r.routes, 26);
 }
 
 TEST(Checker, RejectsEachKindOfViolation) {
-  const Instance& x = ails::test::x101();
-  const Solution good = readSolution(ails::test::instancePath("X-n101-k25.sol")).solution;
+  const Instance& x = x101();
+  const Solution good = readSolution(instancePath("X-n101-k25.sol")).solution;
 
   Solution missing = good;
   const int dropped = missing.routes[0].back();
@@ -54,10 +55,13 @@ TEST(Checker, RejectsEachKindOfViolation) {
 }
 
 TEST(Checker, CostIsTheSumOfRouteEdgesThroughTheDepot) {
-  const Instance& x = ails::test::x101();
+  const Instance& x = x101();
   Solution s{{{1}, {2, 3}}};
   for (int c = 4; c <= 100; ++c) s.routes.push_back({c});
   double expected = 2 * x.dist(0, 1) + x.dist(0, 2) + x.dist(2, 3) + x.dist(3, 0);
   for (int c = 4; c <= 100; ++c) expected += 2 * x.dist(0, c);
   EXPECT_DOUBLE_EQ(checkSolution(x, s).cost, expected);
 }
+
+}  // namespace
+}  // namespace ails::test

@@ -1,10 +1,13 @@
-#include "TestData.h"
 #include "solver/InputError.h"
 #include "solver/SolutionIo.h"
+#include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
 
-using namespace ails::solver;
+namespace ails::test {
+namespace {
+
+using namespace solver;
 
 TEST(SolutionIo, WritesCvrplibFormatAndReadsItBack) {
   const Solution s{{{3, 1}, {}, {2}}};
@@ -33,3 +36,6 @@ TEST(SolutionIo, ReadsCrlfAndRejectsMalformedLinesWithTheirLineNumber) {
   EXPECT_EQ(message("Cost 5\n"), "t.sol: no routes");
   EXPECT_EQ(message("Route 1 2\n"), "t.sol:1: expected 'Route #k: customers...'");
 }
+
+}  // namespace
+}  // namespace ails::test

@@ -14,6 +14,8 @@ namespace ails::test {
 
 std::string instancePath(const std::string& file) { return std::string(AILS_INSTANCES_DIR) + "/" + file; }
 
+solver::Instance readInstance(const std::string& file) { return solver::readCvrplib(instancePath(file)); }
+
 const solver::Instance& x101() {
   static const solver::Instance instance = solver::readCvrplib(instancePath("X-n101-k25.vrp"));
   return instance;

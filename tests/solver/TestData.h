@@ -12,7 +12,8 @@
 
 namespace ails::test {
 
-std::string instancePath(const std::string& file);
+std::string instancePath(const std::string& file);  // in the repository's instances/
+solver::Instance readInstance(const std::string& file);
 const solver::Instance& x101();
 // Customers spread at random over `routes` routes, capacity ignored.
 solver::Solution randomSolution(const solver::Instance& instance, int routes, solver::Random& random);

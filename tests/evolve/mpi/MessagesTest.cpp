@@ -6,8 +6,10 @@
 
 #include <stdexcept>
 
-namespace ails::evolve {
+namespace ails::test {
 namespace {
+
+using namespace evolve;
 
 TEST(MpiMessages, RoundTripAndRejectMalformedBuffers) {
   mpi::TaskMessage task{42, 7, 0x1234567890abcdefULL, true, {"candidate-42.rh", "ruin h() {\n}\n"}};
@@ -40,4 +42,4 @@ TEST(MpiMessages, RoundTripAndRejectMalformedBuffers) {
 }
 
 }  // namespace
-}  // namespace ails::evolve
+}  // namespace ails::test

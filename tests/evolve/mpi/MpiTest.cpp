@@ -15,10 +15,11 @@
 
 #include <sys/wait.h>
 
-namespace ails::evolve {
+namespace ails::test {
 namespace {
+
+using namespace evolve;
 namespace fs = std::filesystem;
-using namespace ails::evolve::testing;
 
 std::vector<std::string> evolveArgs(const std::string& archive) {
   return {AILS_BINARY, "evolve", "--archive", archive, "--instance", "X-n101-k25,X-n148-k46",
@@ -122,4 +123,4 @@ TEST(Mpi, AnOtherCommandUnderMpirunLeavesTheEvaluatorsIdle) {
 }
 
 }  // namespace
-}  // namespace ails::evolve
+}  // namespace ails::test
