@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -65,36 +66,51 @@ std::vector<app::Backend> backends() {
   return all;
 }
 
-TEST(GoldenTest, EveryGoldenFileMatchesOnBothBackEnds) {
-  const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
-  const bool update = std::getenv("AILS_UPDATE_GOLDEN") != nullptr;
-  int files = 0;
-  for (const auto& entry : fs::directory_iterator(std::string(AILS_SOURCE_DIR) + "/tests/dsl/golden")) {
-    if (entry.path().extension() != ".rh") continue;
-    ++files;
-    const std::string text = slurp(entry.path());
-    fs::path expectedPath = entry.path();
-    expectedPath.replace_extension(".expected");
-    std::string errors;
-    const auto program = compileText(text, &errors, entry.path().filename().string());
-    std::vector<std::string> outcomes;
-    if (!program) {
-      outcomes.push_back(errors);
-    } else {
-      const RunSettings run = settingsOf(text);
-      for (const auto backend : backends())
-        outcomes.push_back(outcomeText(runOn(program, backend, state, run.omega, run.seed, run.fuel), *program));
-    }
-    if (update) {
-      std::ofstream(expectedPath, std::ios::binary) << outcomes[0];
-      continue;
-    }
-    ASSERT_TRUE(fs::exists(expectedPath)) << expectedPath << " is missing (run with AILS_UPDATE_GOLDEN=1)";
-    const std::string expected = slurp(expectedPath);
-    for (const auto& got : outcomes) EXPECT_EQ(got, expected) << entry.path();
-  }
-  EXPECT_GT(files, 30);
+const fs::path kGoldenFolder = fs::path(AILS_SOURCE_DIR) / "tests/dsl/golden";
+
+// The names of the golden programs, sorted so that the test order does not depend on the file system.
+std::vector<std::string> goldenNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(kGoldenFolder))
+    if (entry.path().extension() == ".rh") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
+
+const solver::StartingState& x101State() {
+  static const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
+  return state;
+}
+
+class GoldenTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GoldenTest, MatchesOnBothBackEnds) {
+  const fs::path path = kGoldenFolder / (GetParam() + ".rh");
+  const fs::path expectedPath = kGoldenFolder / (GetParam() + ".expected");
+  const std::string text = slurp(path);
+  std::string errors;
+  const auto program = compileText(text, &errors, path.filename().string());
+  std::vector<std::string> outcomes;
+  if (!program) {
+    outcomes.push_back(errors);
+  } else {
+    const RunSettings run = settingsOf(text);
+    for (const auto backend : backends())
+      outcomes.push_back(outcomeText(runOn(program, backend, x101State(), run.omega, run.seed, run.fuel), *program));
+  }
+  if (std::getenv("AILS_UPDATE_GOLDEN")) {
+    std::ofstream(expectedPath, std::ios::binary) << outcomes[0];
+    return;
+  }
+  ASSERT_TRUE(fs::exists(expectedPath)) << expectedPath << " is missing (run with AILS_UPDATE_GOLDEN=1)";
+  const std::string expected = slurp(expectedPath);
+  for (const auto& got : outcomes) EXPECT_EQ(got, expected) << path;
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, GoldenTest, ::testing::ValuesIn(goldenNames()),
+                         [](const auto& info) { return info.param; });
+
+TEST(GoldenFolder, HoldsMoreThanThirtyPrograms) { EXPECT_GT(goldenNames().size(), 30u); }
 
 }  // namespace
 }  // namespace ails::test
