@@ -14,4 +14,5 @@ add_executable(solver_tests
   SolutionIoTest.cpp
 )
 target_link_libraries(solver_tests PRIVATE ails_solver_test_support GTest::gtest_main)
+target_compile_definitions(solver_tests PRIVATE AILS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)

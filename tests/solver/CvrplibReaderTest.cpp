@@ -60,17 +60,16 @@ TEST(Reader, ToleratesTabsCrlfTrailingBlanksLatin1CommentsAndNoNameKeyword) {
   EXPECT_DOUBLE_EQ(inst.dist(1, 2), std::floor(std::hypot(10, 10) + 0.5));
 }
 
-TEST(Reader, ReadsTheSharedLeuven1WithoutNameKeyword) {
-  const std::string path = std::string(AILS_INSTANCES_DIR) + "/../../shared/instances/AGS/Leuven1.vrp";
-  if (FILE* f = std::fopen(path.c_str(), "r")) {
-    std::fclose(f);
-    const Instance inst = readCvrplib(path);
-    EXPECT_EQ(inst.name(), "Leuven1");
-    EXPECT_EQ(inst.numCustomers(), 3000);
-    EXPECT_EQ(inst.capacity(), 25);
-  } else {
-    GTEST_SKIP() << "shared instances not present";
-  }
+// The layout of Leuven1 (Arnold, Gendreau and Sorensen): the name alone on the first line, no NAME keyword,
+// tab-separated values, trailing tabs, a Latin-1 comment.
+TEST(Reader, ReadsAFileInTheLayoutOfLeuven1) {
+  const Instance inst = readCvrplib(std::string(AILS_TEST_DATA_DIR) + "/AGS-tiny.vrp");
+  EXPECT_EQ(inst.name(), "AGS-tiny");
+  EXPECT_EQ(inst.numCustomers(), 12);
+  EXPECT_EQ(inst.capacity(), 25);
+  EXPECT_EQ(inst.totalDemand(), 24);
+  EXPECT_EQ(inst.demand(12), 3);
+  EXPECT_DOUBLE_EQ(inst.dist(0, 1), std::floor(std::hypot(700 - 626, 1000 - 1111) + 0.5));
 }
 
 TEST(Reader, AllExplicitFormatsGiveTheSameDistances) {
@@ -81,6 +80,11 @@ TEST(Reader, AllExplicitFormatsGiveTheSameDistances) {
       {"UPPER_ROW", "1 2 3\n4 5\n6"},
       {"LOWER_DIAG_ROW", "0\n1 0\n2 4 0\n3 5 6 0"},
       {"UPPER_DIAG_ROW", "0 1 2 3\n0 4 5\n0 6\n0"},
+      // A symmetric matrix's column forms are the other triangle's row forms.
+      {"UPPER_COL", "1\n2 4\n3 5 6"},
+      {"LOWER_COL", "1 2 3\n4 5\n6"},
+      {"UPPER_DIAG_COL", "0\n1 0\n2 4 0\n3 5 6 0"},
+      {"LOWER_DIAG_COL", "0 1 2 3\n0 4 5\n0 6\n0"},
   };
   for (const auto& [format, section] : sections) {
     const std::string text = std::string(kHeader) + "EDGE_WEIGHT_TYPE : EXPLICIT\nEDGE_WEIGHT_FORMAT : " + format +
