@@ -15,24 +15,23 @@ namespace {
 
 using namespace evolve;
 
-std::vector<ParentInfo> shippedHeuristics() {
-  std::vector<ParentInfo> parents;
+void loadShippedHeuristics(std::vector<ParentInfo>& parents) {
   long long id = 1;
   for (const char* name : {"concentric", "sequential", "en", "ddd", "pfd"}) {
     std::ifstream in(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
     std::stringstream text;
     text << in.rdbuf();
     auto program = compileText(text.str());
-    EXPECT_TRUE(program) << name;
+    ASSERT_TRUE(program) << name;
     parents.push_back({id++, program, name, 1.0});
   }
-  return parents;
 }
 
 class OfflineOperators : public ::testing::TestWithParam<Operator> {};
 
 TEST_P(OfflineOperators, MakeNewProgramsThatCheck) {
-  const auto parents = shippedHeuristics();
+  std::vector<ParentInfo> parents;
+  ASSERT_NO_FATAL_FAILURE(loadShippedHeuristics(parents));
   OfflineGenerator generator;
   int valid = 0;
   std::set<std::string> distinct;
