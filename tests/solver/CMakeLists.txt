@@ -4,6 +4,7 @@ target_link_libraries(ails_solver_test_support PUBLIC ails_solver GTest::gtest)
 target_compile_definitions(ails_solver_test_support PUBLIC AILS_INSTANCES_DIR="${PROJECT_SOURCE_DIR}/instances")
 
 add_executable(solver_tests
+  AdaptiveControlTest.cpp
   AilsTest.cpp
   BuiltinRuinsTest.cpp
   ConstructionTest.cpp
