@@ -17,20 +17,6 @@ namespace {
 
 using namespace solver;
 
-void expectConsistent(const WorkingSolution& s) {
-  WorkingSolution fresh(s.instance());
-  fresh.assign(s.toSolution());
-  EXPECT_NEAR(fresh.cost(), s.cost(), 1e-6);
-  EXPECT_EQ(fresh.excess(), s.excess());
-  for (int u = 1; u < s.instance().numNodes(); ++u) {
-    ASSERT_TRUE(s.contains(u));
-    EXPECT_EQ(s.pred(u), fresh.pred(u));
-    EXPECT_EQ(s.succ(u), fresh.succ(u));
-    EXPECT_EQ(s.loadThrough(u), fresh.loadThrough(u));
-    EXPECT_EQ(s.route(s.routeOf(u))[s.position(u)], u);
-  }
-}
-
 struct Case {
   std::string name;
   Instance instance;
@@ -57,7 +43,7 @@ void check(const Instance& instance, const NeighbourLists& nb, const WorkingSolu
   apply(ls);
   const double after = ls.objective(copy);
   ASSERT_NEAR(after - before, predicted, 1e-6 * std::max(1.0, std::fabs(before))) << what;
-  expectConsistent(copy);
+  expectBookkeepingMatchesARebuild(copy);
   ++applied;
 }
 
@@ -101,7 +87,7 @@ TEST(LocalSearchDelta, EveryMoveMatchesFullRecomputation) {
           const double predicted = ls.swapStarMove(r1, r2);
           EXPECT_LE(predicted, 0.0);
           ASSERT_NEAR(ls.objective(copy) - before, predicted, 1e-6 * before) << "SWAP*";
-          expectConsistent(copy);
+          expectBookkeepingMatchesARebuild(copy);
           applied += predicted < 0;
         }
       }
@@ -125,7 +111,7 @@ TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
       EXPECT_LT(ls.objective(s), start);
       EXPECT_EQ(s.excess(), 0) << c.name;
       EXPECT_TRUE(checkSolution(inst, s.toSolution(), s.cost()).feasible);
-      expectConsistent(s);
+      expectBookkeepingMatchesARebuild(s);
       // No move of the granular neighbourhood improves any more.
       ls.attach(s);
       for (int u = 1; u <= inst.numCustomers(); ++u)

@@ -45,6 +45,28 @@ std::string randomInstanceText(int customers, int capacity, std::uint64_t seed) 
 
 GreedyX101::GreedyX101() { buildGreedySolution(solution, neighbours, random); }
 
+void expectBookkeepingMatchesARebuild(const solver::WorkingSolution& s) {
+  solver::WorkingSolution fresh(s.instance());
+  fresh.assign(s.toSolution());
+  EXPECT_NEAR(fresh.cost(), s.cost(), 1e-6);
+  EXPECT_EQ(fresh.excess(), s.excess());
+  for (int u = 1; u < s.instance().numNodes(); ++u) {
+    ASSERT_TRUE(s.contains(u));
+    EXPECT_EQ(s.pred(u), fresh.pred(u));
+    EXPECT_EQ(s.succ(u), fresh.succ(u));
+    EXPECT_EQ(s.loadThrough(u), fresh.loadThrough(u));
+    EXPECT_EQ(s.route(s.routeOf(u))[s.position(u)], u);
+  }
+  for (int r = 0; r < s.numRoutes(); ++r) {
+    const std::vector<int>& nodes = s.route(r);
+    int load = 0;
+    for (int u : nodes) load += s.instance().demand(u);
+    EXPECT_EQ(s.routeLoad(r), load);
+    EXPECT_EQ(s.routeSizeArray()[r], static_cast<int>(nodes.size()));
+    EXPECT_EQ(s.routeFirstArray()[r], nodes.empty() ? 0 : nodes.front());
+  }
+}
+
 void expectValidSelection(const std::vector<int>& selection, int omega) {
   EXPECT_EQ(static_cast<int>(selection.size()), omega);
   std::set<int> distinct(selection.begin(), selection.end());

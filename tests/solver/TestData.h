@@ -20,6 +20,9 @@ solver::Solution randomSolution(const solver::Instance& instance, int routes, so
 // A small random EUC_2D instance as CVRPLIB text.
 std::string randomInstanceText(int customers, int capacity, std::uint64_t seed);
 
+// The incremental per-node and per-route arrays of `s` (every customer routed) equal a rebuild from its routes.
+void expectBookkeepingMatchesARebuild(const solver::WorkingSolution& s);
+
 // X-n101-k25, its 100 nearest neighbours and a greedy solution (seed 5): what a ruin heuristic selects from.
 struct GreedyX101 {
   GreedyX101();
