@@ -25,5 +25,5 @@ add_test(NAME cli.dsl_tool_and_solve_with_rh
           -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK} -DHAVE_JIT=${HAVE_JIT}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_dsl.cmake)
 add_test(NAME cli.evolve_report_export_resume
-  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DDIR=${PROJECT_SOURCE_DIR}/instances
-          -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
+          -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)

@@ -25,7 +25,8 @@ std::string describe(const RunRecord& r) {
 }
 
 RunRecord runOn(const std::shared_ptr<const dsl::CheckedProgram>& program, app::Backend backend,
-                const solver::StartingState& state, int omega, std::uint64_t seed, std::int64_t fuel, std::vector<double> params) {
+                const solver::StartingState& state, int omega, std::uint64_t seed, std::int64_t fuel,
+                std::vector<double> params) {
   if (params.empty()) params = dsl::bindParameters(program->program, {}, "test");
   dsl::DslRuin ruin(program, app::makeExecutable(program, backend), params, fuel, program->program.name);
   solver::Random random(seed);
