@@ -1,11 +1,12 @@
-# Archives in a temporary folder, `ails` as a child process, an HTTP server on loopback.
-add_library(ails_evolve_test_support STATIC EvolveTestSupport.cpp LoopbackServer.cpp)
+# Archives in a temporary folder, `ails` as a child process, an HTTP server on loopback, what judges judge by.
+add_library(ails_evolve_test_support STATIC EvolveTestSupport.cpp JudgeTestSupport.cpp LoopbackServer.cpp)
 target_link_libraries(ails_evolve_test_support PUBLIC ails_evolve ails_solver_test_support
                                                PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(ails_evolve_test_support PUBLIC AILS_BINARY="$<TARGET_FILE:ails>")
 
 add_executable(evolve_tests
   ArchiveTest.cpp
+  CandidateJudgeTest.cpp
   EvolutionTest.cpp
   LlmClientTest.cpp
   OfflineGeneratorTest.cpp
