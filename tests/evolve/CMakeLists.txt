@@ -10,6 +10,7 @@ add_executable(evolve_tests
   EvolutionTest.cpp
   LlmClientTest.cpp
   OfflineGeneratorTest.cpp
+  ProgramCacheTest.cpp
   PromptsTest.cpp
   RunQueueTest.cpp
 )
