@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
-namespace ails::dsl {
+namespace ails::test {
 namespace {
+
+using namespace dsl;
 
 // Field-by-field comparisons, guarded like the clone code so that a new field must be compared too.
 static_assert(aggregateFieldCount<SourceRange>() == 2, "SourceRange gained a field: compare it in expectSameRange");
@@ -203,7 +205,7 @@ ruin every_construct(limit: int = 3, weight: float = -1.5) {
 }
 )rh";
   std::string errors;
-  const auto checked = testing::compileText(source, &errors);
+  const auto checked = compileText(source, &errors);
   ASSERT_TRUE(checked) << errors;
 
   const Program copy = cloneProgram(checked->program);
@@ -217,4 +219,4 @@ TEST(AstClone, CopiesAnExpressionTree) {
 }
 
 }  // namespace
-}  // namespace ails::dsl
+}  // namespace ails::test

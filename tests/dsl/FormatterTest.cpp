@@ -7,8 +7,10 @@
 #include <fstream>
 #include <sstream>
 
-namespace ails::dsl {
+namespace ails::test {
 namespace {
+
+using namespace dsl;
 
 std::vector<std::shared_ptr<const CheckedProgram>> shippedHeuristics() {
   std::vector<std::shared_ptr<const CheckedProgram>> programs;
@@ -18,14 +20,14 @@ std::vector<std::shared_ptr<const CheckedProgram>> shippedHeuristics() {
     std::stringstream text;
     text << in.rdbuf();
     std::string errors;
-    programs.push_back(testing::compileText(text.str(), &errors, entry.path().filename()));
+    programs.push_back(compileText(text.str(), &errors, entry.path().filename()));
     EXPECT_TRUE(programs.back()) << entry.path() << ":\n" << errors;
   }
   return programs;
 }
 
 TEST(Formatter, PrintsTheCanonicalFormUnderAGivenName) {
-  const auto program = testing::compileText("ruin spread_out(step: float = 2) { select(random_customer()) # one\n}");
+  const auto program = compileText("ruin spread_out(step: float = 2) { select(random_customer()) # one\n}");
   ASSERT_TRUE(program);
   EXPECT_EQ(format(program->program, "h"), "ruin h(step: float = 2.0) {\n    select(random_customer())\n}\n");
   EXPECT_EQ(format(program->program, "spread_out"), format(program->program));
@@ -47,4 +49,4 @@ TEST(Formatter, UnderTheIdentityNameEqualsTheCanonicalTextWithItsNameReplaced) {
 }
 
 }  // namespace
-}  // namespace ails::dsl
+}  // namespace ails::test

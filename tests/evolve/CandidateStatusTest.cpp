@@ -10,8 +10,10 @@
 
 #include <filesystem>
 
-namespace ails::evolve {
+namespace ails::test {
 namespace {
+
+using namespace evolve;
 
 TEST(CandidateStatus, StoredNamesAreTheArchiveFormatBothWays) {
   const std::vector<std::pair<CandidateStatus, std::string>> stored{
@@ -38,7 +40,7 @@ TEST(CandidateStatus, AnUnknownNameIsAnErrorNamingIt) {
 }
 
 TEST(CandidateStatus, AnArchiveWithAnUnknownStatusIsAnErrorNamingIt) {
-  const std::string path = testing::freshPath("unknown-status.sqlite");
+  const std::string path = freshPath("unknown-status.sqlite");
   {
     Archive archive = Archive::create(path, "{}");
     CandidateRecord r;
@@ -61,7 +63,7 @@ TEST(CandidateStatus, AnArchiveWithAnUnknownStatusIsAnErrorNamingIt) {
 
 // The archive of the documented run, written with the string statuses of old.
 TEST(CandidateStatus, TheDocumentedArchiveStillReads) {
-  const std::string path = testing::freshPath("train.sqlite");
+  const std::string path = freshPath("train.sqlite");
   std::filesystem::copy_file(std::string(AILS_SOURCE_DIR) + "/docs/evolve-train10/train.sqlite", path);
   const Archive archive = Archive::open(path);
   int evaluated = 0;
@@ -77,4 +79,4 @@ TEST(CandidateStatus, TheDocumentedArchiveStillReads) {
 }
 
 }  // namespace
-}  // namespace ails::evolve
+}  // namespace ails::test

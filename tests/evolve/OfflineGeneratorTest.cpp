@@ -10,27 +10,28 @@
 #include <set>
 #include <sstream>
 
-namespace ails::evolve {
+namespace ails::test {
 namespace {
 
-std::vector<ParentInfo> shippedHeuristics() {
-  std::vector<ParentInfo> parents;
+using namespace evolve;
+
+void loadShippedHeuristics(std::vector<ParentInfo>& parents) {
   long long id = 1;
   for (const char* name : {"concentric", "sequential", "en", "ddd", "pfd"}) {
     std::ifstream in(std::string(AILS_SOURCE_DIR) + "/heuristics/" + name + ".rh");
     std::stringstream text;
     text << in.rdbuf();
-    auto program = dsl::testing::compileText(text.str());
-    EXPECT_TRUE(program) << name;
+    auto program = compileText(text.str());
+    ASSERT_TRUE(program) << name;
     parents.push_back({id++, program, name, 1.0});
   }
-  return parents;
 }
 
 class OfflineOperators : public ::testing::TestWithParam<Operator> {};
 
 TEST_P(OfflineOperators, MakeNewProgramsThatCheck) {
-  const auto parents = shippedHeuristics();
+  std::vector<ParentInfo> parents;
+  ASSERT_NO_FATAL_FAILURE(loadShippedHeuristics(parents));
   OfflineGenerator generator;
   int valid = 0;
   std::set<std::string> distinct;
@@ -44,7 +45,7 @@ TEST_P(OfflineOperators, MakeNewProgramsThatCheck) {
     if (out.source.empty()) continue;
     ++valid;
     std::string errors;
-    ASSERT_TRUE(dsl::testing::compileText(out.source, &errors)) << errors << "\n" << out.source;
+    ASSERT_TRUE(compileText(out.source, &errors)) << errors << "\n" << out.source;
     for (const auto& p : r.parents) EXPECT_NE(out.source, p.program->canonical);
     EXPECT_EQ(out.description.substr(0, 2), operatorName(r.op));
     distinct.insert(out.source);
@@ -59,4 +60,4 @@ INSTANTIATE_TEST_SUITE_P(All, OfflineOperators, ::testing::Values(Operator::O1, 
                          [](const auto& info) { return std::string(operatorName(info.param)); });
 
 }  // namespace
-}  // namespace ails::evolve
+}  // namespace ails::test

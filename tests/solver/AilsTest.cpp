@@ -1,14 +1,28 @@
-#include "TestData.h"
 #include "solver/Ails.h"
 #include "solver/BuiltinRuins.h"
 #include "solver/SolutionChecker.h"
+#include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
 
-using namespace ails::solver;
+namespace ails::test {
+namespace {
+
+using namespace solver;
+
+SearchResult solve(std::uint64_t seed, long long iterations) {
+  const Instance& x = x101();
+  NeighbourLists nb(x, 100);
+  ConcentricRuin concentric;
+  SequentialRuin sequential;
+  Ails ails(x, nb, AilsParams{}, {&concentric, &sequential}, seed);
+  StopRule stop;
+  stop.iterations = iterations;
+  return ails.run(stop);
+}
 
 TEST(EndToEnd, SolvesXn101k25CloseToTheBestKnownAndTheCheckerAgrees) {
-  const Instance& x = ails::test::x101();
+  const Instance& x = x101();
   NeighbourLists nb(x, 100);
   ConcentricRuin concentric;
   SequentialRuin sequential;
@@ -26,7 +40,7 @@ TEST(EndToEnd, SolvesXn101k25CloseToTheBestKnownAndTheCheckerAgrees) {
 }
 
 TEST(EndToEnd, TargetCostStopsTheSearch) {
-  const Instance& x = ails::test::x101();
+  const Instance& x = x101();
   NeighbourLists nb(x, 100);
   ConcentricRuin concentric;
   Ails ails(x, nb, AilsParams{}, {&concentric}, 4);
@@ -37,3 +51,19 @@ TEST(EndToEnd, TargetCostStopsTheSearch) {
   EXPECT_LE(r.cost, 28500);
   EXPECT_LT(r.iterations, 100000);
 }
+
+TEST(Determinism, SameSeedAndIterationLimitGiveTheIdenticalSolution) {
+  const SearchResult a = solve(17, 400), b = solve(17, 400);
+  EXPECT_EQ(a.best.routes, b.best.routes);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.iterationOfBest, b.iterationOfBest);
+  EXPECT_EQ(a.iterations, 400);
+}
+
+TEST(Determinism, DifferentSeedsExploreDifferently) {
+  const SearchResult a = solve(1, 200), b = solve(2, 200);
+  EXPECT_NE(a.best.routes, b.best.routes);
+}
+
+}  // namespace
+}  // namespace ails::test

@@ -2,33 +2,20 @@
 // objective, on random (mostly infeasible) solutions, and the incremental
 // per-node arrays against a rebuild from scratch.
 
-#include "TestData.h"
 #include "solver/CvrplibReader.h"
 #include "solver/LocalSearch.h"
 #include "solver/SolutionChecker.h"
+#include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
-using namespace ails::solver;
-
+namespace ails::test {
 namespace {
 
-void expectConsistent(const WorkingSolution& s) {
-  WorkingSolution fresh(s.instance());
-  fresh.assign(s.toSolution());
-  EXPECT_NEAR(fresh.cost(), s.cost(), 1e-6);
-  EXPECT_EQ(fresh.excess(), s.excess());
-  for (int u = 1; u < s.instance().numNodes(); ++u) {
-    ASSERT_TRUE(s.contains(u));
-    EXPECT_EQ(s.pred(u), fresh.pred(u));
-    EXPECT_EQ(s.succ(u), fresh.succ(u));
-    EXPECT_EQ(s.loadThrough(u), fresh.loadThrough(u));
-    EXPECT_EQ(s.route(s.routeOf(u))[s.position(u)], u);
-  }
-}
+using namespace solver;
 
 struct Case {
   std::string name;
@@ -37,9 +24,9 @@ struct Case {
 
 std::vector<Case> cases() {
   std::vector<Case> c;
-  c.push_back({"X-n101-k25", ails::test::x101()});
-  c.push_back({"random-real", parseCvrplib(ails::test::randomInstanceText(60, 40, 11), "r.vrp", {false})});
-  c.push_back({"random-rounded", parseCvrplib(ails::test::randomInstanceText(30, 20, 12), "r.vrp")});
+  c.push_back({"X-n101-k25", x101()});
+  c.push_back({"random-real", parseCvrplib(randomInstanceText(60, 40, 11), "r.vrp", {false})});
+  c.push_back({"random-rounded", parseCvrplib(randomInstanceText(30, 20, 12), "r.vrp")});
   return c;
 }
 
@@ -56,11 +43,9 @@ void check(const Instance& instance, const NeighbourLists& nb, const WorkingSolu
   apply(ls);
   const double after = ls.objective(copy);
   ASSERT_NEAR(after - before, predicted, 1e-6 * std::max(1.0, std::fabs(before))) << what;
-  expectConsistent(copy);
+  expectBookkeepingMatchesARebuild(copy);
   ++applied;
 }
-
-}  // namespace
 
 TEST(LocalSearchDelta, EveryMoveMatchesFullRecomputation) {
   for (const Case& c : cases()) {
@@ -70,7 +55,7 @@ TEST(LocalSearchDelta, EveryMoveMatchesFullRecomputation) {
     int applied = 0;
     for (int trial = 0; trial < 60; ++trial) {
       WorkingSolution s(inst);
-      s.assign(ails::test::randomSolution(inst, 2 + random.below(8), random));
+      s.assign(randomSolution(inst, 2 + random.below(8), random));
       s.addEmptyRoute();
       const int n = inst.numCustomers();
       for (int k = 0; k < 40; ++k) {
@@ -102,7 +87,7 @@ TEST(LocalSearchDelta, EveryMoveMatchesFullRecomputation) {
           const double predicted = ls.swapStarMove(r1, r2);
           EXPECT_LE(predicted, 0.0);
           ASSERT_NEAR(ls.objective(copy) - before, predicted, 1e-6 * before) << "SWAP*";
-          expectConsistent(copy);
+          expectBookkeepingMatchesARebuild(copy);
           applied += predicted < 0;
         }
       }
@@ -118,7 +103,7 @@ TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
     Random random(3);
     for (int trial = 0; trial < 5; ++trial) {
       WorkingSolution s(inst);
-      s.assign(ails::test::randomSolution(inst, 1 + random.below(4), random));
+      s.assign(randomSolution(inst, 1 + random.below(4), random));
       s.markAllTouched();
       LocalSearch ls(inst, nb, 40);
       const double start = ls.objective(s);
@@ -126,7 +111,7 @@ TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
       EXPECT_LT(ls.objective(s), start);
       EXPECT_EQ(s.excess(), 0) << c.name;
       EXPECT_TRUE(checkSolution(inst, s.toSolution(), s.cost()).feasible);
-      expectConsistent(s);
+      expectBookkeepingMatchesARebuild(s);
       // No move of the granular neighbourhood improves any more.
       ls.attach(s);
       for (int u = 1; u <= inst.numCustomers(); ++u)
@@ -151,3 +136,6 @@ TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
     }
   }
 }
+
+}  // namespace
+}  // namespace ails::test

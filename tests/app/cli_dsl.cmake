@@ -23,14 +23,25 @@ if(NOT code STREQUAL "E301" OR NOT line EQUAL 4)
   message(FATAL_ERROR "json diagnostics: ${out}")
 endif()
 
-foreach(backend jit interp)
+if(HAVE_JIT)
+  set(backends jit interp)
+else()
+  set(backends interp)
+  execute_process(COMMAND ${DSL} run ${SRC}/heuristics/pfd.rh --instance ${INSTANCE} --backend jit
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  expect_rc(${rc} 2 "run on jit without the JIT")
+  if(NOT err MATCHES "this build has no JIT")
+    message(FATAL_ERROR "--backend jit without the JIT: ${err}")
+  endif()
+endif()
+foreach(backend ${backends})
   execute_process(COMMAND ${DSL} run ${SRC}/heuristics/pfd.rh --instance ${INSTANCE} --omega 12 --seed 5
                           --backend ${backend} --param luck=0.5
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out_${backend})
   expect_rc(${rc} 0 "run on ${backend}")
   string(REGEX MATCH "selection \\(12 of omega 12\\):[ 0-9]+" sel_${backend} "${out_${backend}}")
 endforeach()
-if(NOT sel_jit OR NOT sel_jit STREQUAL sel_interp)
+if(NOT sel_interp OR (HAVE_JIT AND NOT sel_jit STREQUAL sel_interp))
   message(FATAL_ERROR "jit and interp runs differ or are empty:\n${out_jit}\n${out_interp}")
 endif()
 
