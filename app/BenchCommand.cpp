@@ -38,8 +38,10 @@ void execute(BenchRun& run, const BenchArgs& a) {
     solver::NeighbourLists neighbours(instance, std::max(a.search.params.knnSize, a.search.params.varphi));
     solver::Ails ails(instance, neighbours, a.search.params, borrow(ruins), run.seed);
     solver::StopRule stop;
-    if (a.iterations) stop.iterations = a.iterations;
-    else stop.seconds = run.budgetSeconds;
+    if (a.iterations)
+      stop.iterations = a.iterations;
+    else
+      stop.seconds = run.budgetSeconds;
     ProgressLine recorder(false, run.bks);
     const solver::SearchResult result = ails.run(stop, &recorder);
     const solver::CheckReport check = solver::checkSolution(instance, result.best, result.cost);
@@ -62,7 +64,8 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
   cmd->add_option("--protocol,-p", a.protocol, "Q11, Q3, TRAIN10, X100, AGS or L1")->capture_default_str();
   cmd->add_option("--instance", a.instances, "Instance names or .vrp paths (instead of the protocol's list)");
   cmd->add_option("--instances-dir", a.instancesDir,
-                  "Folder with X/, AGS/ and bks.csv (default: $AILS_INSTANCES, else ../shared/instances, ../../shared/instances or instances)");
+                  "Folder with X/, AGS/ and bks.csv (default: $AILS_INSTANCES, else ../shared/instances, "
+                  "../../shared/instances or instances)");
   cmd->add_option("--factor", a.factor, "Seconds per unit of n (default: the protocol's, 0.1)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--iterations", a.iterations, "An iteration budget per run instead of time")
@@ -80,8 +83,8 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
 int runBench(const BenchArgs& a) {
   if (a.list) {
     for (const auto& p : protocols())
-      std::cout << p.name << ": " << p.instances.size() << " instances, " << p.timeFactor << " x n s, "
-                << p.seeds << " seed(s) - " << p.use << '\n';
+      std::cout << p.name << ": " << p.instances.size() << " instances, " << p.timeFactor << " x n s, " << p.seeds
+                << " seed(s) - " << p.use << '\n';
     return 0;
   }
   const auto protocol = findProtocol(a.protocol);
@@ -160,17 +163,19 @@ int runBench(const BenchArgs& a) {
     if (!terminal && t - lastPrint < 30) continue;
     lastPrint = t;
     std::lock_guard lock(mutex);
-    std::fprintf(stderr, "%s  %d of %zu runs done, elapsed %s, about %s left%s", terminal ? "\r" : "",
-                 finished.load(), runs.size(), formatClock(t).c_str(),
-                 a.iterations ? "?" : formatClock(timeLeft(t)).c_str(), terminal ? "\x1b[K" : "\n");
+    std::fprintf(stderr, "%s  %d of %zu runs done, elapsed %s, about %s left%s", terminal ? "\r" : "", finished.load(),
+                 runs.size(), formatClock(t).c_str(), a.iterations ? "?" : formatClock(timeLeft(t)).c_str(),
+                 terminal ? "\x1b[K" : "\n");
   }
   for (auto& w : workers) w.join();
   std::fprintf(stderr, "%sdone in %s\n", terminal ? "\n" : "", formatClock(elapsed()).c_str());
 
   std::ostringstream title;
   title << (a.instances.empty() ? a.protocol : std::string("custom")) << ": ";
-  if (a.iterations) title << *a.iterations << " iterations";
-  else title << factor << " x n s";
+  if (a.iterations)
+    title << *a.iterations << " iterations";
+  else
+    title << factor << " x n s";
   title << ", seeds";
   for (unsigned s : seeds) title << ' ' << s;
   title << ", ruin";

@@ -51,7 +51,6 @@ std::string benchTable(const std::vector<BenchRun>& runs, const std::string& tit
   return out.str();
 }
 
-
 void writeBenchCsv(const std::string& path, const std::vector<BenchRun>& runs) {
   std::ofstream csv(path);
   if (!csv) throw solver::InputError(path + ": cannot open for writing");

@@ -2,9 +2,9 @@
 
 #include "solver/SolutionIo.h"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <cctype>
 #include <sstream>
 
 namespace ails::app {

@@ -24,8 +24,8 @@ int runCheckSolution(const CheckSolutionArgs& a) {
   const solver::SolutionFile file = solver::readSolution(a.solution);
   const solver::CheckReport report = solver::checkSolution(instance, file.solution, file.cost);
   if (report.feasible) {
-    std::cout << a.solution << ": valid, " << report.routes << " routes, cost "
-              << solver::formatCost(report.cost) << '\n';
+    std::cout << a.solution << ": valid, " << report.routes << " routes, cost " << solver::formatCost(report.cost)
+              << '\n';
     return 0;
   }
   std::cout << a.solution << ": INVALID (recomputed cost " << solver::formatCost(report.cost) << ")\n";

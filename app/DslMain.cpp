@@ -134,19 +134,23 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "Check .rh files: exit 0 when all are valid, 1 with diagnostics");
   check->add_option("files", checkFiles, "Heuristic files")->required();
   check->add_option("--format", format, "Diagnostics as text (stderr) or json (stdout)")
-      ->check(CLI::IsMember({"text", "json"}))->capture_default_str();
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
 
   RunArgs run;
   CLI::App* runCommand = app.add_subcommand(
       "run", "Build an AILS solution (greedy + local search), run the heuristic once, print selection and status");
   runCommand->add_option("file", run.file, "Heuristic file")->required();
   runCommand->add_option("--instance", run.instance, "CVRPLIB instance")->required();
-  runCommand->add_option("--omega", run.omega, "Customers to select")->capture_default_str()
+  runCommand->add_option("--omega", run.omega, "Customers to select")
+      ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
   runCommand->add_option("--seed", run.seed, "Random seed (solution and heuristic)")->capture_default_str();
-  runCommand->add_option("--backend", run.backend, "auto (the JIT when built in), jit or interp")->capture_default_str();
+  runCommand->add_option("--backend", run.backend, "auto (the JIT when built in), jit or interp")
+      ->capture_default_str();
   runCommand->add_option("--param", run.params, "Parameter setting name=value, repeatable");
-  runCommand->add_option("--fuel", run.fuel, "Loop iterations allowed")->capture_default_str()
+  runCommand->add_option("--fuel", run.fuel, "Loop iterations allowed")
+      ->capture_default_str()
       ->check(CLI::Range(1LL, 1LL << 50));
   runCommand->add_flag("--json", run.json, "One JSON object on stdout");
 

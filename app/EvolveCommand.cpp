@@ -55,15 +55,20 @@ void drawProgress(const evolve::EvolutionProgress& p) {
   char best[32] = "-", worst[32] = "-";
   if (p.best) std::snprintf(best, sizeof best, "%.3f%%", *p.best);
   if (p.worst) std::snprintf(worst, sizeof worst, "%.3f%%", *p.worst);
-  std::fprintf(stderr, "%sgeneration %d/%d | done %d, queued %d | candidates %d | best %s, worst in population %s | tokens %lld | CPU %s | left ~%s%s",
-               terminal ? "\r\033[K" : "", p.generation, p.generations, p.done, p.queued, p.totalCandidates, best, worst,
-               p.tokens, formatClock(p.cpuSeconds).c_str(), formatClock(p.secondsLeft).c_str(), terminal ? "" : "\n");
+  std::fprintf(stderr,
+               "%sgeneration %d/%d | done %d, queued %d | candidates %d | best %s, worst in population %s | tokens "
+               "%lld | CPU %s | left ~%s%s",
+               terminal ? "\r\033[K" : "", p.generation, p.generations, p.done, p.queued, p.totalCandidates, best,
+               worst, p.tokens, formatClock(p.cpuSeconds).c_str(), formatClock(p.secondsLeft).c_str(),
+               terminal ? "" : "\n");
   std::fflush(stderr);
 }
 
 #ifdef AILS_HAVE_MPI
 std::string describeMpiRun(const evolve::mpi::CoordinatorStats& s) {
-  const auto mean = [](long long bytes, long long count) { return count > 0 ? static_cast<double>(bytes) / static_cast<double>(count) : 0.0; };
+  const auto mean = [](long long bytes, long long count) {
+    return count > 0 ? static_cast<double>(bytes) / static_cast<double>(count) : 0.0;
+  };
   char text[600];
   std::snprintf(text, sizeof text,
                 "MPI: %d evaluator ranks started, %d lost (%lld runs handed out again)\n"
@@ -91,8 +96,10 @@ evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
     if (!bks) throw solver::InputError("instance " + stem + ": no best-known cost (bks.csv or .sol beside it)");
     c.instances.push_back({stem, path, *bks});
   }
-  if (a.seconds > 0) c.budget = {0, a.seconds, c.budget.fuel};
-  else c.budget.iterations = a.iterations;
+  if (a.seconds > 0)
+    c.budget = {0, a.seconds, c.budget.fuel};
+  else
+    c.budget.iterations = a.iterations;
   c.earlyStop = !a.noEarlyStop;
   if (a.seedHeuristics.empty()) {
     for (const auto& s : evolve::builtinSeeds()) {
@@ -107,7 +114,8 @@ evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
     }
   }
   for (const auto& op : c.operators)
-    if (!evolve::parseOperator(op)) throw solver::InputError("--operators: unknown operator " + op + " (O1, O2, O3, O4)");
+    if (!evolve::parseOperator(op))
+      throw solver::InputError("--operators: unknown operator " + op + " (O1, O2, O3, O4)");
   if (c.operators.empty()) throw solver::InputError("--operators: at least one operator");
   c.backend = a.backend == "jit" ? loader::defaultBackend() : loader::Backend::Interpreter;
   return c;
@@ -124,50 +132,79 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       "Options may also come from a TOML file (--config), one key per long option name under [evolve].");
   // CLI11 reads configuration files at the top level only; fallthrough lets
   // `ails evolve --config run.toml` reach it.
-  app.set_config("--config", "", "Read options from a TOML file: keys are long option names, in a section per command ([evolve])");
+  app.set_config("--config", "",
+                 "Read options from a TOML file: keys are long option names, in a section per command ([evolve])");
   cmd->fallthrough();
   cmd->add_option("--archive", a.archive, "SQLite archive that records the whole run")->capture_default_str();
-  cmd->add_flag("--resume", a.resume, "Continue the run recorded in --archive with the configuration recorded there (other run options are ignored, except a larger --generations)");
+  cmd->add_flag("--resume", a.resume,
+                "Continue the run recorded in --archive with the configuration recorded there (other run options are "
+                "ignored, except a larger --generations)");
   cmd->add_option("--replay", c.replayFrom,
-                  "Repeat the run recorded in this archive with its configuration, taking the LLM's answers from it (no LLM needed); writes a new --archive");
-  cmd->add_option("--population", c.populationSize, "Population size")->capture_default_str()->check(CLI::Range(2, 1000));
+                  "Repeat the run recorded in this archive with its configuration, taking the LLM's answers from it "
+                  "(no LLM needed); writes a new --archive");
+  cmd->add_option("--population", c.populationSize, "Population size")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1000));
   cmd->add_option("--generations", c.generations,
                   "Generations after the initial population (with --resume: extend the run to this many)")
-      ->capture_default_str()->check(CLI::Range(0, 1000))->each([&a](const std::string&) { a.generationsGiven = true; });
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000))
+      ->each([&a](const std::string&) { a.generationsGiven = true; });
   cmd->add_option("--offspring-per-operator", c.offspringPerOperator,
                   "Offspring each operator makes per generation (default: the population size, as the paper)")
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--operators", c.operators, "Operators to use, among O1 O2 O3 O4")->delimiter(',')->capture_default_str();
-  cmd->add_option("--parents-shown", c.parentsShown, "Parents an O1 or O2 request gets")->capture_default_str()
+  cmd->add_option("--operators", c.operators, "Operators to use, among O1 O2 O3 O4")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--parents-shown", c.parentsShown, "Parents an O1 or O2 request gets")
+      ->capture_default_str()
       ->check(CLI::Range(1, 10));
   cmd->add_option("--parent-selection", c.parentSelection,
                   "proportional: probability proportional to 1/fitness (the paper); rank: EoH's 1/(rank + N)")
-      ->capture_default_str()->check(CLI::IsMember({"proportional", "rank"}));
+      ->capture_default_str()
+      ->check(CLI::IsMember({"proportional", "rank"}));
   cmd->add_option("--diversity-slots", c.diversitySlots,
-                  "Population places given to random non-elite candidates, for diversity")->capture_default_str()
+                  "Population places given to random non-elite candidates, for diversity")
+      ->capture_default_str()
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--instance", a.instanceNames, "Training instances (default: the paper's 10, protocol TRAIN10)")
       ->delimiter(',');
-  cmd->add_option("--instances-dir", a.instancesDir, "Folder with X/ and bks.csv (default: $AILS_INSTANCES, else ../shared/instances, ../../shared/instances or instances)");
+  cmd->add_option("--instances-dir", a.instancesDir,
+                  "Folder with X/ and bks.csv (default: $AILS_INSTANCES, else ../shared/instances, "
+                  "../../shared/instances or instances)");
   cmd->add_option("--seeds", c.seeds, "Solver seeds per training instance")->delimiter(',')->capture_default_str();
   cmd->add_option("--iterations", a.iterations, "AILS iterations per evaluation run (reproducible fitness)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--time", a.seconds, "Seconds per evaluation run instead of iterations (fitness then depends on load)")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--fuel", c.budget.fuel, "Loop back edges allowed per ruin call")->capture_default_str()
+  cmd->add_option("--time", a.seconds,
+                  "Seconds per evaluation run instead of iterations (fitness then depends on load)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--backend", a.backend, "jit (LLVM; falls back to interp when not built in) or interp (the reference interpreter)")->capture_default_str()->check(CLI::IsMember({"jit", "interp"}));
+  cmd->add_option("--fuel", c.budget.fuel, "Loop back edges allowed per ruin call")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--backend", a.backend,
+                  "jit (LLVM; falls back to interp when not built in) or interp (the reference interpreter)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"jit", "interp"}));
   cmd->add_flag("--no-early-stop", a.noEarlyStop, "Evaluate every candidate on every run");
   cmd->add_option("--early-stop-floor", c.earlyStopFloor,
-                  "The paper's p: runs worse on average than the worst member's stop the evaluation with probability in [p, p + 0.1]")
-      ->capture_default_str()->check(CLI::Range(0.0, 0.9));
+                  "The paper's p: runs worse on average than the worst member's stop the evaluation with probability "
+                  "in [p, p + 0.1]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--seed-heuristic", a.seedHeuristics,
-                  "Initial .rh heuristics (repeatable; default: the paper's seed, which is AILS-II's concentric and sequential in one function, and each of them alone)");
+                  "Initial .rh heuristics (repeatable; default: the paper's seed, which is AILS-II's concentric and "
+                  "sequential in one function, and each of them alone)");
   cmd->add_option("--seed", c.seed, "Seed of the evolution's own random choices")->capture_default_str();
-  cmd->add_option("--jobs,-j", a.jobs, "Parallel evaluations (default: one per core); under MPI, threads per evaluator rank (default: its share of its node's cores)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--mpi-timeout", a.mpiTimeout,
-                  "Under MPI: seconds without a message after which a rank is taken as lost and its runs go to other ranks")
-      ->capture_default_str()->check(CLI::Range(1.0, 86400.0));
+  cmd->add_option("--jobs,-j", a.jobs,
+                  "Parallel evaluations (default: one per core); under MPI, threads per evaluator rank (default: its "
+                  "share of its node's cores)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option(
+         "--mpi-timeout", a.mpiTimeout,
+         "Under MPI: seconds without a message after which a rank is taken as lost and its runs go to other ranks")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 86400.0));
   cmd->add_option("--llm-url", c.llm.baseUrl,
                   "OpenAI-compatible endpoint, e.g. http://127.0.0.1:8080/v1 (llama.cpp), http://127.0.0.1:11434/v1 "
                   "(Ollama), a vLLM server or a hosted API; without it the offline generator is used");
@@ -176,29 +213,40 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       ->capture_default_str();
   cmd->add_option("--llm-temperature", c.llm.temperature, "Sampling temperature")->capture_default_str();
   cmd->add_option("--llm-max-tokens", c.llm.maxTokens, "Completion token limit per request")->capture_default_str();
-  cmd->add_option("--llm-timeout", c.llm.timeoutSeconds, "Seconds per request before it is retried")->capture_default_str();
+  cmd->add_option("--llm-timeout", c.llm.timeoutSeconds, "Seconds per request before it is retried")
+      ->capture_default_str();
   cmd->add_option("--llm-retries", c.llm.retries, "Retries of a failed request (backoff, honouring Retry-After)")
-      ->capture_default_str()->check(CLI::Range(0, 20));
-  cmd->add_option("--llm-backoff", c.llm.backoffSeconds,
-                  "Seconds before the first retry when the server sends no Retry-After; doubled for each retry, with jitter")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  cmd->add_option("--llm-concurrency", c.llm.concurrency, "Requests in flight at once")->capture_default_str()
+      ->capture_default_str()
+      ->check(CLI::Range(0, 20));
+  cmd->add_option(
+         "--llm-backoff", c.llm.backoffSeconds,
+         "Seconds before the first retry when the server sends no Retry-After; doubled for each retry, with jitter")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--llm-concurrency", c.llm.concurrency, "Requests in flight at once")
+      ->capture_default_str()
       ->check(CLI::Range(1, 256));
   cmd->add_option("--llm-grammar", c.llm.grammar,
                   "Grammar-constrained decoding with grammar/rh.gbnf: none, llama (llama.cpp's \"grammar\") or vllm "
                   "(\"guided_grammar\")")
-      ->capture_default_str()->check(CLI::IsMember({"none", "llama", "vllm"}));
-  cmd->add_option("--repair-turns", c.llm.repairTurns, "Times an answer that does not check is sent back with its errors")
-      ->capture_default_str()->check(CLI::Range(0, 10));
+      ->capture_default_str()
+      ->check(CLI::IsMember({"none", "llama", "vllm"}));
+  cmd->add_option("--repair-turns", c.llm.repairTurns,
+                  "Times an answer that does not check is sent back with its errors")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 10));
   cmd->add_option("--prescreen-votes", c.prescreenVotes,
                   "The paper's Vote-n: n LLM judgements before evaluating a candidate (0: off; needs --llm-url)")
-      ->capture_default_str()->check(CLI::Range(0, 15));
+      ->capture_default_str()
+      ->check(CLI::Range(0, 15));
   cmd->add_option("--prescreen-audit", c.prescreenAudit,
                   "Share of candidates voted down that are evaluated anyway, to measure the vote's precision")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--quiet,-q", a.quiet, "No progress line");
 
-  CLI::App* report = cmd->add_subcommand("report", "Per-generation fitness, operator rates, tokens, CPU time, pre-screen precision");
+  CLI::App* report =
+      cmd->add_subcommand("report", "Per-generation fitness, operator rates, tokens, CPU time, pre-screen precision");
   report->add_option("archive", a.target, "The run's archive")->required();
   report->add_option("--svg", a.svg, "Write the convergence plot (fitness vs samples) here");
   CLI::App* exportBest = cmd->add_subcommand("export", "Write the best evaluated heuristics as .rh files");
@@ -243,8 +291,10 @@ int runEvolve(EvolveArgs& a) {
   std::unique_ptr<evolve::LlmGenerator> llm;
   // An LLM run (live, or replayed from its recorded answers) or an offline one,
   // which a replay repeats by running the same deterministic generator.
-  if (!config.llm.baseUrl.empty()) llm = std::make_unique<evolve::LlmGenerator>(config, *archive);
-  else generator = std::make_unique<evolve::OfflineGenerator>();
+  if (!config.llm.baseUrl.empty())
+    llm = std::make_unique<evolve::LlmGenerator>(config, *archive);
+  else
+    generator = std::make_unique<evolve::OfflineGenerator>();
   const int workers = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   evolve::RunnerFactory runners;
 #ifdef AILS_HAVE_MPI
@@ -272,10 +322,12 @@ int runEvolve(EvolveArgs& a) {
   std::cout << summarizeEvolution(*archive);
   const evolve::EvaluationStats& stats = evolution.evaluationStats();
   if (stats.runsMade > 0)
-    std::printf("evaluation loop: %lld runs made, %lld of them ahead of a verdict that did not need them (%.1f CPU s); per run: %.0f us of CPU storing and judging, %.0f us in all\n",
-                stats.runsMade, stats.runsNotNeeded, stats.notNeededCpuSeconds,
-                1e6 * stats.resultCpuSeconds / static_cast<double>(stats.runsMade),
-                1e6 * stats.loopCpuSeconds / static_cast<double>(stats.runsMade));
+    std::printf(
+        "evaluation loop: %lld runs made, %lld of them ahead of a verdict that did not need them (%.1f CPU s); per "
+        "run: %.0f us of CPU storing and judging, %.0f us in all\n",
+        stats.runsMade, stats.runsNotNeeded, stats.notNeededCpuSeconds,
+        1e6 * stats.resultCpuSeconds / static_cast<double>(stats.runsMade),
+        1e6 * stats.loopCpuSeconds / static_cast<double>(stats.runsMade));
 #ifdef AILS_HAVE_MPI
   if (coordinator) std::cout << describeMpiRun(coordinator->stats());
 #endif

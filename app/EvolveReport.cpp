@@ -47,7 +47,8 @@ RunFigures gather(const evolve::Archive& archive) {
 }
 
 int countStatus(const RunFigures& f, evolve::CandidateStatus status) {
-  return static_cast<int>(std::count_if(f.candidates.begin(), f.candidates.end(), [&](const auto& c) { return c.status == status; }));
+  return static_cast<int>(
+      std::count_if(f.candidates.begin(), f.candidates.end(), [&](const auto& c) { return c.status == status; }));
 }
 
 }  // namespace
@@ -101,13 +102,14 @@ std::string evolutionReport(const evolve::Archive& archive) {
       if (auto it = f.cpuByCandidate.find(c.id); it != f.cpuByCandidate.end()) cpu += it->second;
     }
     out << "| " << g << " | " << members->size() << " | " << format("%.4f", best) << " | "
-        << format("%.4f", sum / static_cast<double>(members->size())) << " | " << format("%.4f", worst) << " | " << fresh
-        << " | " << made << " | " << evaluated << " | " << format("%.2f", cpu / 3600.0) << " |\n";
+        << format("%.4f", sum / static_cast<double>(members->size())) << " | " << format("%.4f", worst) << " | "
+        << fresh << " | " << made << " | " << evaluated << " | " << format("%.2f", cpu / 3600.0) << " |\n";
   }
 
   // Validity: a program that checks and passes the probes. Improvement: the
   // candidate beat its best parent; entered: it joined the next population.
-  out << "\n## Operators\n\n| operator | candidates | valid | duplicates | stopped early | evaluated | beat best parent | entered population |\n"
+  out << "\n## Operators\n\n| operator | candidates | valid | duplicates | stopped early | evaluated | beat best "
+         "parent | entered population |\n"
       << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   std::map<long long, bool> entered;
   for (int g = 0; g <= config.generations; ++g)
@@ -134,23 +136,26 @@ std::string evolutionReport(const evolve::Archive& archive) {
       better += *c.fitness < bestParent;
     }
     if (made == 0) continue;
-    out << "| " << op << " | " << made << " | " << percent(valid, made) << " | " << duplicates << " | " << early << " | "
-        << evaluated << " | " << percent(better, withParents) << " | " << percent(joined, evaluated) << " |\n";
+    out << "| " << op << " | " << made << " | " << percent(valid, made) << " | " << duplicates << " | " << early
+        << " | " << evaluated << " | " << percent(better, withParents) << " | " << percent(joined, evaluated) << " |\n";
   }
 
   const double hours = f.cpu / 3600.0;
   const int evaluated = countStatus(f, evolve::CandidateStatus::Evaluated);
   const int early = countStatus(f, evolve::CandidateStatus::EarlyStopped);
   const int duplicates = countStatus(f, evolve::CandidateStatus::Duplicate);
-  const int screenedOut = duplicates + countStatus(f, evolve::CandidateStatus::Faulty) + countStatus(f, evolve::CandidateStatus::Invalid);
+  const int screenedOut =
+      duplicates + countStatus(f, evolve::CandidateStatus::Faulty) + countStatus(f, evolve::CandidateStatus::Invalid);
   out << "\n## Cost\n\n"
       << "- evaluation CPU time: " << format("%.2f", hours) << " h over " << f.runs << " solver runs\n"
-      << "- candidates settled per CPU-hour: " << (hours > 0 ? format("%.1f", (evaluated + early + screenedOut) / hours) : "-")
+      << "- candidates settled per CPU-hour: "
+      << (hours > 0 ? format("%.1f", (evaluated + early + screenedOut) / hours) : "-")
       << " (fully evaluated: " << (hours > 0 ? format("%.1f", evaluated / hours) : "-") << ")\n"
       << "- skipped as duplicates: " << percent(duplicates, static_cast<double>(f.candidates.size()))
-      << ", stopped early: " << percent(early, static_cast<double>(f.candidates.size())) << " of " << f.candidates.size()
-      << " candidates\n"
-      << "- LLM: " << f.llmCalls << " calls, " << f.promptTokens << " prompt + " << f.completionTokens << " completion tokens\n";
+      << ", stopped early: " << percent(early, static_cast<double>(f.candidates.size())) << " of "
+      << f.candidates.size() << " candidates\n"
+      << "- LLM: " << f.llmCalls << " calls, " << f.promptTokens << " prompt + " << f.completionTokens
+      << " completion tokens\n";
 
   const auto votes = archive.prescreens();
   if (!votes.empty()) {

@@ -36,8 +36,8 @@ void ProgressLine::draw(const solver::SearchProgress& p) {
     std::snprintf(buf, sizeof buf, "%s%.1f", omegas.empty() ? "" : "/", o);
     omegas += buf;
   }
-  std::fprintf(stderr, "%s%8.1fs  it %10lld  %7.0f it/s  best %s%s  omega %s  eta %.3f%s",
-               terminal_ ? "\r" : "", p.seconds, p.iteration, p.seconds > 0 ? p.iteration / p.seconds : 0.0,
+  std::fprintf(stderr, "%s%8.1fs  it %10lld  %7.0f it/s  best %s%s  omega %s  eta %.3f%s", terminal_ ? "\r" : "",
+               p.seconds, p.iteration, p.seconds > 0 ? p.iteration / p.seconds : 0.0,
                solver::formatCost(p.bestCost).c_str(), gap, omegas.c_str(), p.eta, terminal_ ? "\x1b[K" : "\n");
   std::fflush(stderr);
   drawn_ = true;

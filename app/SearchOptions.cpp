@@ -8,33 +8,53 @@
 namespace ails::app {
 
 void addSearchOptions(CLI::App& command, SearchOptions& o) {
-  command.add_option("--ruin", o.ruins,
-                     "Ruin heuristic, repeatable: a built-in (concentric, sequential; default: both, as AILS-II) "
-                     "or a .rh file, with parameter settings as FILE.rh:name=value,name=value")
+  command
+      .add_option("--ruin", o.ruins,
+                  "Ruin heuristic, repeatable: a built-in (concentric, sequential; default: both, as AILS-II) "
+                  "or a .rh file, with parameter settings as FILE.rh:name=value,name=value")
       ->group("Search");
-  command.add_option("--backend", o.backend, "How .rh heuristics run: auto (the JIT when built in), jit or interp")->capture_default_str()
+  command.add_option("--backend", o.backend, "How .rh heuristics run: auto (the JIT when built in), jit or interp")
+      ->capture_default_str()
       ->group("Search");
-  command.add_option("--fuel", o.fuel, "Loop iterations a .rh heuristic may run per call")->capture_default_str()
-      ->check(CLI::Range(1LL, 1LL << 50))->group("Search");
+  command.add_option("--fuel", o.fuel, "Loop iterations a .rh heuristic may run per call")
+      ->capture_default_str()
+      ->check(CLI::Range(1LL, 1LL << 50))
+      ->group("Search");
   command.add_flag("--no-round", o.noRound, "Real-valued EUC_2D distances instead of CVRPLIB's rounding")
       ->group("Search");
   auto& p = o.params;
-  command.add_option("--varphi", p.varphi, "Granular neighbourhood size")->capture_default_str()
-      ->check(CLI::Range(1, 1000))->group("AILS parameters");
+  command.add_option("--varphi", p.varphi, "Granular neighbourhood size")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000))
+      ->group("AILS parameters");
   command.add_option("--knn", p.knnSize, "Stored neighbour-list length (concentric ruin range)")
-      ->capture_default_str()->check(CLI::Range(1, 5000))->group("AILS parameters");
-  command.add_option("--gamma", p.gamma, "Iterations between omega and eta updates")->capture_default_str()
-      ->check(CLI::Range(1, 1000000))->group("AILS parameters");
-  command.add_option("--dmin", p.dMin, "Final reference distance")->capture_default_str()
-      ->check(CLI::PositiveNumber)->group("AILS parameters");
-  command.add_option("--dmax", p.dMax, "Initial reference distance and initial omega")->capture_default_str()
-      ->check(CLI::PositiveNumber)->group("AILS parameters");
-  command.add_option("--eta-min", p.etaMin, "Final acceptance weight eta")->capture_default_str()
-      ->check(CLI::Range(1e-9, 1.0))->group("AILS parameters");
-  command.add_option("--eta-max", p.etaMax, "Initial acceptance weight eta")->capture_default_str()
-      ->check(CLI::Range(1e-9, 1.0))->group("AILS parameters");
+      ->capture_default_str()
+      ->check(CLI::Range(1, 5000))
+      ->group("AILS parameters");
+  command.add_option("--gamma", p.gamma, "Iterations between omega and eta updates")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000))
+      ->group("AILS parameters");
+  command.add_option("--dmin", p.dMin, "Final reference distance")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->group("AILS parameters");
+  command.add_option("--dmax", p.dMax, "Initial reference distance and initial omega")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->group("AILS parameters");
+  command.add_option("--eta-min", p.etaMin, "Final acceptance weight eta")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-9, 1.0))
+      ->group("AILS parameters");
+  command.add_option("--eta-max", p.etaMax, "Initial acceptance weight eta")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-9, 1.0))
+      ->group("AILS parameters");
   command.add_option("--epsilon", p.epsilon, "Least improvement that counts as a new best")
-      ->capture_default_str()->check(CLI::NonNegativeNumber)->group("AILS parameters");
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber)
+      ->group("AILS parameters");
 }
 
 std::vector<std::unique_ptr<solver::RuinHeuristic>> makeRuins(const SearchOptions& options) {

@@ -23,16 +23,17 @@ CLI::App* addSolveCommand(CLI::App& app, SolveArgs& a) {
   cmd->add_option("instance", a.instance, "CVRPLIB .vrp file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--time", a.seconds, "Stop after this many seconds")->check(CLI::PositiveNumber)->group("Stopping");
   cmd->add_option("--iterations", a.iterations, "Stop after this many iterations (reproducible)")
-      ->check(CLI::PositiveNumber)->group("Stopping");
+      ->check(CLI::PositiveNumber)
+      ->group("Stopping");
   cmd->add_option("--target", a.target, "Stop once the cost is at or below this")->group("Stopping");
   cmd->footer(
       "With no --time or --iterations the run lasts n/10 seconds (n nodes), at least 5 s.\n"
       "The same --seed and --iterations give the identical solution.");
   cmd->add_option("--seed", a.seed, "Random seed")->capture_default_str();
-  cmd->add_option("--bks", a.bestKnown,
-                  "Best-known cost for gaps (default: bks.csv or a .sol beside the instance)");
+  cmd->add_option("--bks", a.bestKnown, "Best-known cost for gaps (default: bks.csv or a .sol beside the instance)");
   cmd->add_option("--out", a.out, "Write the solution as CVRPLIB .sol (default: print it on stdout)")->group("Output");
-  cmd->add_option("--trace", a.trace, "Write (seconds, iteration, best cost) at each improvement as CSV")->group("Output");
+  cmd->add_option("--trace", a.trace, "Write (seconds, iteration, best cost) at each improvement as CSV")
+      ->group("Output");
   cmd->add_option("--svg", a.svg, "Draw the routes of the best solution as SVG")->group("Output");
   cmd->add_flag("--json", a.json, "Print a JSON summary (with the routes) on stdout")->group("Output");
   cmd->add_flag("--quiet,-q", a.quiet, "No progress line")->group("Output");
@@ -91,8 +92,11 @@ int runSolve(const SolveArgs& a) {
                             {"faulted_calls", r.faults.faultedCalls},
                             {"last_fault", r.lastFault}});
     const auto& m = result.moves;
-    j["moves"] = {{"relocate", m.relocate}, {"swap", m.swap},          {"two_opt", m.twoOpt},
-                  {"two_opt_star", m.twoOptStar}, {"swap_star", m.swapStar}};
+    j["moves"] = {{"relocate", m.relocate},
+                  {"swap", m.swap},
+                  {"two_opt", m.twoOpt},
+                  {"two_opt_star", m.twoOptStar},
+                  {"swap_star", m.swapStar}};
     std::cout << j.dump() << '\n';
   } else if (a.out.empty()) {
     std::cout << solver::formatSolution(result.best, check.cost);
@@ -110,7 +114,8 @@ int runSolve(const SolveArgs& a) {
   }
   if (!a.quiet) {
     std::fprintf(stderr, "%s: cost %s", instance.name().c_str(), solver::formatCost(check.cost).c_str());
-    if (bks) std::fprintf(stderr, "  gap %.3f%% (BKS %s)", gapPercent(check.cost, *bks), solver::formatCost(*bks).c_str());
+    if (bks)
+      std::fprintf(stderr, "  gap %.3f%% (BKS %s)", gapPercent(check.cost, *bks), solver::formatCost(*bks).c_str());
     std::fprintf(stderr, "  routes %d  iterations %lld (%.0f/s)  time to best %.2fs of %.2fs  checked feasible\n",
                  check.routes, result.iterations, ips, result.secondsToBest, result.seconds);
   }

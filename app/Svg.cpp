@@ -21,10 +21,14 @@ std::string colour(int index) {
 std::string escape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -65,8 +69,8 @@ void writeRouteMap(const std::string& path, const solver::Instance& instance, co
   int r = 0;
   for (const auto& route : solution.routes) {
     if (route.empty()) continue;
-    svg << "<polyline fill='none' stroke='" << colour(r) << "' stroke-width='" << radius / 2 << "' points='"
-        << px(0) << ',' << py(0);
+    svg << "<polyline fill='none' stroke='" << colour(r) << "' stroke-width='" << radius / 2 << "' points='" << px(0)
+        << ',' << py(0);
     for (int c : route) svg << ' ' << px(c) << ',' << py(c);
     svg << ' ' << px(0) << ',' << py(0) << "'/>\n";
     for (int c : route)
@@ -97,27 +101,26 @@ void writeCurves(const std::string& path, const std::vector<Curve>& curves, cons
       << "' height='" << height << "' font-family='sans-serif' font-size='12'>\n"
       << "<rect width='100%' height='100%' fill='white'/>\n<text x='" << left << "' y='22' font-size='16'>"
       << escape(title) << "</text>\n";
-  svg << "<line x1='" << left << "' y1='" << height - bottom << "' x2='" << width - right << "' y2='"
-      << height - bottom << "' stroke='black'/>\n<line x1='" << left << "' y1='" << top << "' x2='" << left
-      << "' y2='" << height - bottom << "' stroke='black'/>\n";
+  svg << "<line x1='" << left << "' y1='" << height - bottom << "' x2='" << width - right << "' y2='" << height - bottom
+      << "' stroke='black'/>\n<line x1='" << left << "' y1='" << top << "' x2='" << left << "' y2='" << height - bottom
+      << "' stroke='black'/>\n";
   for (int t = 0; t <= 4; ++t) {
     const double x = minX + (maxX - minX) * t / 4, y = minY + (maxY - minY) * t / 4;
     svg << "<text x='" << px(x) << "' y='" << height - bottom + 16 << "' text-anchor='middle'>" << tick(x)
-        << "</text>\n<text x='" << left - 6 << "' y='" << py(y) + 4 << "' text-anchor='end'>" << tick(y)
-        << "</text>\n"
+        << "</text>\n<text x='" << left - 6 << "' y='" << py(y) + 4 << "' text-anchor='end'>" << tick(y) << "</text>\n"
         << "<line x1='" << left << "' y1='" << py(y) << "' x2='" << width - right << "' y2='" << py(y)
         << "' stroke='#ddd'/>\n";
   }
   svg << "<text x='" << (left + width - right) / 2 << "' y='" << height - 12 << "' text-anchor='middle'>"
-      << escape(xLabel) << "</text>\n<text x='16' y='" << (top + height - bottom) / 2
-      << "' transform='rotate(-90 16 " << (top + height - bottom) / 2 << ")' text-anchor='middle'>"
-      << escape(yLabel) << "</text>\n";
+      << escape(xLabel) << "</text>\n<text x='16' y='" << (top + height - bottom) / 2 << "' transform='rotate(-90 16 "
+      << (top + height - bottom) / 2 << ")' text-anchor='middle'>" << escape(yLabel) << "</text>\n";
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const auto& c = curves[i];
     if (c.points.empty()) continue;
     if (c.dots) {
       for (auto [x, y] : c.points)
-        svg << "<circle cx='" << px(x) << "' cy='" << py(y) << "' r='2.5' fill='" << colour(static_cast<int>(i)) << "'/>\n";
+        svg << "<circle cx='" << px(x) << "' cy='" << py(y) << "' r='2.5' fill='" << colour(static_cast<int>(i))
+            << "'/>\n";
     } else {
       svg << "<polyline fill='none' stroke-width='1.6' stroke='" << colour(static_cast<int>(i)) << "' points='";
       for (std::size_t k = 0; k < c.points.size(); ++k) {

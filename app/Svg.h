@@ -16,7 +16,7 @@ void writeRouteMap(const std::string& path, const solver::Instance& instance, co
 struct Curve {
   std::string label;
   std::vector<std::pair<double, double>> points;  // (x, y), x increasing
-  bool dots = false;  // points only, not a step line
+  bool dots = false;                              // points only, not a step line
 };
 // A step plot of each curve (the value holds until the next point), or its dots.
 void writeCurves(const std::string& path, const std::vector<Curve>& curves, const std::string& title,

@@ -26,9 +26,9 @@ namespace ails::evolve {
 namespace {
 
 struct Recorded {
-  std::map<long long, std::string> sources;                     // candidate -> source
-  std::map<std::pair<long long, int>, JobResult> runs;          // (candidate, job) -> result
-  std::map<int, double> meanSeconds;                             // job -> mean duration
+  std::map<long long, std::string> sources;             // candidate -> source
+  std::map<std::pair<long long, int>, JobResult> runs;  // (candidate, job) -> result
+  std::map<int, double> meanSeconds;                    // job -> mean duration
 };
 
 Recorded load(const Archive& archive) {
@@ -68,8 +68,10 @@ class SimulatedRunner final : public JobRunner {
       const EvaluationTask& t = running_.top().task;
       const auto it = recorded_.runs.find({t.candidate, t.job});
       JobResult result;
-      if (it != recorded_.runs.end()) result = it->second;
-      else result.error = "not recorded";  // a verdict that needs it would make the candidate faulty: counted below
+      if (it != recorded_.runs.end())
+        result = it->second;
+      else
+        result.error = "not recorded";  // a verdict that needs it would make the candidate faulty: counted below
       out.finished.push_back({t.candidate, t.job, result});
       running_.pop();
     }
@@ -102,12 +104,16 @@ int simulate(const std::string& recordedPath, int generations, const std::vector
   double recordedRunSeconds = 0;
   for (const auto& [key, r] : recorded.runs) recordedRunSeconds += timeScale * r.seconds;
   std::printf("recorded run %s: generations 0-%d replayed, mean run %.2f s (recorded durations x %.2f)\n\n",
-              recordedPath.c_str(), config.generations, recordedRunSeconds / static_cast<double>(recorded.runs.size()), timeScale);
-  std::printf("| slots | evaluation span (simulated) | coordinator (real) | total | speed-up | slot use | runs made | not needed | coordinator CPU per run | slots one coordinator feeds |\n");
+              recordedPath.c_str(), config.generations, recordedRunSeconds / static_cast<double>(recorded.runs.size()),
+              timeScale);
+  std::printf(
+      "| slots | evaluation span (simulated) | coordinator (real) | total | speed-up | slot use | runs made | not "
+      "needed | coordinator CPU per run | slots one coordinator feeds |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   double firstTotal = 0;
   for (int slots : slotCounts) {
-    const std::string path = (std::filesystem::temp_directory_path() / ("ails-scaling-" + std::to_string(slots) + ".sqlite")).string();
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("ails-scaling-" + std::to_string(slots) + ".sqlite")).string();
     for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
     Archive archive = Archive::create(path, toJson(config));
     OfflineGenerator generator;
@@ -131,11 +137,12 @@ int simulate(const std::string& recordedPath, int generations, const std::vector
     const double total = span + real;  // as if the coordinator's work never overlapped the runs
     if (firstTotal == 0) firstTotal = total;
     const double perRun = s.loopCpuSeconds / static_cast<double>(std::max<long long>(1, s.runsMade));
-    std::printf("| %d | %.0f s | %.0f s (%.0f s CPU) | %.0f s | %.1fx | %.0f %% | %lld | %lld (%.0f %%) | %.0f us | %.0f |\n", slots, span,
-                real, cpu, total, firstTotal / total,
-                100.0 * runner->busySeconds() / (slots * std::max(span, 1e-9)), s.runsMade, s.runsNotNeeded,
-                100.0 * static_cast<double>(s.runsNotNeeded) / static_cast<double>(std::max<long long>(1, s.runsMade)),
-                1e6 * perRun, (recordedRunSeconds / static_cast<double>(recorded.runs.size())) / perRun);
+    std::printf(
+        "| %d | %.0f s | %.0f s (%.0f s CPU) | %.0f s | %.1fx | %.0f %% | %lld | %lld (%.0f %%) | %.0f us | %.0f |\n",
+        slots, span, real, cpu, total, firstTotal / total,
+        100.0 * runner->busySeconds() / (slots * std::max(span, 1e-9)), s.runsMade, s.runsNotNeeded,
+        100.0 * static_cast<double>(s.runsNotNeeded) / static_cast<double>(std::max<long long>(1, s.runsMade)),
+        1e6 * perRun, (recordedRunSeconds / static_cast<double>(recorded.runs.size())) / perRun);
     std::fflush(stdout);
   }
   return 0;
@@ -153,7 +160,8 @@ int main(int argc, char** argv) {
   app.add_option("--generations", generations, "Replay generations 0..N only");
   app.add_option("--slots", slots, "Slot counts to simulate")->delimiter(',');
   double timeScale = 1;
-  app.add_option("--time-scale", timeScale, "Multiply the recorded run durations (e.g. to stand for a longer iteration budget)")
+  app.add_option("--time-scale", timeScale,
+                 "Multiply the recorded run durations (e.g. to stand for a longer iteration budget)")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {

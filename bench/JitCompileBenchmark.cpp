@@ -3,14 +3,14 @@
 //
 //   ./build/bin/jit_compile_benchmark [ROUNDS]   (default 1000 heuristics)
 
-#include "loader/ProgramLoader.h"
 #include "jit/Jit.h"
+#include "loader/ProgramLoader.h"
 
 #include <algorithm>
-#include <stdexcept>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 

@@ -35,7 +35,8 @@ enum class Kind { Builtin, Jit, Interpreter };
 std::unique_ptr<solver::RuinHeuristic> make(const std::string& heuristic, Kind kind) {
   if (kind == Kind::Builtin) return solver::makeBuiltinRuin(heuristic);
   return loader::loadDslRuin(std::string(AILS_SOURCE_DIR) + "/heuristics/" + heuristic + ".rh",
-                          kind == Kind::Jit ? loader::Backend::Jit : loader::Backend::Interpreter, dsl::kDefaultFuel);
+                             kind == Kind::Jit ? loader::Backend::Jit : loader::Backend::Interpreter,
+                             dsl::kDefaultFuel);
 }
 
 void ruinCall(benchmark::State& bench, const std::string& instance, const std::string& heuristic, Kind kind) {
@@ -56,12 +57,15 @@ void ruinCall(benchmark::State& bench, const std::string& instance, const std::s
 void registerAll() {
   for (const char* instance : {"X/X-n1001-k43.vrp", "AGS/Antwerp1.vrp"})
     for (const char* heuristic : {"concentric", "sequential"})
-      for (const auto& [kind, label] : {std::pair{Kind::Builtin, "cpp"}, std::pair{Kind::Jit, "jit"},
-                                        std::pair{Kind::Interpreter, "interp"}}) {
+      for (const auto& [kind, label] :
+           {std::pair{Kind::Builtin, "cpp"}, std::pair{Kind::Jit, "jit"}, std::pair{Kind::Interpreter, "interp"}}) {
         const std::string name = std::string(heuristic) + "/" + label + "/" +
                                  std::string(instance).substr(std::string(instance).find('/') + 1);
         benchmark::RegisterBenchmark(name.c_str(), ruinCall, std::string(instance), std::string(heuristic), kind)
-            ->Arg(10)->Arg(30)->Arg(60)->Unit(benchmark::kNanosecond);
+            ->Arg(10)
+            ->Arg(30)
+            ->Arg(60)
+            ->Unit(benchmark::kNanosecond);
       }
 }
 

@@ -21,16 +21,29 @@ struct Expr;
 using ExprPtr = std::unique_ptr<Expr>;
 
 struct Expr {
-  enum class Kind { IntLiteral, FloatLiteral, BoolLiteral, Variable, Call, Index, Negate, Not, Binary, And, Or, ToFloat };
+  enum class Kind {
+    IntLiteral,
+    FloatLiteral,
+    BoolLiteral,
+    Variable,
+    Call,
+    Index,
+    Negate,
+    Not,
+    Binary,
+    And,
+    Or,
+    ToFloat
+  };
   Kind kind;
   SourceRange range;
   std::int64_t intValue = 0;
   double floatValue = 0.0;
   bool boolValue = false;
-  std::string name;                // Variable, Call
-  TokenKind op = TokenKind::End;   // Binary: + - * / % == != < <= > >=
-  std::vector<ExprPtr> args;       // Call arguments; Index: {array, index}; operands
-  int height = 1;                  // of this subtree, bounded by the parser
+  std::string name;               // Variable, Call
+  TokenKind op = TokenKind::End;  // Binary: + - * / % == != < <= > >=
+  std::vector<ExprPtr> args;      // Call arguments; Index: {array, index}; operands
+  int height = 1;                 // of this subtree, bounded by the parser
 
   // Set by the checker.
   Type type = Type::Error;
@@ -50,7 +63,7 @@ struct Stmt {
   enum class Kind { Let, Assign, IndexAssign, Call, If, While, For, Break, Continue, Return };
   Kind kind;
   SourceRange range;
-  std::string name;               // Let, Assign, IndexAssign, For: the variable
+  std::string name;  // Let, Assign, IndexAssign, For: the variable
   SourceRange nameRange;
   TokenKind op = TokenKind::Assign;  // Assign, IndexAssign: = += -= *= /=
   ExprPtr value;                  // Let, Assign, IndexAssign: the right side; Call: the call; If, While: the condition
@@ -62,8 +75,8 @@ struct Stmt {
   SourceRange loopRange;
 
   // Set by the checker.
-  int slot = -1;                  // Let, Assign, IndexAssign (the array), For (the loop variable)
-  int site = -1;                  // For, While: fuel; IndexAssign: index check
+  int slot = -1;  // Let, Assign, IndexAssign (the array), For (the loop variable)
+  int site = -1;  // For, While: fuel; IndexAssign: index check
   LoopSource loopSource{};
 };
 
@@ -82,9 +95,9 @@ struct Program {
   Block body;
 
   // Set by the checker.
-  std::vector<Type> slotTypes;      // slot 0 is omega, then the params, then locals
-  std::vector<SourceRange> sites;   // where each runtime check is
-  int numArrays = 0;                // array variables get array indices in declaration order
+  std::vector<Type> slotTypes;        // slot 0 is omega, then the params, then locals
+  std::vector<SourceRange> sites;     // where each runtime check is
+  int numArrays = 0;                  // array variables get array indices in declaration order
   std::vector<int> arrayIndexOfSlot;  // -1 for non-array slots
 };
 

@@ -19,6 +19,8 @@ const BuiltinParam kFloat = exact(Type::Float);
 const std::vector<Builtin>& builtins() {
   using B = BuiltinId;
   using T = Type;
+  // One built-in per row, so that the table reads as one.
+  // clang-format off
   static const std::vector<Builtin> table = {
       {"num_customers", B::NumCustomers, {}, T::Int, "num_customers() -> int", "number of customers n (ids 1..n)"},
       {"num_routes", B::NumRoutes, {}, T::Int, "num_routes() -> int", "number of routes in the current solution"},
@@ -82,6 +84,7 @@ const std::vector<Builtin>& builtins() {
        "an array with one element per node (indices 0..n, by customer or int), every element init; "
        "only at the top level of the heuristic, at most 8 arrays (fault R2 on an index out of range)"},
   };
+  // clang-format on
   return table;
 }
 
@@ -98,10 +101,16 @@ const Builtin& builtin(BuiltinId id) {
 
 const std::vector<LoopSourceInfo>& loopSources() {
   static const std::vector<LoopSourceInfo> table = {
-      {"neighbours", {Type::Customer}, Type::Customer, "for c in neighbours(x: customer)",
+      {"neighbours",
+       {Type::Customer},
+       Type::Customer,
+       "for c in neighbours(x: customer)",
        "the customers nearest to x, nearest first (num_neighbours() of them)"},
       {"customers", {}, Type::Customer, "for c in customers()", "every customer, by id 1..n"},
-      {"route_customers", {Type::Route}, Type::Customer, "for c in route_customers(r: route)",
+      {"route_customers",
+       {Type::Route},
+       Type::Customer,
+       "for c in route_customers(r: route)",
        "the customers of route r from first to last"},
       {"range", {Type::Int, Type::Int}, Type::Int, "for i in range(lo: int, hi: int)", "lo, lo+1, ..., hi-1"},
   };

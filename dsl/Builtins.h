@@ -13,14 +13,50 @@ namespace ails::dsl {
 
 enum class BuiltinId : std::uint8_t {
   // the instance and the current solution
-  NumCustomers, NumRoutes, Capacity, Dist, Demand, X, Y, Depot, IsDepot, RouteOf, Next, Prev, First,
-  RouteLoad, RouteSize, AvgRouteSize, Neighbour, NumNeighbours,
+  NumCustomers,
+  NumRoutes,
+  Capacity,
+  Dist,
+  Demand,
+  X,
+  Y,
+  Depot,
+  IsDepot,
+  RouteOf,
+  Next,
+  Prev,
+  First,
+  RouteLoad,
+  RouteSize,
+  AvgRouteSize,
+  Neighbour,
+  NumNeighbours,
   // the solver's random stream
-  RandomCustomer, RandomInt, RandomFloat, RandomRoute,
+  RandomCustomer,
+  RandomInt,
+  RandomFloat,
+  RandomRoute,
   // the selection
-  Select, Selected, Count, Offer, SelectBest,
+  Select,
+  Selected,
+  Count,
+  Offer,
+  SelectBest,
   // math and conversions
-  Min, Max, Abs, Sqrt, Exp, Log, Pow, Floor, Ceil, Atan2, ToInt, ToFloat, ToCustomer, ToRoute,
+  Min,
+  Max,
+  Abs,
+  Sqrt,
+  Exp,
+  Log,
+  Pow,
+  Floor,
+  Ceil,
+  Atan2,
+  ToInt,
+  ToFloat,
+  ToCustomer,
+  ToRoute,
   // storage
   Array,
 };
@@ -42,7 +78,7 @@ struct Builtin {
   std::string_view name;
   BuiltinId id;
   std::vector<BuiltinParam> params;
-  Type result;  // for Number-kind built-ins: the result when any argument is a float
+  Type result;                 // for Number-kind built-ins: the result when any argument is a float
   std::string_view signature;  // as the language reference shows it
   std::string_view doc;
 };

@@ -103,7 +103,8 @@ class Checker {
         const Type type = expr(*s.value);
         if (type == Type::Void) error("E306", s.value->range, "this call gives no value to store");
         if (scopes_.back().count(s.name))
-          error("E308", s.nameRange, "'" + s.name + "' is already declared in this block; assign with '" + s.name + " = ...'");
+          error("E308", s.nameRange,
+                "'" + s.name + "' is already declared in this block; assign with '" + s.name + " = ...'");
         s.slot = declare(s.name, type == Type::Void ? Type::Error : type, false, "");
         break;
       }
@@ -126,8 +127,9 @@ class Checker {
       case Stmt::Kind::Break:
       case Stmt::Kind::Continue:
         if (loopDepth_ == 0)
-          error("E309", s.range, std::string(s.kind == Stmt::Kind::Break ? "'break'" : "'continue'") +
-                                     " outside a loop (use 'return' to end the heuristic)");
+          error("E309", s.range,
+                std::string(s.kind == Stmt::Kind::Break ? "'break'" : "'continue'") +
+                    " outside a loop (use 'return' to end the heuristic)");
         break;
       case Stmt::Kind::Return: break;
     }
@@ -136,7 +138,7 @@ class Checker {
   const Variable* assignable(const Stmt& s) {
     const Variable* v = lookup(s.name);
     if (!v) {
-      error("E301", s.nameRange, "unknown variable '" + s.name + "'; declare it first with 'let " + s.name + " = ...'" );
+      error("E301", s.nameRange, "unknown variable '" + s.name + "'; declare it first with 'let " + s.name + " = ...'");
       return nullptr;
     }
     if (v->readOnly) {
@@ -193,7 +195,9 @@ class Checker {
     if (!convertible(s.value, value, target))
       error("E307", s.value->range,
             "cannot store " + withArticle(value) + " in '" + s.name + "', which holds " + withArticle(target) +
-                (target == Type::Int && value == Type::Float ? " (use int(...) to truncate, or declare it with a float value such as 0.0)" : ""));
+                (target == Type::Int && value == Type::Float
+                     ? " (use int(...) to truncate, or declare it with a float value such as 0.0)"
+                     : ""));
   }
 
   void indexAssign(Stmt& s) {
@@ -229,8 +233,8 @@ class Checker {
 
   void forLoop(Stmt& s) {
     const auto& sources = loopSources();
-    const auto source = std::find_if(sources.begin(), sources.end(),
-                                     [&](const LoopSourceInfo& l) { return l.name == s.loopFunction; });
+    const auto source =
+        std::find_if(sources.begin(), sources.end(), [&](const LoopSourceInfo& l) { return l.name == s.loopFunction; });
     std::vector<Type> argTypes;
     for (auto& a : s.loopArgs) argTypes.push_back(expr(*a));
     Type element = Type::Error;
@@ -238,19 +242,23 @@ class Checker {
       std::vector<std::string_view> names;
       for (const auto& l : sources) names.push_back(l.name);
       error("E302", s.loopRange,
-            "a loop cannot run over '" + s.loopFunction + "(...)'; it runs over neighbours(c), customers(), "
-            "route_customers(r) or range(lo, hi)" + suggestion(s.loopFunction, names));
+            "a loop cannot run over '" + s.loopFunction +
+                "(...)'; it runs over neighbours(c), customers(), "
+                "route_customers(r) or range(lo, hi)" +
+                suggestion(s.loopFunction, names));
     } else {
       s.loopSource = static_cast<LoopSource>(source - sources.begin());
       element = source->element;
       if (argTypes.size() != source->params.size()) {
-        error("E303", s.loopRange, std::string(source->name) + "(...) takes " + std::to_string(source->params.size()) + " argument(s), not " +
-                                       std::to_string(argTypes.size()));
+        error("E303", s.loopRange,
+              std::string(source->name) + "(...) takes " + std::to_string(source->params.size()) +
+                  " argument(s), not " + std::to_string(argTypes.size()));
       } else {
         for (std::size_t i = 0; i < argTypes.size(); ++i)
           if (!convertible(s.loopArgs[i], argTypes[i], source->params[i]))
-            error("E304", s.loopArgs[i]->range, std::string(source->name) + " wants " +
-                                                    withArticle(source->params[i]) + " here, not " + withArticle(argTypes[i]));
+            error("E304", s.loopArgs[i]->range,
+                  std::string(source->name) + " wants " + withArticle(source->params[i]) + " here, not " +
+                      withArticle(argTypes[i]));
       }
     }
     s.site = newSite(s.loopRange);
@@ -292,8 +300,11 @@ class Checker {
         for (auto& a : e.args) {
           const Type t = expr(*a);
           if (t != Type::Error && t != Type::Bool) {
-            error("E307", a->range, std::string(e.kind == Expr::Kind::Not ? "'not'" : e.kind == Expr::Kind::And ? "'and'" : "'or'") +
-                                        " needs a bool, not " + withArticle(t));
+            error("E307", a->range,
+                  std::string(e.kind == Expr::Kind::Not   ? "'not'"
+                              : e.kind == Expr::Kind::And ? "'and'"
+                                                          : "'or'") +
+                      " needs a bool, not " + withArticle(t));
             ok = false;
           }
         }
@@ -352,7 +363,8 @@ class Checker {
     Type right = expr(*e.args[1]);
     if (left == Type::Error || right == Type::Error) return Type::Error;
     const bool comparison = e.op == TokenKind::Equal || e.op == TokenKind::NotEqual || e.op == TokenKind::Less ||
-                            e.op == TokenKind::LessEqual || e.op == TokenKind::Greater || e.op == TokenKind::GreaterEqual;
+                            e.op == TokenKind::LessEqual || e.op == TokenKind::Greater ||
+                            e.op == TokenKind::GreaterEqual;
     const bool equality = e.op == TokenKind::Equal || e.op == TokenKind::NotEqual;
     if (isNumeric(left) && isNumeric(right)) {
       if (left != right) {
@@ -373,8 +385,9 @@ class Checker {
     std::string hint;
     if (left == Type::Customer || right == Type::Customer || left == Type::Route || right == Type::Route)
       hint = " (customers and routes are compared with == and !=; int(c) gives the id)";
-    error("E307", e.range, std::string("cannot apply ") + spelling(e.op) + " to " + withArticle(left) + " and " +
-                               withArticle(right) + hint);
+    error("E307", e.range,
+          std::string("cannot apply ") + spelling(e.op) + " to " + withArticle(left) + " and " + withArticle(right) +
+              hint);
     return Type::Error;
   }
 
@@ -395,8 +408,9 @@ class Checker {
     }
     e.builtin = b->id;
     if (argTypes.size() != b->params.size()) {
-      error("E303", e.range, std::string(b->signature) + " takes " + std::to_string(b->params.size()) +
-                                 " argument(s), not " + std::to_string(argTypes.size()));
+      error("E303", e.range,
+            std::string(b->signature) + " takes " + std::to_string(b->params.size()) + " argument(s), not " +
+                std::to_string(argTypes.size()));
       return Type::Error;
     }
     bool ok = true;
@@ -411,18 +425,22 @@ class Checker {
       bool fits = false;
       switch (p.kind) {
         case ParamKind::Exact: fits = convertible(e.args[i], have, p.type); break;
-        case ParamKind::Number: fits = isNumeric(have); anyFloat |= have == Type::Float; break;
+        case ParamKind::Number:
+          fits = isNumeric(have);
+          anyFloat |= have == Type::Float;
+          break;
         case ParamKind::Scalar: fits = have != Type::Void && !isArray(have); break;
         case ParamKind::Element: fits = have == Type::Int || have == Type::Float || have == Type::Bool; break;
       }
       if (!fits) {
-        const std::string want = p.kind == ParamKind::Exact ? withArticle(p.type)
+        const std::string want = p.kind == ParamKind::Exact    ? withArticle(p.type)
                                  : p.kind == ParamKind::Number ? "a number"
-                                 : "an int, float or bool";
+                                                               : "an int, float or bool";
         std::string hint;
         if (have == Type::Int && p.type == Type::Customer) hint = " (customer(i) converts an id)";
-        error("E304", e.args[i]->range, std::string("argument ") + std::to_string(i + 1) + " of " + std::string(b->signature) +
-                                            " is " + withArticle(have) + ", not " + want + hint);
+        error("E304", e.args[i]->range,
+              std::string("argument ") + std::to_string(i + 1) + " of " + std::string(b->signature) + " is " +
+                  withArticle(have) + ", not " + want + hint);
         ok = false;
       }
     }
@@ -446,9 +464,7 @@ class Checker {
       case BuiltinId::RandomInt:
       case BuiltinId::Offer:
       case BuiltinId::ToCustomer:
-      case BuiltinId::ToRoute:
-        e.site = newSite(e.range);
-        return b->result;
+      case BuiltinId::ToRoute: e.site = newSite(e.range); return b->result;
       default: return b->result;
     }
   }

@@ -49,9 +49,14 @@ std::string renderJson(const SourceFile& file, const std::vector<Diagnostic>& di
   for (const auto& d : diagnostics) {
     const LineColumn begin = file.locate(d.range.begin);
     const LineColumn end = file.locate(d.range.end);
-    list.push_back({{"file", file.name()}, {"line", begin.line}, {"column", begin.column},
-                    {"end_line", end.line}, {"end_column", end.column}, {"code", d.code},
-                    {"severity", "error"}, {"message", d.message}});
+    list.push_back({{"file", file.name()},
+                    {"line", begin.line},
+                    {"column", begin.column},
+                    {"end_line", end.line},
+                    {"end_column", end.column},
+                    {"code", d.code},
+                    {"severity", "error"},
+                    {"message", d.message}});
   }
   return list.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }

@@ -13,8 +13,12 @@ static_assert(kMaxArrays <= static_cast<int>(std::size(RhContext{}.arrays)),
 
 DslRuin::DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code,
                  std::vector<double> params, std::int64_t fuel, std::string label)
-    : program_(std::move(program)), code_(std::move(code)), params_(std::move(params)), fuel_(fuel),
-      label_(std::move(label)), native_(code_->nativeEntry()) {}
+    : program_(std::move(program)),
+      code_(std::move(code)),
+      params_(std::move(params)),
+      fuel_(fuel),
+      label_(std::move(label)),
+      native_(code_->nativeEntry()) {}
 
 // The parts of the context that depend only on the instance and its
 // neighbour lists, set when they change (once per run in practice).

@@ -27,12 +27,11 @@ struct RunOutcome {
 class DslRuin : public solver::RuinHeuristic {
  public:
   // `params` holds one value per declared parameter, in declaration order.
-  DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code,
-          std::vector<double> params, std::int64_t fuel, std::string label);
+  DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code, std::vector<double> params,
+          std::int64_t fuel, std::string label);
 
   std::string name() const override { return label_; }
-  int select(const solver::SolutionView& view, int omega, solver::Random& random,
-             std::vector<int>& selected) override;
+  int select(const solver::SolutionView& view, int omega, solver::Random& random, std::vector<int>& selected) override;
   std::string lastFault() const override;
 
   const RunOutcome& lastOutcome() const { return last_; }

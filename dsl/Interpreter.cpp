@@ -14,8 +14,16 @@ union Value {
   std::int64_t i;
   double f;
 };
-Value ofInt(std::int64_t v) { Value x; x.i = v; return x; }
-Value ofFloat(double v) { Value x; x.f = v; return x; }
+Value ofInt(std::int64_t v) {
+  Value x;
+  x.i = v;
+  return x;
+}
+Value ofFloat(double v) {
+  Value x;
+  x.f = v;
+  return x;
+}
 
 enum class Flow { Normal, Break, Continue, Return, Fault };
 
@@ -95,9 +103,7 @@ class Run {
         *cell = static_cast<std::uint64_t>(result.i);
         return Flow::Normal;
       }
-      case Stmt::Kind::Call:
-        eval(*s.value);
-        return failed() ? Flow::Fault : Flow::Normal;
+      case Stmt::Kind::Call: eval(*s.value); return failed() ? Flow::Fault : Flow::Normal;
       case Stmt::Kind::If: {
         const Value c = eval(*s.value);
         if (failed()) return Flow::Fault;
@@ -231,7 +237,8 @@ class Run {
       case Expr::Kind::ToFloat: return ofFloat(static_cast<double>(eval(*e.args[0]).i));
       case Expr::Kind::Negate: {
         const Value v = eval(*e.args[0]);
-        return e.type == Type::Float ? ofFloat(-v.f) : ofInt(static_cast<std::int64_t>(0ULL - static_cast<std::uint64_t>(v.i)));
+        return e.type == Type::Float ? ofFloat(-v.f)
+                                     : ofInt(static_cast<std::int64_t>(0ULL - static_cast<std::uint64_t>(v.i)));
       }
       case Expr::Kind::Not: return ofInt(!eval(*e.args[0]).i);
       case Expr::Kind::And: {
@@ -318,13 +325,12 @@ class Run {
       case BuiltinId::Count: return ofInt(c.count);
       case BuiltinId::Offer: ails_rh_offer(&c, a.i, b.f, e.site); return ofInt(0);
       case BuiltinId::SelectBest: return ofInt(ails_rh_select_best(&c, a.i));
-      case BuiltinId::Min:
-        return e.type == Type::Float ? ofFloat(floatMin(a.f, b.f)) : ofInt(std::min(a.i, b.i));
-      case BuiltinId::Max:
-        return e.type == Type::Float ? ofFloat(floatMax(a.f, b.f)) : ofInt(std::max(a.i, b.i));
+      case BuiltinId::Min: return e.type == Type::Float ? ofFloat(floatMin(a.f, b.f)) : ofInt(std::min(a.i, b.i));
+      case BuiltinId::Max: return e.type == Type::Float ? ofFloat(floatMax(a.f, b.f)) : ofInt(std::max(a.i, b.i));
       case BuiltinId::Abs:
-        return e.type == Type::Float ? ofFloat(std::fabs(a.f))
-                                     : ofInt(a.i < 0 ? static_cast<std::int64_t>(0ULL - static_cast<std::uint64_t>(a.i)) : a.i);
+        return e.type == Type::Float
+                   ? ofFloat(std::fabs(a.f))
+                   : ofInt(a.i < 0 ? static_cast<std::int64_t>(0ULL - static_cast<std::uint64_t>(a.i)) : a.i);
       case BuiltinId::Sqrt: return ofFloat(std::sqrt(a.f));
       case BuiltinId::Exp: return ofFloat(ails_rh_exp(a.f));
       case BuiltinId::Log: return ofFloat(ails_rh_log(a.f));

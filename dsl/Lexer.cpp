@@ -62,11 +62,11 @@ const char* spelling(TokenKind kind) {
 namespace {
 
 const std::unordered_map<std::string_view, TokenKind> kKeywords = {
-    {"ruin", TokenKind::Ruin},   {"let", TokenKind::Let},       {"if", TokenKind::If},
-    {"else", TokenKind::Else},   {"while", TokenKind::While},   {"for", TokenKind::For},
-    {"in", TokenKind::In},       {"break", TokenKind::Break},   {"continue", TokenKind::Continue},
+    {"ruin", TokenKind::Ruin},     {"let", TokenKind::Let},     {"if", TokenKind::If},
+    {"else", TokenKind::Else},     {"while", TokenKind::While}, {"for", TokenKind::For},
+    {"in", TokenKind::In},         {"break", TokenKind::Break}, {"continue", TokenKind::Continue},
     {"return", TokenKind::Return}, {"and", TokenKind::And},     {"or", TokenKind::Or},
-    {"not", TokenKind::Not},     {"true", TokenKind::True},     {"false", TokenKind::False},
+    {"not", TokenKind::Not},       {"true", TokenKind::True},   {"false", TokenKind::False},
 };
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
@@ -81,10 +81,17 @@ std::size_t utf8Length(std::string_view s, std::size_t i) {
   if (c < 0x80) return 1;
   std::size_t n;
   std::uint32_t cp;
-  if ((c & 0xE0) == 0xC0) { n = 2; cp = c & 0x1F; }
-  else if ((c & 0xF0) == 0xE0) { n = 3; cp = c & 0x0F; }
-  else if ((c & 0xF8) == 0xF0) { n = 4; cp = c & 0x07; }
-  else return 0;
+  if ((c & 0xE0) == 0xC0) {
+    n = 2;
+    cp = c & 0x1F;
+  } else if ((c & 0xF0) == 0xE0) {
+    n = 3;
+    cp = c & 0x0F;
+  } else if ((c & 0xF8) == 0xF0) {
+    n = 4;
+    cp = c & 0x07;
+  } else
+    return 0;
   if (i + n > s.size()) return 0;
   for (std::size_t k = 1; k < n; ++k) {
     if ((b(k) & 0xC0) != 0x80) return 0;

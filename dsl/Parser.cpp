@@ -40,9 +40,7 @@ class Parser {
   }
 
  private:
-  const Token& peek(int ahead = 0) const {
-    return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)];
-  }
+  const Token& peek(int ahead = 0) const { return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)]; }
   bool at(TokenKind kind) const { return peek().kind == kind; }
   const Token& advance() {
     const Token& t = peek();
@@ -97,9 +95,12 @@ class Parser {
       param.name = name.text;
       expect(TokenKind::Colon, "a parameter is written 'name: float = 2.0'");
       const Token& type = expect(TokenKind::Ident, "a parameter type: int or float");
-      if (type.text == "int") param.type = Type::Int;
-      else if (type.text == "float") param.type = Type::Float;
-      else error(type.range, "a parameter's type is int or float, not '" + type.text + "'");
+      if (type.text == "int")
+        param.type = Type::Int;
+      else if (type.text == "float")
+        param.type = Type::Float;
+      else
+        error(type.range, "a parameter's type is int or float, not '" + type.text + "'");
       expect(TokenKind::Assign, "every parameter needs a default value, as in 'step: float = 2.0'");
       const bool negative = accept(TokenKind::Minus);
       if (!at(TokenKind::Int) && !at(TokenKind::Float))
@@ -142,11 +143,8 @@ class Parser {
         case TokenKind::For:
         case TokenKind::Break:
         case TokenKind::Continue:
-        case TokenKind::Return:
-          return;
-        case TokenKind::Semicolon:
-          advance();
-          return;
+        case TokenKind::Return: return;
+        case TokenKind::Semicolon: advance(); return;
         case TokenKind::LBrace: {
           // Skip a whole nested block so that its '}' does not end ours.
           int open = 0;
@@ -157,8 +155,7 @@ class Parser {
           } while (open > 0 && !at(TokenKind::End));
           return;
         }
-        default:
-          advance();
+        default: advance();
       }
     }
   }
@@ -182,8 +179,14 @@ class Parser {
       case TokenKind::If: s = ifStatement(); break;
       case TokenKind::While: s = whileStatement(); break;
       case TokenKind::For: s = forStatement(); break;
-      case TokenKind::Break: advance(); s = make(Stmt::Kind::Break, start); break;
-      case TokenKind::Continue: advance(); s = make(Stmt::Kind::Continue, start); break;
+      case TokenKind::Break:
+        advance();
+        s = make(Stmt::Kind::Break, start);
+        break;
+      case TokenKind::Continue:
+        advance();
+        s = make(Stmt::Kind::Continue, start);
+        break;
       case TokenKind::Return:
         advance();
         s = make(Stmt::Kind::Return, start);
@@ -276,8 +279,8 @@ class Parser {
     s->name = name.text;
     s->nameRange = name.range;
     expect(TokenKind::In, "a loop reads 'for c in neighbours(x) { ... }'");
-    const Token& source = expect(TokenKind::Ident,
-                                 "a loop runs over neighbours(c), customers(), route_customers(r) or range(a, b)");
+    const Token& source =
+        expect(TokenKind::Ident, "a loop runs over neighbours(c), customers(), route_customers(r) or range(a, b)");
     s->loopFunction = source.text;
     const SourceRange sourceStart = source.range;
     if (!at(TokenKind::LParen))
@@ -349,8 +352,7 @@ class Parser {
     if (isCompare(peek().kind)) {
       const TokenKind op = advance().kind;
       left = combine(Expr::Kind::Binary, op, std::move(left), sum());
-      if (isCompare(peek().kind))
-        error(peek().range, "comparisons do not chain: write 'a < b and b < c'");
+      if (isCompare(peek().kind)) error(peek().range, "comparisons do not chain: write 'a < b and b < c'");
     }
     return left;
   }
@@ -451,8 +453,7 @@ class Parser {
         expect(TokenKind::RParen, "unclosed '('");
         return inner;
       }
-      default:
-        error(t.range, "expected a value, found " + found());
+      default: error(t.range, "expected a value, found " + found());
     }
   }
 

@@ -24,26 +24,31 @@ std::string languageReference() {
   for (const auto& l : loopSources()) out += "- `" + std::string(l.signature) + "`: " + std::string(l.doc) + "\n";
   out += "\n## Built-in functions\n\n";
   for (const auto& b : builtins()) out += "- `" + std::string(b.signature) + "`: " + std::string(b.doc) + "\n";
-  out += "\n## Limits and runtime faults\n\n"
-         "Every loop iteration costs one unit of fuel (the solver's `--fuel`, " + std::to_string(kDefaultFuel) +
-         " per call by default).\n"
-         "At most " + std::to_string(kMaxArrays) + " arrays, declared at the top level. A fault ends the call; "
-         "what was selected stands and the solver completes the selection at random, counting the event.\n\n";
+  out +=
+      "\n## Limits and runtime faults\n\n"
+      "Every loop iteration costs one unit of fuel (the solver's `--fuel`, " +
+      std::to_string(kDefaultFuel) +
+      " per call by default).\n"
+      "At most " +
+      std::to_string(kMaxArrays) +
+      " arrays, declared at the top level. A fault ends the call; "
+      "what was selected stands and the solver completes the selection at random, counting the event.\n\n";
   for (int s = 1; s <= static_cast<int>(RuntimeStatus::PoolFull); ++s) {
     const auto status = static_cast<RuntimeStatus>(s);
     out += "- " + std::string(statusCode(status)) + ": " + statusMessage(status) + "\n";
   }
-  out += "\n## Example\n\n```\n"
-         "ruin concentric() {\n"
-         "    let centre = random_customer()\n"
-         "    select(centre)\n"
-         "    for c in neighbours(centre) {\n"
-         "        if count() >= omega {\n"
-         "            break\n"
-         "        }\n"
-         "        select(c)\n"
-         "    }\n"
-         "}\n```\n";
+  out +=
+      "\n## Example\n\n```\n"
+      "ruin concentric() {\n"
+      "    let centre = random_customer()\n"
+      "    select(centre)\n"
+      "    for c in neighbours(centre) {\n"
+      "        if count() >= omega {\n"
+      "            break\n"
+      "        }\n"
+      "        select(c)\n"
+      "    }\n"
+      "}\n```\n";
   return out;
 }
 

@@ -18,7 +18,8 @@ const char* statusCode(RuntimeStatus status) {
 const char* statusMessage(RuntimeStatus status) {
   switch (status) {
     case RuntimeStatus::Ok: return "ok";
-    case RuntimeStatus::FuelExhausted: return "loop budget exhausted (a loop that does not end, or too much work per call)";
+    case RuntimeStatus::FuelExhausted:
+      return "loop budget exhausted (a loop that does not end, or too much work per call)";
     case RuntimeStatus::IndexOutOfRange: return "array index outside 0..num_customers()";
     case RuntimeStatus::BadCustomer: return "customer(i) with i outside 0..num_customers()";
     case RuntimeStatus::BadRoute: return "route(i) with i outside 0..num_routes()-1";

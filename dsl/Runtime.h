@@ -18,18 +18,18 @@ namespace ails::dsl {
 
 enum class RuntimeStatus : std::int32_t {
   Ok = 0,
-  FuelExhausted = 1,    // R1: the loop budget ran out
-  IndexOutOfRange = 2,  // R2: an array index outside 0..n
-  BadCustomer = 3,      // R3: customer(i) with i outside 0..n
-  BadRoute = 4,         // R4: route(i) with i outside 0..num_routes()-1
-  DepotHasNoRoute = 5,  // R5: route_of, next or prev of the depot
-  EmptyRandomRange = 6, // R6: random_int(lo, hi) with lo > hi
+  FuelExhausted = 1,      // R1: the loop budget ran out
+  IndexOutOfRange = 2,    // R2: an array index outside 0..n
+  BadCustomer = 3,        // R3: customer(i) with i outside 0..n
+  BadRoute = 4,           // R4: route(i) with i outside 0..num_routes()-1
+  DepotHasNoRoute = 5,    // R5: route_of, next or prev of the depot
+  EmptyRandomRange = 6,   // R6: random_int(lo, hi) with lo > hi
   BadNeighbourIndex = 7,  // R7: neighbour(c, i) with i outside 0..k-1
-  PoolFull = 8,         // R8: too many offer() calls before select_best()
+  PoolFull = 8,           // R8: too many offer() calls before select_best()
 };
 
-const char* statusCode(RuntimeStatus status);      // "R1"
-const char* statusMessage(RuntimeStatus status);   // what it means
+const char* statusCode(RuntimeStatus status);     // "R1"
+const char* statusMessage(RuntimeStatus status);  // what it means
 
 struct RhOffer {
   double priority;

@@ -20,8 +20,8 @@ LineColumn SourceFile::locate(std::uint32_t offset) const {
 std::string_view SourceFile::line(int line) const {
   if (line < 1 || line > static_cast<int>(lineStarts_.size())) return {};
   const std::uint32_t begin = lineStarts_[line - 1];
-  std::uint32_t end = line < static_cast<int>(lineStarts_.size()) ? lineStarts_[line] - 1
-                                                                  : static_cast<std::uint32_t>(text_.size());
+  std::uint32_t end =
+      line < static_cast<int>(lineStarts_.size()) ? lineStarts_[line] - 1 : static_cast<std::uint32_t>(text_.size());
   if (end > begin && text_[end - 1] == '\r') --end;
   return std::string_view(text_).substr(begin, end - begin);
 }

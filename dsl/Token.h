@@ -9,20 +9,58 @@
 namespace ails::dsl {
 
 enum class TokenKind {
-  End, Ident, Int, Float,
+  End,
+  Ident,
+  Int,
+  Float,
   // keywords
-  Ruin, Let, If, Else, While, For, In, Break, Continue, Return, And, Or, Not, True, False,
+  Ruin,
+  Let,
+  If,
+  Else,
+  While,
+  For,
+  In,
+  Break,
+  Continue,
+  Return,
+  And,
+  Or,
+  Not,
+  True,
+  False,
   // punctuation
-  LParen, RParen, LBrace, RBrace, LBracket, RBracket, Comma, Colon, Semicolon,
-  Plus, Minus, Star, Slash, Percent,
-  Assign, PlusAssign, MinusAssign, StarAssign, SlashAssign,
-  Equal, NotEqual, Less, LessEqual, Greater, GreaterEqual,
+  LParen,
+  RParen,
+  LBrace,
+  RBrace,
+  LBracket,
+  RBracket,
+  Comma,
+  Colon,
+  Semicolon,
+  Plus,
+  Minus,
+  Star,
+  Slash,
+  Percent,
+  Assign,
+  PlusAssign,
+  MinusAssign,
+  StarAssign,
+  SlashAssign,
+  Equal,
+  NotEqual,
+  Less,
+  LessEqual,
+  Greater,
+  GreaterEqual,
 };
 
 struct Token {
   TokenKind kind = TokenKind::End;
   SourceRange range;
-  std::string text;          // identifiers
+  std::string text;  // identifiers
   std::int64_t intValue = 0;
   double floatValue = 0.0;
 };

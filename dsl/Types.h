@@ -14,7 +14,9 @@ enum class Type : std::uint8_t {
   Bool,
   Customer,  // a node id 0..n (0 is the depot)
   Route,     // a route index 0..numRoutes-1
-  IntArray, FloatArray, BoolArray,  // instance-sized, indexed by customer or int
+  IntArray,
+  FloatArray,
+  BoolArray,  // instance-sized, indexed by customer or int
 };
 
 const char* typeName(Type type);

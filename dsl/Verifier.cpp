@@ -19,8 +19,8 @@ class Verifier {
       diagnostics_.error("E404", program_.nameRange, "more than " + std::to_string(kMaxSlots) + " variables");
     if (nodes_ > kMaxNodes)
       diagnostics_.error("E403", program_.nameRange,
-                         "the heuristic is too large: " + std::to_string(nodes_) + " statements and expressions, at most " +
-                             std::to_string(kMaxNodes));
+                         "the heuristic is too large: " + std::to_string(nodes_) +
+                             " statements and expressions, at most " + std::to_string(kMaxNodes));
   }
 
  private:
@@ -30,8 +30,8 @@ class Verifier {
 
   void statement(const Stmt& s, bool topLevel) {
     ++nodes_;
-    const bool declaresArray = s.kind == Stmt::Kind::Let && s.value->kind == Expr::Kind::Call &&
-                               s.value->name == "array";
+    const bool declaresArray =
+        s.kind == Stmt::Kind::Let && s.value->kind == Expr::Kind::Call && s.value->name == "array";
     if (declaresArray && !topLevel)
       diagnostics_.error("E401", s.range,
                          "arrays are declared at the top level of the heuristic, not inside a loop or 'if'");

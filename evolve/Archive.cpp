@@ -2,8 +2,8 @@
 
 #include "solver/InputError.h"
 
-#include <nlohmann/json.hpp>
 #include <sqlite3.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <stdexcept>
@@ -138,12 +138,14 @@ EvaluationRecord readEvaluation(const Statement& s) {
 }
 
 constexpr const char* kEvaluationColumns =
-    "candidate, job, instance, seed, cost, gap, iterations, iteration_of_best, seconds, cpu_seconds, calls, faulted_calls, "
+    "candidate, job, instance, seed, cost, gap, iterations, iteration_of_best, seconds, cpu_seconds, calls, "
+    "faulted_calls, "
     "underfilled, invalid_ids, last_fault, error";
 
 // The fields a screened or judged candidate changes.
 void writeCandidateUpdate(sqlite3* db, const CandidateRecord& r) {
-  Statement s(db, "UPDATE candidates SET status = ?, diagnostics = ?, probe = ?, duplicate_of = ?, fitness = ? WHERE id = ?");
+  Statement s(
+      db, "UPDATE candidates SET status = ?, diagnostics = ?, probe = ?, duplicate_of = ?, fitness = ? WHERE id = ?");
   s.bind(1, statusName(r.status)).bind(2, r.diagnostics).bind(3, r.probe).bind(4, r.duplicateOf).bind(5, r.fitness);
   s.bind(6, r.id);
   s.step();
@@ -170,7 +172,8 @@ void Archive::exec(const std::string& sql) const {
 
 Archive Archive::create(const std::string& path, const std::string& configJson) {
   if (std::filesystem::exists(path) && std::filesystem::file_size(path) > 0)
-    throw solver::InputError(path + ": an archive is already there (use --resume to continue it, or another --archive)");
+    throw solver::InputError(path +
+                             ": an archive is already there (use --resume to continue it, or another --archive)");
   Archive archive(path, openDatabase(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX));
   archive.exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
   archive.exec(kSchema);
@@ -240,7 +243,8 @@ void Archive::settleCandidate(const CandidateRecord& r, int keptRuns) {
 
 std::optional<CandidateRecord> Archive::candidate(int generation, int slot) const {
   std::lock_guard lock(mutex_);
-  Statement s(db_, (std::string("SELECT ") + kCandidateColumns + " FROM candidates WHERE generation = ? AND slot = ?").c_str());
+  Statement s(
+      db_, (std::string("SELECT ") + kCandidateColumns + " FROM candidates WHERE generation = ? AND slot = ?").c_str());
   s.bind(1, static_cast<long long>(generation)).bind(2, static_cast<long long>(slot));
   if (!s.step()) return std::nullopt;
   return readCandidate(s);
@@ -271,18 +275,33 @@ ArchiveTotals Archive::totals() const {
 
 void Archive::insertEvaluation(const EvaluationRecord& r) {
   std::lock_guard lock(mutex_);
-  Statement s(db_, (std::string("INSERT INTO evaluations(") + kEvaluationColumns + ") VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)").c_str());
+  Statement s(
+      db_, (std::string("INSERT INTO evaluations(") + kEvaluationColumns + ") VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
+               .c_str());
   const JobResult& j = r.result;
-  s.bind(1, r.candidate).bind(2, static_cast<long long>(r.job)).bind(3, r.instance).bind(4, static_cast<long long>(r.seed));
-  s.bind(5, j.cost).bind(6, j.gap).bind(7, j.iterations).bind(8, j.iterationOfBest).bind(9, j.seconds).bind(10, j.cpuSeconds);
-  s.bind(11, j.faults.calls).bind(12, j.faults.faultedCalls).bind(13, j.faults.underfilled).bind(14, j.faults.invalidIds);
+  s.bind(1, r.candidate)
+      .bind(2, static_cast<long long>(r.job))
+      .bind(3, r.instance)
+      .bind(4, static_cast<long long>(r.seed));
+  s.bind(5, j.cost)
+      .bind(6, j.gap)
+      .bind(7, j.iterations)
+      .bind(8, j.iterationOfBest)
+      .bind(9, j.seconds)
+      .bind(10, j.cpuSeconds);
+  s.bind(11, j.faults.calls)
+      .bind(12, j.faults.faultedCalls)
+      .bind(13, j.faults.underfilled)
+      .bind(14, j.faults.invalidIds);
   s.bind(15, j.lastFault).bind(16, j.error);
   s.step();
 }
 
 std::vector<EvaluationRecord> Archive::evaluations(long long candidate) const {
   std::lock_guard lock(mutex_);
-  Statement s(db_, (std::string("SELECT ") + kEvaluationColumns + " FROM evaluations WHERE candidate = ? ORDER BY job").c_str());
+  Statement s(
+      db_,
+      (std::string("SELECT ") + kEvaluationColumns + " FROM evaluations WHERE candidate = ? ORDER BY job").c_str());
   s.bind(1, candidate);
   std::vector<EvaluationRecord> out;
   while (s.step()) out.push_back(readEvaluation(s));
@@ -299,9 +318,10 @@ std::vector<EvaluationRecord> Archive::allEvaluations() const {
 
 void Archive::insertLlmCall(const LlmCallRecord& r) {
   std::lock_guard lock(mutex_);
-  Statement s(db_,
-              "INSERT INTO llm_calls(generation, slot, purpose, turn, request, answer, prompt_tokens, completion_tokens, "
-              "seconds, error) VALUES(?,?,?,?,?,?,?,?,?,?)");
+  Statement s(
+      db_,
+      "INSERT INTO llm_calls(generation, slot, purpose, turn, request, answer, prompt_tokens, completion_tokens, "
+      "seconds, error) VALUES(?,?,?,?,?,?,?,?,?,?)");
   s.bind(1, static_cast<long long>(r.generation)).bind(2, static_cast<long long>(r.slot)).bind(3, r.purpose);
   s.bind(4, static_cast<long long>(r.turn)).bind(5, r.request).bind(6, r.answer).bind(7, r.promptTokens);
   s.bind(8, r.completionTokens).bind(9, r.seconds).bind(10, r.error);
@@ -310,9 +330,10 @@ void Archive::insertLlmCall(const LlmCallRecord& r) {
 
 std::vector<LlmCallRecord> Archive::llmCalls() const {
   std::lock_guard lock(mutex_);
-  Statement s(db_,
-              "SELECT generation, slot, purpose, turn, request, answer, prompt_tokens, completion_tokens, seconds, error "
-              "FROM llm_calls ORDER BY id");
+  Statement s(
+      db_,
+      "SELECT generation, slot, purpose, turn, request, answer, prompt_tokens, completion_tokens, seconds, error "
+      "FROM llm_calls ORDER BY id");
   std::vector<LlmCallRecord> out;
   while (s.step()) {
     LlmCallRecord r;
@@ -333,7 +354,8 @@ std::vector<LlmCallRecord> Archive::llmCalls() const {
 
 void Archive::recordPrescreen(const PrescreenRecord& r) {
   std::lock_guard lock(mutex_);
-  Statement s(db_, "INSERT OR REPLACE INTO prescreen(candidate, votes_yes, votes, evaluate, audited) VALUES(?,?,?,?,?)");
+  Statement s(db_,
+              "INSERT OR REPLACE INTO prescreen(candidate, votes_yes, votes, evaluate, audited) VALUES(?,?,?,?,?)");
   s.bind(1, r.candidate).bind(2, static_cast<long long>(r.votesYes)).bind(3, static_cast<long long>(r.votes));
   s.bind(4, static_cast<long long>(r.evaluate)).bind(5, static_cast<long long>(r.audited));
   s.step();

@@ -9,9 +9,7 @@ using dsl::Type;
 
 namespace {
 
-Type loopVariableType(dsl::LoopSource source) {
-  return source == dsl::LoopSource::Range ? Type::Int : Type::Customer;
-}
+Type loopVariableType(dsl::LoopSource source) { return source == dsl::LoopSource::Range ? Type::Int : Type::Customer; }
 
 class SiteCollector {
  public:
@@ -48,9 +46,7 @@ class SiteCollector {
         scope_.push_back({s.name, s.value->type, !dsl::isArray(s.value->type)});
         break;
       case Stmt::Kind::Assign:
-      case Stmt::Kind::Call:
-        expr(s.value);
-        break;
+      case Stmt::Kind::Call: expr(s.value); break;
       case Stmt::Kind::IndexAssign:
         expr(s.index);
         expr(s.value);
@@ -73,8 +69,7 @@ class SiteCollector {
       }
       case Stmt::Kind::Break:
       case Stmt::Kind::Continue:
-      case Stmt::Kind::Return:
-        break;
+      case Stmt::Kind::Return: break;
     }
   }
 

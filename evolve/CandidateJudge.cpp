@@ -57,7 +57,8 @@ void CandidateJudge::decide(int job) {
     if (auto twin = context_.earlier.find(trajectoryKey(head)); twin != context_.earlier.end()) {
       candidate_.status = CandidateStatus::Duplicate;
       candidate_.duplicateOf = twin->second;
-      candidate_.diagnostics = "the same search on " + run.instance + " (every seed) as #" + std::to_string(twin->second);
+      candidate_.diagnostics =
+          "the same search on " + run.instance + " (every seed) as #" + std::to_string(twin->second);
       settled_ = true;
       return;
     }
@@ -68,7 +69,8 @@ void CandidateJudge::decide(int job) {
   // comes after the first instance's seeds, so that one unlucky run does
   // not decide.
   const auto& worstRuns = context_.worstRuns;
-  if (context_.worst && config.earlyStop && done < jobs && done >= seeds && done <= static_cast<int>(worstRuns.size())) {
+  if (context_.worst && config.earlyStop && done < jobs && done >= seeds &&
+      done <= static_cast<int>(worstRuns.size())) {
     double worstSum = 0;
     for (int k = 0; k < done; ++k) worstSum += worstRuns[k].result.gap;
     const double excess = (sum_ - worstSum) / done;
@@ -77,8 +79,9 @@ void CandidateJudge::decide(int job) {
       if (stopDraws_.uniform() < p) {
         candidate_.status = CandidateStatus::EarlyStopped;
         char text[200];
-        std::snprintf(text, sizeof text, "stopped after %d of %d runs: mean gap %.3f%%, worst member #%lld had %.3f%% on them",
-                      done, jobs, sum_ / done, context_.worst->id, worstSum / done);
+        std::snprintf(text, sizeof text,
+                      "stopped after %d of %d runs: mean gap %.3f%%, worst member #%lld had %.3f%% on them", done, jobs,
+                      sum_ / done, context_.worst->id, worstSum / done);
         candidate_.diagnostics = text;
         settled_ = true;
         return;

@@ -36,11 +36,14 @@ JobResult TrainingSet::run(const std::shared_ptr<const dsl::CheckedProgram>& pro
   try {
     const solver::Instance& instance = *loaded_[job.instance].instance;
     std::vector<double> params = loader::bindParameters(program->program, {}, program->file.name());
-    dsl::DslRuin ruin(program, loader::makeExecutable(program, backend), std::move(params), budget.fuel, program->program.name);
+    dsl::DslRuin ruin(program, loader::makeExecutable(program, backend), std::move(params), budget.fuel,
+                      program->program.name);
     solver::Ails ails(instance, *loaded_[job.instance].neighbours, params_, {&ruin}, job.seed);
     solver::StopRule stop;
-    if (budget.iterations > 0) stop.iterations = budget.iterations;
-    else stop.seconds = budget.seconds;
+    if (budget.iterations > 0)
+      stop.iterations = budget.iterations;
+    else
+      stop.seconds = budget.seconds;
     const solver::SearchResult search = ails.run(stop);
     const solver::CheckReport check = solver::checkSolution(instance, search.best, search.cost);
     if (!check.feasible) result.error = "the checker rejected the solution: " + check.violations.front();

@@ -44,7 +44,9 @@ struct JobResult {
   std::string lastFault;
   std::string error;  // a failed run (infeasible or rejected solution)
 
-  bool faulted() const { return faults.faultedCalls > 0 || faults.underfilled > 0 || faults.invalidIds > 0 || !error.empty(); }
+  bool faulted() const {
+    return faults.faultedCalls > 0 || faults.underfilled > 0 || faults.invalidIds > 0 || !error.empty();
+  }
 };
 
 struct Job {

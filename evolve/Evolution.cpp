@@ -64,8 +64,12 @@ std::string identityOf(const dsl::CheckedProgram& program) { return dsl::format(
 
 Evolution::Evolution(Archive& archive, EvolveConfig config, Generator& generator, Prescreener* prescreener, int workers,
                      RunnerFactory runnerFactory)
-    : archive_(archive), config_(std::move(config)), generator_(generator), prescreener_(prescreener),
-      workers_(std::max(1, workers)), runnerFactory_(std::move(runnerFactory)) {}
+    : archive_(archive),
+      config_(std::move(config)),
+      generator_(generator),
+      prescreener_(prescreener),
+      workers_(std::max(1, workers)),
+      runnerFactory_(std::move(runnerFactory)) {}
 
 Evolution::~Evolution() = default;
 
@@ -99,7 +103,8 @@ GenerationRequest Evolution::request(int generation, int slot, const std::vector
                                                         : 1.0 / std::max(f, 1e-3));
   }
   solver::Random random(streamSeed(config_.seed, generation, slot, kParents));
-  const int wanted = std::min<int>(usesSeveralParents(r.op) ? config_.parentsShown : 1, static_cast<int>(population.size()));
+  const int wanted =
+      std::min<int>(usesSeveralParents(r.op) ? config_.parentsShown : 1, static_cast<int>(population.size()));
   for (int k = 0; k < wanted; ++k) {
     double total = 0;
     for (double w : weights) total += w;
@@ -192,10 +197,9 @@ void Evolution::screen(int generation, const std::vector<Member>& population) {
         if (prescreener_ && config_.prescreenVotes > 0 && !population.empty() && generation > 0) {
           const Member& worst = population.back();
           const GenerationRequest req = request(generation, c.slot, population);
-          const int yes = prescreener_->votesFor(req, c.source,
-                                                 {worst.record.id, worst.program, worst.record.description,
-                                                  worst.record.fitness},
-                                                 config_.prescreenVotes);
+          const int yes = prescreener_->votesFor(
+              req, c.source, {worst.record.id, worst.program, worst.record.description, worst.record.fitness},
+              config_.prescreenVotes);
           PrescreenRecord vote{c.id, yes, config_.prescreenVotes, 2 * yes > config_.prescreenVotes, false};
           if (!vote.evaluate) {
             solver::Random audit(streamSeed(config_.seed, generation, c.slot, kAudit));
@@ -236,7 +240,8 @@ Trajectories Evolution::earlierTrajectories(int generation) const {
 void Evolution::evaluate(int generation, const std::vector<Member>& population, const EvolutionHooks& hooks) {
   const Member* worst = population.empty() ? nullptr : &population.back();
   const std::optional<double> worstFitness = worst ? worst->record.fitness : std::nullopt;
-  const std::vector<EvaluationRecord> worstRuns = worst ? archive_.evaluations(worst->record.id) : std::vector<EvaluationRecord>{};
+  const std::vector<EvaluationRecord> worstRuns =
+      worst ? archive_.evaluations(worst->record.id) : std::vector<EvaluationRecord>{};
   const Trajectories earlier = earlierTrajectories(generation);
   const JudgeContext context{config_, *training_, worst ? &worst->record : nullptr, worstRuns, earlier};
   RunQueue queue(*training_);
@@ -255,7 +260,8 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
       ++done;
       continue;
     }
-    auto source = std::make_shared<const CandidateSource>(CandidateSource{"candidate-" + std::to_string(c.id) + ".rh", c.source});
+    auto source =
+        std::make_shared<const CandidateSource>(CandidateSource{"candidate-" + std::to_string(c.id) + ".rh", c.source});
     std::uint64_t hash = 0;
     try {
       hash = contentHash(loader::checkSource(source->text, source->fileName)->canonical);
@@ -331,7 +337,8 @@ std::vector<long long> Evolution::updatePopulation(int generation, const std::ve
   }
   const int size = config_.populationSize;
   const int elite = std::max(1, size - config_.diversitySlots);
-  std::vector<long long> members(distinct.begin(), distinct.begin() + std::min<int>(elite, static_cast<int>(distinct.size())));
+  std::vector<long long> members(distinct.begin(),
+                                 distinct.begin() + std::min<int>(elite, static_cast<int>(distinct.size())));
   std::vector<long long> rest(distinct.begin() + static_cast<long>(members.size()), distinct.end());
   // The paper keeps some weaker heuristics for diversity: the last places go to random non-elite ones.
   solver::Random random(streamSeed(config_.seed, generation, 0, kDiversity));

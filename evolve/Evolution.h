@@ -57,11 +57,11 @@ struct EvolutionHooks {
 
 // What the evaluation loop did in this session.
 struct EvaluationStats {
-  long long runsMade = 0;         // results that came back
-  long long runsNotNeeded = 0;    // made ahead of a verdict that did not need them (see RunQueue)
+  long long runsMade = 0;       // results that came back
+  long long runsNotNeeded = 0;  // made ahead of a verdict that did not need them (see RunQueue)
   double notNeededCpuSeconds = 0;
-  double loopCpuSeconds = 0;      // of the loop's own thread, waiting included
-  double resultCpuSeconds = 0;    // of that, storing the runs and judging
+  double loopCpuSeconds = 0;    // of the loop's own thread, waiting included
+  double resultCpuSeconds = 0;  // of that, storing the runs and judging
 };
 
 // Where the runs happen; by default `workers` threads of this process.

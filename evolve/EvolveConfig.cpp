@@ -11,20 +11,39 @@ std::string toJson(const EvolveConfig& c) {
   json instances = json::array();
   for (const auto& i : c.instances) instances.push_back({{"name", i.name}, {"path", i.path}, {"bks", i.bestKnown}});
   const LlmSettings& l = c.llm;
-  json j = {
-      {"population_size", c.populationSize}, {"generations", c.generations},
-      {"offspring_per_operator", c.offspringPerOperator}, {"operators", c.operators},
-      {"parents_shown", c.parentsShown}, {"parent_selection", c.parentSelection},
-      {"diversity_slots", c.diversitySlots}, {"instances", instances}, {"seeds", c.seeds},
-      {"iterations", c.budget.iterations}, {"seconds", c.budget.seconds}, {"fuel", c.budget.fuel},
-      {"early_stop", c.earlyStop}, {"early_stop_floor", c.earlyStopFloor},
-      {"prescreen_votes", c.prescreenVotes}, {"prescreen_audit", c.prescreenAudit}, {"seed", c.seed},
-      {"seed_names", c.seedNames}, {"seed_sources", c.seedSources}, {"backend", std::string(loader::backendName(c.backend))},
-      {"replay_from", c.replayFrom},
-      {"llm", {{"base_url", l.baseUrl}, {"model", l.model}, {"api_key_env", l.apiKeyEnv},
-               {"temperature", l.temperature}, {"max_tokens", l.maxTokens}, {"timeout", l.timeoutSeconds},
-               {"retries", l.retries}, {"backoff", l.backoffSeconds}, {"concurrency", l.concurrency}, {"grammar", l.grammar},
-               {"repair_turns", l.repairTurns}}}};
+  json j = {{"population_size", c.populationSize},
+            {"generations", c.generations},
+            {"offspring_per_operator", c.offspringPerOperator},
+            {"operators", c.operators},
+            {"parents_shown", c.parentsShown},
+            {"parent_selection", c.parentSelection},
+            {"diversity_slots", c.diversitySlots},
+            {"instances", instances},
+            {"seeds", c.seeds},
+            {"iterations", c.budget.iterations},
+            {"seconds", c.budget.seconds},
+            {"fuel", c.budget.fuel},
+            {"early_stop", c.earlyStop},
+            {"early_stop_floor", c.earlyStopFloor},
+            {"prescreen_votes", c.prescreenVotes},
+            {"prescreen_audit", c.prescreenAudit},
+            {"seed", c.seed},
+            {"seed_names", c.seedNames},
+            {"seed_sources", c.seedSources},
+            {"backend", std::string(loader::backendName(c.backend))},
+            {"replay_from", c.replayFrom},
+            {"llm",
+             {{"base_url", l.baseUrl},
+              {"model", l.model},
+              {"api_key_env", l.apiKeyEnv},
+              {"temperature", l.temperature},
+              {"max_tokens", l.maxTokens},
+              {"timeout", l.timeoutSeconds},
+              {"retries", l.retries},
+              {"backoff", l.backoffSeconds},
+              {"concurrency", l.concurrency},
+              {"grammar", l.grammar},
+              {"repair_turns", l.repairTurns}}}};
   return j.dump(2);
 }
 
@@ -50,12 +69,14 @@ EvolveConfig configFromJson(const std::string& text) {
     c.seedNames = j.at("seed_names").get<std::vector<std::string>>();
     c.seedSources = j.at("seed_sources").get<std::vector<std::string>>();
     const std::string backend = j.at("backend");
-    if (backend != "jit" && backend != "interp") throw solver::InputError("the archive's backend '" + backend + "' is neither jit nor interp");
+    if (backend != "jit" && backend != "interp")
+      throw solver::InputError("the archive's backend '" + backend + "' is neither jit nor interp");
     c.backend = backend == "jit" ? loader::Backend::Jit : loader::Backend::Interpreter;
     c.replayFrom = j.at("replay_from");
     const json& l = j.at("llm");
-    c.llm = {l.at("base_url"), l.at("model"), l.at("api_key_env"), l.at("temperature"), l.at("max_tokens"),
-             l.at("timeout"), l.at("retries"), l.at("backoff"), l.at("concurrency"), l.at("grammar"), l.at("repair_turns")};
+    c.llm = {l.at("base_url"),    l.at("model"),   l.at("api_key_env"), l.at("temperature"),
+             l.at("max_tokens"),  l.at("timeout"), l.at("retries"),     l.at("backoff"),
+             l.at("concurrency"), l.at("grammar"), l.at("repair_turns")};
     return c;
   } catch (const json::exception& e) {
     throw solver::InputError(std::string("the archive's configuration is unreadable: ") + e.what());

@@ -13,16 +13,16 @@
 namespace ails::evolve {
 
 struct LlmSettings {
-  std::string baseUrl;             // e.g. http://127.0.0.1:8080/v1 ; empty: offline generator
+  std::string baseUrl;  // e.g. http://127.0.0.1:8080/v1 ; empty: offline generator
   std::string model = "gpt-4o";
   std::string apiKeyEnv = "OPENAI_API_KEY";
   double temperature = 1.0;
   int maxTokens = 2048;
   double timeoutSeconds = 120;
   int retries = 4;
-  double backoffSeconds = 2.0;     // first retry delay when there is no Retry-After; doubles each time
+  double backoffSeconds = 2.0;  // first retry delay when there is no Retry-After; doubles each time
   int concurrency = 4;
-  std::string grammar = "none";    // none | llama (llama.cpp "grammar") | vllm ("guided_grammar")
+  std::string grammar = "none";  // none | llama (llama.cpp "grammar") | vllm ("guided_grammar")
   int repairTurns = 2;
 };
 
@@ -31,9 +31,9 @@ struct EvolveConfig {
   int generations = 10;
   int offspringPerOperator = 0;  // 0: the population size (the paper: 4 x 25 per generation)
   std::vector<std::string> operators{"O1", "O2", "O3", "O4"};
-  int parentsShown = 3;          // parents an O1 or O2 prompt shows
+  int parentsShown = 3;                          // parents an O1 or O2 prompt shows
   std::string parentSelection = "proportional";  // proportional (to 1/gap) | rank (EoH: 1/(rank + N))
-  int diversitySlots = 1;        // population places drawn at random from the non-elite
+  int diversitySlots = 1;                        // population places drawn at random from the non-elite
   std::vector<TrainingInstance> instances;
   std::vector<std::uint64_t> seeds{1, 2};
   EvaluationBudget budget{1000, 0, 5'000'000};
@@ -42,11 +42,11 @@ struct EvolveConfig {
   int prescreenVotes = 0;        // Vote-n; 0 is off
   double prescreenAudit = 0.25;  // share of "no" votes evaluated anyway, to measure precision
   std::uint64_t seed = 1;
-  std::vector<std::string> seedNames;    // the seed heuristics, as given
-  std::vector<std::string> seedSources;  // and their text
+  std::vector<std::string> seedNames;              // the seed heuristics, as given
+  std::vector<std::string> seedSources;            // and their text
   loader::Backend backend = loader::Backend::Jit;  // a build without the JIT runs the interpreter
   LlmSettings llm;
-  std::string replayFrom;        // an archive whose LLM answers are replayed
+  std::string replayFrom;  // an archive whose LLM answers are replayed
 
   int offspringPerGeneration() const {
     return static_cast<int>(operators.size()) * (offspringPerOperator > 0 ? offspringPerOperator : populationSize);

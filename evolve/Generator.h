@@ -29,7 +29,7 @@ struct GenerationRequest {
 };
 
 struct GeneratedCandidate {
-  std::string source;       // empty when no valid program came out
+  std::string source;  // empty when no valid program came out
   std::string description;
   std::string diagnostics;  // the last check errors, when no valid program came out
   int attempts = 0;         // programs produced, counting the rejected ones

@@ -17,7 +17,7 @@ namespace {
 struct HttpResult {
   long status = 0;
   std::string body;
-  std::string curlError;        // transport failure (refused, timeout, ...)
+  std::string curlError;          // transport failure (refused, timeout, ...)
   double retryAfterSeconds = -1;  // from a Retry-After header
 };
 
@@ -39,7 +39,8 @@ std::size_t readHeader(char* data, std::size_t size, std::size_t count, void* ou
     value.erase(value.find_last_not_of(" \t\r\n") + 1);
     char* end = nullptr;
     const double seconds = std::strtod(value.c_str(), &end);
-    if (end != value.c_str() && *end == '\0') result->retryAfterSeconds = std::max(0.0, seconds);
+    if (end != value.c_str() && *end == '\0')
+      result->retryAfterSeconds = std::max(0.0, seconds);
     else if (const time_t when = curl_getdate(value.c_str(), nullptr); when > 0)
       result->retryAfterSeconds = std::max(0.0, std::difftime(when, std::time(nullptr)));
   }
@@ -69,8 +70,10 @@ HttpResult post(const std::string& url, const std::string& body, const std::stri
   curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);  // safe with threads
   curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, error);
   const CURLcode rc = curl_easy_perform(curl);
-  if (rc != CURLE_OK) result.curlError = error[0] ? error : curl_easy_strerror(rc);
-  else curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &result.status);
+  if (rc != CURLE_OK)
+    result.curlError = error[0] ? error : curl_easy_strerror(rc);
+  else
+    curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &result.status);
   curl_slist_free_all(headers);
   curl_easy_cleanup(curl);
   return result;
@@ -80,7 +83,8 @@ std::string excerpt(const std::string& body) { return body.size() > 300 ? body.s
 
 }  // namespace
 
-LlmClient::LlmClient(LlmSettings settings) : settings_(std::move(settings)), slots_(std::max(1, settings_.concurrency)) {
+LlmClient::LlmClient(LlmSettings settings)
+    : settings_(std::move(settings)), slots_(std::max(1, settings_.concurrency)) {
   static std::once_flag init;
   std::call_once(init, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
   if (const char* key = std::getenv(settings_.apiKeyEnv.c_str())) apiKey_ = key;
@@ -131,13 +135,13 @@ ChatReply LlmClient::complete(const nlohmann::json& body) {
     } else {
       lastProblem = url + ": HTTP " + std::to_string(http.status) + ": " + excerpt(http.body);
       // Retrying cannot change these answers.
-      if (http.status == 400 || http.status == 401 || http.status == 403 || http.status == 404) throw LlmError(lastProblem);
+      if (http.status == 400 || http.status == 401 || http.status == 403 || http.status == 404)
+        throw LlmError(lastProblem);
     }
     if (attempt == settings_.retries) break;
-    double wait = http.retryAfterSeconds >= 0
-                      ? http.retryAfterSeconds
-                      : settings_.backoffSeconds * std::pow(2.0, attempt) *
-                            std::uniform_real_distribution<double>(0.5, 1.0)(jitter);
+    double wait = http.retryAfterSeconds >= 0 ? http.retryAfterSeconds
+                                              : settings_.backoffSeconds * std::pow(2.0, attempt) *
+                                                    std::uniform_real_distribution<double>(0.5, 1.0)(jitter);
     wait = std::min(wait, 300.0);
     std::this_thread::sleep_for(std::chrono::duration<double>(wait));
   }

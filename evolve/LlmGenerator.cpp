@@ -14,8 +14,10 @@ LlmGenerator::LlmGenerator(const EvolveConfig& config, Archive& archive) : confi
     for (const auto& c : calls)
       if (c.error.empty()) into[{c.generation, c.slot, c.purpose, c.turn}] = c;
   };
-  if (!config_.replayFrom.empty()) index(Archive::open(config_.replayFrom).llmCalls(), replay_);
-  else client_.emplace(config_.llm);
+  if (!config_.replayFrom.empty())
+    index(Archive::open(config_.replayFrom).llmCalls(), replay_);
+  else
+    client_.emplace(config_.llm);
   index(archive_.llmCalls(), recorded_);
   for (const auto& [key, call] : recorded_) tokens_ += call.promptTokens + call.completionTokens;
 }

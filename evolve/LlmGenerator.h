@@ -24,7 +24,8 @@ class LlmGenerator : public Generator, public Prescreener {
 
   GeneratedCandidate generate(const GenerationRequest& request) override;
   int concurrency() const override { return config_.llm.concurrency; }
-  int votesFor(const GenerationRequest& request, const std::string& candidate, const ParentInfo& worst, int votes) override;
+  int votesFor(const GenerationRequest& request, const std::string& candidate, const ParentInfo& worst,
+               int votes) override;
   long long tokensUsed() const { return tokens_; }
 
  private:

@@ -17,8 +17,8 @@ namespace {
 using dsl::Expr;
 using dsl::ExprPtr;
 using dsl::Stmt;
-using dsl::Type;
 using dsl::TokenKind;
+using dsl::Type;
 
 std::string number(double v) {
   std::ostringstream out;
@@ -58,20 +58,26 @@ class ExprSampler {
     if (r < 78) return "exp(-" + score(c, centre, depth + 1) + " / " + positive() + ")";
     if (r < 86) return "log(1.0 + abs(" + score(c, centre, depth + 1) + "))";
     if (r < 93) return "-" + score(c, centre, depth + 1);
-    return std::string(chance(50) ? "min(" : "max(") + score(c, centre, depth + 1) + ", " + score(c, centre, depth + 1) + ")";
+    return std::string(chance(50) ? "min(" : "max(") + score(c, centre, depth + 1) + ", " +
+           score(c, centre, depth + 1) + ")";
   }
 
   std::string feature(const std::string& c, const std::string& centre) {
     switch (random_.below(12)) {
-      case 0: case 1: return "dist(" + c + ", " + centre + ")";
+      case 0:
+      case 1: return "dist(" + c + ", " + centre + ")";
       case 2: return "dist(" + c + ", depot())";
       case 3: return "demand(" + c + ")";
       case 4: return "route_load(route_of(" + c + ")) / capacity()";
       case 5: return "float(route_size(route_of(" + c + ")))";
-      case 6: case 7: return "(dist(prev(" + c + "), " + c + ") + dist(" + c + ", next(" + c + ")) - dist(prev(" + c + "), next(" + c + ")))";
+      case 6:
+      case 7:
+        return "(dist(prev(" + c + "), " + c + ") + dist(" + c + ", next(" + c + ")) - dist(prev(" + c + "), next(" +
+               c + ")))";
       case 8: return "random_float() * " + positive();
-      case 9: return "abs(atan2(y(" + c + ") - y(depot()), x(" + c + ") - x(depot())) - atan2(y(" + centre +
-                     ") - y(depot()), x(" + centre + ") - x(depot())))";
+      case 9:
+        return "abs(atan2(y(" + c + ") - y(depot()), x(" + c + ") - x(depot())) - atan2(y(" + centre +
+               ") - y(depot()), x(" + centre + ") - x(depot())))";
       case 10: return "dist(" + c + ", next(" + c + "))";
       default: return "float(count())";
     }
@@ -170,7 +176,8 @@ dsl::Block parseStatements(const std::string& text) {
 ExprPtr withHole(const std::string& pattern, const Expr& filling) {
   ExprPtr e = parseExpr(pattern);
   std::function<void(ExprPtr&)> fill = [&](ExprPtr& node) {
-    if (node->kind == Expr::Kind::Variable && node->name == "hole_") node = dsl::cloneExpr(filling);
+    if (node->kind == Expr::Kind::Variable && node->name == "hole_")
+      node = dsl::cloneExpr(filling);
     else
       for (auto& a : node->args) fill(a);
   };
@@ -180,7 +187,8 @@ ExprPtr withHole(const std::string& pattern, const Expr& filling) {
 
 // O1: a program of one of several forms, its scores sampled afresh.
 std::string newForm(solver::Random& random) {
-  std::vector<ScopedVar> scope{{"omega", Type::Int, false}, {"c", Type::Customer, false}, {"centre", Type::Customer, false}};
+  std::vector<ScopedVar> scope{
+      {"omega", Type::Int, false}, {"c", Type::Customer, false}, {"centre", Type::Customer, false}};
   ExprSampler s(random, scope);
   std::ostringstream out;
   const char* fill = "    while count() < target {\n        select(random_customer())\n    }\n";
@@ -206,7 +214,8 @@ std::string newForm(solver::Random& random) {
           << "            if count() >= target or taken >= run {\n"
           << "                break\n"
           << "            }\n"
-          << "            if " << s.score("c", "centre") << " < " << s.score("centre", "c") << " + " << s.positive() << " {\n"
+          << "            if " << s.score("c", "centre") << " < " << s.score("centre", "c") << " + " << s.positive()
+          << " {\n"
           << "                if select(c) {\n"
           << "                    taken += 1\n"
           << "                }\n"
@@ -338,14 +347,16 @@ std::string resampleConstants(const dsl::Program& parent, solver::Random& random
     if (numbers.empty()) return {};
     ExprSite& site = *numbers[random.below(static_cast<int>(numbers.size()))];
     const std::string factor = number(std::round(std::exp(random.uniform() * 1.4 - 0.7) * 100) / 100);
-    ExprPtr e = withHole(site.type == Type::Int ? "int(float(hole_) * " + factor + ")" : "hole_ * " + factor, **site.slot);
+    ExprPtr e =
+        withHole(site.type == Type::Int ? "int(float(hole_) * " + factor + ")" : "hole_ * " + factor, **site.slot);
     if (!e) return {};
     *site.slot = std::move(e);
     return dsl::format(p);
   }
   const double rate = std::min(1.0, 2.0 / knobs);
   auto moveFloat = [&](double v) {
-    const double gaussian = std::sqrt(-2.0 * std::log(1.0 - random.uniform())) * std::cos(6.283185307179586 * random.uniform());
+    const double gaussian =
+        std::sqrt(-2.0 * std::log(1.0 - random.uniform())) * std::cos(6.283185307179586 * random.uniform());
     if (v == 0.0) return std::round(gaussian * 100) / 100;
     return std::round(v * std::exp(0.5 * gaussian) * 1000) / 1000;
   };
@@ -358,28 +369,36 @@ std::string resampleConstants(const dsl::Program& parent, solver::Random& random
   for (Expr* e : literals) {
     if (random.uniform() >= rate) continue;
     changed = true;
-    if (e->kind == Expr::Kind::IntLiteral) e->intValue = moveInt(e->intValue);
-    else e->floatValue = moveFloat(e->floatValue);
+    if (e->kind == Expr::Kind::IntLiteral)
+      e->intValue = moveInt(e->intValue);
+    else
+      e->floatValue = moveFloat(e->floatValue);
   }
   for (auto& param : p.params) {
     if (random.uniform() >= rate && changed) continue;
     changed = true;
-    param.defaultValue = param.type == Type::Int ? static_cast<double>(moveInt(static_cast<std::int64_t>(param.defaultValue)))
-                                                 : moveFloat(param.defaultValue);
+    param.defaultValue = param.type == Type::Int
+                             ? static_cast<double>(moveInt(static_cast<std::int64_t>(param.defaultValue)))
+                             : moveFloat(param.defaultValue);
   }
   if (!changed && !literals.empty()) {
     Expr* e = literals[random.below(static_cast<int>(literals.size()))];
-    if (e->kind == Expr::Kind::IntLiteral) e->intValue = moveInt(e->intValue);
-    else e->floatValue = moveFloat(e->floatValue);
+    if (e->kind == Expr::Kind::IntLiteral)
+      e->intValue = moveInt(e->intValue);
+    else
+      e->floatValue = moveFloat(e->floatValue);
   }
   return dsl::format(p);
 }
 
 TokenKind flipped(TokenKind op, solver::Random& random) {
-  static const TokenKind comparisons[] = {TokenKind::Less, TokenKind::LessEqual, TokenKind::Greater, TokenKind::GreaterEqual};
+  static const TokenKind comparisons[] = {TokenKind::Less, TokenKind::LessEqual, TokenKind::Greater,
+                                          TokenKind::GreaterEqual};
   switch (op) {
-    case TokenKind::Less: case TokenKind::LessEqual: case TokenKind::Greater: case TokenKind::GreaterEqual:
-      return comparisons[random.below(4)];
+    case TokenKind::Less:
+    case TokenKind::LessEqual:
+    case TokenKind::Greater:
+    case TokenKind::GreaterEqual: return comparisons[random.below(4)];
     case TokenKind::Plus: return TokenKind::Minus;
     case TokenKind::Minus: return TokenKind::Plus;
     case TokenKind::Star: return TokenKind::Slash;
@@ -462,7 +481,8 @@ std::string mutateStructure(const dsl::Program& parent, solver::Random& random, 
     if (!arg) return {};
     loop.loopFunction = walkRoute ? "route_customers" : "neighbours";
     loop.loopArgs[0] = std::move(arg);
-    what = walkRoute ? "made a neighbour loop walk the route instead" : "made a route loop walk a neighbour list instead";
+    what =
+        walkRoute ? "made a neighbour loop walk the route instead" : "made a route loop walk a neighbour list instead";
   }
   return dsl::format(p);
 }
@@ -475,7 +495,8 @@ void freeVariables(const Expr& e, std::set<std::string>& out) {
 // O2: a sub-expression of the second parent grafted into the first where its
 // type matches and its variables are in scope (the second's parameters are
 // carried over when it needs them).
-std::string crossover(const dsl::Program& first, const dsl::Program& second, solver::Random& random, std::string& what) {
+std::string crossover(const dsl::Program& first, const dsl::Program& second, solver::Random& random,
+                      std::string& what) {
   dsl::Program a = dsl::cloneProgram(first);
   dsl::Program b = dsl::cloneProgram(second);
   TreeSites sa = collectSites(a);
@@ -494,14 +515,19 @@ std::string crossover(const dsl::Program& first, const dsl::Program& second, sol
       bool inScope = false;
       for (const auto& v : host.scope) {
         if (v.name != name) continue;
-        const auto it = std::find_if(donor.scope.begin(), donor.scope.end(), [&](const ScopedVar& d) { return d.name == name; });
+        const auto it =
+            std::find_if(donor.scope.begin(), donor.scope.end(), [&](const ScopedVar& d) { return d.name == name; });
         inScope = it != donor.scope.end() && it->type == v.type;
       }
       if (!inScope) {
-        const auto param = std::find_if(b.params.begin(), b.params.end(), [&](const dsl::Param& q) { return q.name == name; });
-        const bool clash = std::any_of(host.scope.begin(), host.scope.end(), [&](const ScopedVar& v) { return v.name == name; });
-        if (param == b.params.end() || clash) fits = false;
-        else carried.push_back(&*param);
+        const auto param =
+            std::find_if(b.params.begin(), b.params.end(), [&](const dsl::Param& q) { return q.name == name; });
+        const bool clash =
+            std::any_of(host.scope.begin(), host.scope.end(), [&](const ScopedVar& v) { return v.name == name; });
+        if (param == b.params.end() || clash)
+          fits = false;
+        else
+          carried.push_back(&*param);
       }
     }
     if (!fits) continue;
@@ -562,7 +588,8 @@ GeneratedCandidate OfflineGenerator::generate(const GenerationRequest& request) 
     return result;
   }
   if (result.diagnostics.empty())
-    result.diagnostics = "no new program in " + std::to_string(maxAttempts_) + " attempts (every edit was impossible or changed nothing)";
+    result.diagnostics = "no new program in " + std::to_string(maxAttempts_) +
+                         " attempts (every edit was impossible or changed nothing)";
   return result;
 }
 

@@ -14,7 +14,8 @@ ProbeSet::ProbeSet(const solver::Instance& instance) {
   states_.push_back(std::make_unique<solver::StartingState>(instance, 2, false));
 }
 
-ProbeResult ProbeSet::run(const std::shared_ptr<const dsl::CheckedProgram>& program, std::int64_t fuel, loader::Backend backend) const {
+ProbeResult ProbeSet::run(const std::shared_ptr<const dsl::CheckedProgram>& program, std::int64_t fuel,
+                          loader::Backend backend) const {
   ProbeResult result;
   ContentHash hash;  // over every selection, in order
   std::vector<double> params = loader::bindParameters(program->program, {}, program->file.name());

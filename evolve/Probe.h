@@ -24,7 +24,8 @@ struct ProbeResult {
 class ProbeSet {
  public:
   explicit ProbeSet(const solver::Instance& instance);
-  ProbeResult run(const std::shared_ptr<const dsl::CheckedProgram>& program, std::int64_t fuel, loader::Backend backend) const;
+  ProbeResult run(const std::shared_ptr<const dsl::CheckedProgram>& program, std::int64_t fuel,
+                  loader::Backend backend) const;
 
  private:
   std::vector<std::unique_ptr<solver::StartingState>> states_;

@@ -22,13 +22,15 @@ std::shared_ptr<const dsl::CheckedProgram> ProgramCache::program(std::uint64_t h
       return it->second.program;
     }
     auto known = sources_.find(hash);
-    if (known == sources_.end()) throw solver::InputError("no source was sent for candidate hash " + std::to_string(hash));
+    if (known == sources_.end())
+      throw solver::InputError("no source was sent for candidate hash " + std::to_string(hash));
     text = known->second;
   }
   // Checked and compiled outside the lock: other threads' runs go on meanwhile.
   auto checked = loader::checkSource(text.text, text.fileName);
   if (contentHash(checked->canonical) != hash)
-    throw solver::InputError("the candidate's source does not have the hash it was sent with (" + std::to_string(hash) + ")");
+    throw solver::InputError("the candidate's source does not have the hash it was sent with (" + std::to_string(hash) +
+                             ")");
   std::shared_ptr<dsl::Executable> pinned = loader::makeExecutable(checked, backend_);
   std::lock_guard lock(mutex_);
   if (auto it = compiled_.find(hash); it != compiled_.end()) return it->second.program;  // another thread was first

@@ -46,14 +46,17 @@ std::string generationPrompt(const GenerationRequest& request) {
       out += fill(text("parent"), {{"number", std::to_string(i + 1)},
                                    {"fitness", fitnessText(p.fitness)},
                                    {"description", p.description},
-                                   {"code", trim(p.program->canonical)}}) + "\n";
+                                   {"code", trim(p.program->canonical)}}) +
+             "\n";
     }
   }
   out += text(operatorName(request.op)) + "\n" + text("format");
   return out;
 }
 
-std::string repairPrompt(const std::string& diagnostics) { return fill(text("repair"), {{"diagnostics", trim(diagnostics)}}); }
+std::string repairPrompt(const std::string& diagnostics) {
+  return fill(text("repair"), {{"diagnostics", trim(diagnostics)}});
+}
 
 std::string votePrompt(const std::string& candidate, const ParentInfo& worst) {
   return fill(text("vote"), {{"worst_fitness", fitnessText(worst.fitness)},

@@ -5,8 +5,8 @@
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
 #include <llvm/ExecutionEngine/Orc/ThreadSafeModule.h>
 #include <llvm/IRReader/IRReader.h>
-#include <llvm/Support/SourceMgr.h>
 #include <llvm/Passes/PassBuilder.h>
+#include <llvm/Support/SourceMgr.h>
 #include <llvm/Support/TargetSelect.h>
 #include <llvm/Support/raw_ostream.h>
 #include <llvm/Target/TargetMachine.h>
@@ -160,7 +160,8 @@ class Engine {
 // heuristic using it is dropped.
 class CompiledCode {
  public:
-  CompiledCode(llvm::orc::ResourceTrackerSP tracker, dsl::NativeEntry entry) : tracker_(std::move(tracker)), entry_(entry) {}
+  CompiledCode(llvm::orc::ResourceTrackerSP tracker, dsl::NativeEntry entry)
+      : tracker_(std::move(tracker)), entry_(entry) {}
   ~CompiledCode() { Engine::instance().release(std::move(tracker_)); }
   dsl::NativeEntry entry() const { return entry_; }
 

@@ -27,8 +27,10 @@ static_assert(std::is_standard_layout_v<RhContext>, "generated code reads RhCont
 class Lowering {
  public:
   Lowering(const dsl::CheckedProgram& program, llvm::LLVMContext& context, const std::string& functionName)
-      : program_(program.program), context_(context),
-        module_(std::make_unique<llvm::Module>(functionName, context)), b_(context) {
+      : program_(program.program),
+        context_(context),
+        module_(std::make_unique<llvm::Module>(functionName, context)),
+        b_(context) {
     i1_ = b_.getInt1Ty();
     i8_ = b_.getInt8Ty();
     i32_ = b_.getInt32Ty();
@@ -58,8 +60,7 @@ class Lowering {
     b_.CreateStore(omega_, slots_[0]);
     for (std::size_t p = 0; p < program_.params.size(); ++p) {
       llvm::Value* v = b_.CreateLoad(f64_, b_.CreateConstGEP1_64(f64_, params_, p));
-      if (program_.params[p].type == Type::Int)
-        v = b_.CreateIntrinsic(llvm::Intrinsic::fptosi_sat, {i64_, f64_}, {v});
+      if (program_.params[p].type == Type::Int) v = b_.CreateIntrinsic(llvm::Intrinsic::fptosi_sat, {i64_, f64_}, {v});
       b_.CreateStore(v, slots_[program_.params[p].slot]);
     }
     block(program_.body);
@@ -302,7 +303,8 @@ class Lowering {
     b_.CreateBr(header);
     b_.SetInsertPoint(done);
     // Ended by the fuel limit rather than the bound: the budget is gone.
-    if (bulkFuel) check(b_.CreateICmpSLT(b_.CreateLoad(i64_, fuel_), b_.getInt64(0)), RuntimeStatus::FuelExhausted, s.site);
+    if (bulkFuel)
+      check(b_.CreateICmpSLT(b_.CreateLoad(i64_, fuel_), b_.getInt64(0)), RuntimeStatus::FuelExhausted, s.site);
     b_.CreateBr(exitByBreak);
     b_.SetInsertPoint(exitByBreak);
   }
@@ -490,8 +492,8 @@ class Lowering {
   llvm::Value* selectInline(llvm::Value* c) {
     // dsl::selectCustomer: if (c == 0 || stamps[c] == stamp) false; else mark, append, true
     llvm::Value* mark = b_.CreateGEP(i32_, stamps_, c);
-    llvm::Value* taken = b_.CreateOr(b_.CreateICmpEQ(c, b_.getInt64(0)),
-                                     b_.CreateICmpEQ(b_.CreateLoad(i32_, mark), stamp_));
+    llvm::Value* taken =
+        b_.CreateOr(b_.CreateICmpEQ(c, b_.getInt64(0)), b_.CreateICmpEQ(b_.CreateLoad(i32_, mark), stamp_));
     llvm::BasicBlock* before = b_.GetInsertBlock();
     llvm::BasicBlock* add = newBlock("select.add");
     llvm::BasicBlock* join = newBlock("select.end");
@@ -583,8 +585,7 @@ class Lowering {
                              llvm::ConstantFP::get(f64_, 0x1.0p-53));
       case BuiltinId::RandomRoute: return randomBelow(numRoutes_);
       case BuiltinId::Select: return selectInline(a[0]);
-      case BuiltinId::Selected:
-        return b_.CreateICmpEQ(b_.CreateLoad(i32_, b_.CreateGEP(i32_, stamps_, a[0])), stamp_);
+      case BuiltinId::Selected: return b_.CreateICmpEQ(b_.CreateLoad(i32_, b_.CreateGEP(i32_, stamps_, a[0])), stamp_);
       case BuiltinId::Count: return b_.CreateLoad(i64_, count_);
       case BuiltinId::Offer:
         b_.CreateCall(runtime("ails_rh_offer", b_.getVoidTy(), {ptr_, i64_, f64_, i32_}),
@@ -627,9 +628,7 @@ class Lowering {
       case BuiltinId::ToCustomer:
         check(b_.CreateICmpUGT(a[0], numCustomers_), RuntimeStatus::BadCustomer, e.site);
         return a[0];
-      case BuiltinId::ToRoute:
-        check(b_.CreateICmpUGE(a[0], numRoutes_), RuntimeStatus::BadRoute, e.site);
-        return a[0];
+      case BuiltinId::ToRoute: check(b_.CreateICmpUGE(a[0], numRoutes_), RuntimeStatus::BadRoute, e.site); return a[0];
       case BuiltinId::Array: break;  // lowered by the let
     }
     throw std::logic_error("JIT lowering: built-in without a lowering");

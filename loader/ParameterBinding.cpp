@@ -22,8 +22,8 @@ std::vector<double> bindParameters(const dsl::Program& program, const std::vecto
     if (index == program.params.size()) {
       std::string known;
       for (const auto& p : program.params) known += (known.empty() ? "" : ", ") + p.name;
-      throw solver::InputError(context + ": '" + program.name + "' has no parameter '" + name + "' (it has: " +
-                               (known.empty() ? "none" : known) + ")");
+      throw solver::InputError(context + ": '" + program.name + "' has no parameter '" + name +
+                               "' (it has: " + (known.empty() ? "none" : known) + ")");
     }
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);

@@ -10,7 +10,8 @@ namespace ails::loader {
 std::string readHeuristicFile(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
-    throw solver::InputError(path + ": " + (std::filesystem::exists(path, error) ? "not a regular file" : "no such file"));
+    throw solver::InputError(path + ": " +
+                             (std::filesystem::exists(path, error) ? "not a regular file" : "no such file"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw solver::InputError(path + ": cannot open the heuristic file");
   std::string text;

@@ -67,8 +67,7 @@ class OmegaControl {
 // current and last window of gamma iterations, f_mean the dynamic mean.
 class AcceptanceCriterion {
  public:
-  AcceptanceCriterion(double etaMin, double etaMax, int gamma)
-      : eta_(etaMax, etaMin), gamma_(gamma), mean_(gamma) {}
+  AcceptanceCriterion(double etaMin, double etaMax, int gamma) : eta_(etaMax, etaMin), gamma_(gamma), mean_(gamma) {}
 
   bool accept(double cost, double expectedIterations) {
     mean_.add(cost);

@@ -73,8 +73,7 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
     ++iteration;
     current = reference;
     const int h = random_.below(static_cast<int>(ruins_.size()));
-    const auto& selection =
-        ruinHost.select(*ruins_[h], current, omegas[h].omega(), random_, result.ruins[h].faults);
+    const auto& selection = ruinHost.select(*ruins_[h], current, omegas[h].omega(), random_, result.ruins[h].faults);
     removed.assign(selection.begin(), selection.end());
     current.clearTouched();
     for (int c : removed) current.remove(c);

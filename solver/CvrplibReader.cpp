@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -104,9 +104,7 @@ class LineCursor {
     if (column_ > 0) advance();
   }
 
-  InputError error(int line, const std::string& message) const {
-    return inputErrorAt(file_, line, message);
-  }
+  InputError error(int line, const std::string& message) const { return inputErrorAt(file_, line, message); }
 
  private:
   std::string file_;
@@ -130,8 +128,8 @@ long long parseInteger(const LineCursor& cur, const Token& t, const std::string&
     // Accept integral values written as reals ("12.0"), as some generators do.
     double d = 0;
     auto [p2, ec2] = std::from_chars(t.text.data(), t.text.data() + t.text.size(), d);
-    if (ec2 == std::errc() && p2 == t.text.data() + t.text.size() && std::isfinite(d) &&
-        d == std::floor(d) && std::fabs(d) < 9e15)
+    if (ec2 == std::errc() && p2 == t.text.data() + t.text.size() && std::isfinite(d) && d == std::floor(d) &&
+        std::fabs(d) < 9e15)
       return static_cast<long long>(d);
     throw cur.error(t.line, "expected " + what + " (an integer), found " + shown(t.text));
   }
@@ -225,8 +223,8 @@ class Parser {
   void parseKeyword(const std::string& key, std::string_view value, int lineNo) {
     auto unmodelled = unmodelledKeywords().find(key);
     if (unmodelled != unmodelledKeywords().end())
-      throw cur_.error(lineNo, "this file has " + unmodelled->second +
-                                   ", a constraint this CVRP solver does not model");
+      throw cur_.error(lineNo,
+                       "this file has " + unmodelled->second + ", a constraint this CVRP solver does not model");
     const Token valueToken{value, lineNo};
     if (key == "NAME") {
       name_ = std::string(value);
@@ -234,14 +232,13 @@ class Parser {
       // Informative only.
     } else if (key == "TYPE") {
       std::string type = upper(value);
-      if (type != "CVRP")
-        throw cur_.error(lineNo, "TYPE " + shown(value) + " is not supported (only CVRP)");
+      if (type != "CVRP") throw cur_.error(lineNo, "TYPE " + shown(value) + " is not supported (only CVRP)");
     } else if (key == "DIMENSION") {
       long long d = parseInteger(cur_, valueToken, "DIMENSION");
       // The neighbour lists cost O(n^2) distance evaluations: beyond this they take minutes.
       if (d < 2 || d > kMaxDimension)
-        throw cur_.error(lineNo, "DIMENSION " + std::to_string(d) + " out of range (2 to " +
-                                     std::to_string(kMaxDimension) + ")");
+        throw cur_.error(
+            lineNo, "DIMENSION " + std::to_string(d) + " out of range (2 to " + std::to_string(kMaxDimension) + ")");
       dimension_ = static_cast<int>(d);
     } else if (key == "CAPACITY") {
       long long c = parseInteger(cur_, valueToken, "CAPACITY");
@@ -251,8 +248,8 @@ class Parser {
     } else if (key == "EDGE_WEIGHT_TYPE") {
       edgeWeightType_ = upper(value);
       if (edgeWeightType_ != "EUC_2D" && edgeWeightType_ != "CEIL_2D" && edgeWeightType_ != "EXPLICIT")
-        throw cur_.error(lineNo, "EDGE_WEIGHT_TYPE " + shown(value) +
-                                     " is not supported (supported: EUC_2D, CEIL_2D, EXPLICIT)");
+        throw cur_.error(
+            lineNo, "EDGE_WEIGHT_TYPE " + shown(value) + " is not supported (supported: EUC_2D, CEIL_2D, EXPLICIT)");
     } else if (key == "EDGE_WEIGHT_FORMAT") {
       std::string f = upper(value);
       // A column-wise triangle of a symmetric matrix lists the same cells as the opposite row-wise one.
@@ -263,8 +260,7 @@ class Parser {
           {"LOWER_COL", "UPPER_ROW"},           {"UPPER_DIAG_COL", "LOWER_DIAG_ROW"},
           {"LOWER_DIAG_COL", "UPPER_DIAG_ROW"}};
       auto it = aliases.find(f);
-      if (it == aliases.end())
-        throw cur_.error(lineNo, "EDGE_WEIGHT_FORMAT " + shown(value) + " is not supported");
+      if (it == aliases.end()) throw cur_.error(lineNo, "EDGE_WEIGHT_FORMAT " + shown(value) + " is not supported");
       edgeWeightFormat_ = it->second;
     } else {
       throw cur_.error(lineNo, "unknown keyword " + shown(key));
@@ -278,8 +274,8 @@ class Parser {
   int parseNodeId(const Token& t, const std::string& section) {
     long long id = parseInteger(cur_, t, "a node id");
     if (id < 1 || id > dimension_)
-      throw cur_.error(t.line, section + ": node id " + std::to_string(id) + " outside 1.." +
-                                   std::to_string(dimension_));
+      throw cur_.error(t.line,
+                       section + ": node id " + std::to_string(id) + " outside 1.." + std::to_string(dimension_));
     return static_cast<int>(id);
   }
 
@@ -289,16 +285,16 @@ class Parser {
     if (t.text.empty() || looksLikeKeyword(t.text))
       throw cur_.error(t.line, section + " is truncated: " + std::to_string(done) + " of " +
                                    std::to_string(dimension_) + " records read, then " +
-                                   (t.text.empty() ? std::string("end of file") : shown(t.text)) + " where " +
-                                   what + " was expected");
+                                   (t.text.empty() ? std::string("end of file") : shown(t.text)) + " where " + what +
+                                   " was expected");
     return cur_.nextToken();
   }
 
   void parseSection(const std::string& section, int lineNo) {
     auto unmodelled = unmodelledKeywords().find(section);
     if (unmodelled != unmodelledKeywords().end())
-      throw cur_.error(lineNo, "this file has " + unmodelled->second +
-                                   ", a constraint this CVRP solver does not model");
+      throw cur_.error(lineNo,
+                       "this file has " + unmodelled->second + ", a constraint this CVRP solver does not model");
     if (section == "NODE_COORD_SECTION" || section == "DISPLAY_DATA_SECTION") {
       requireDimension(section, lineNo);
       auto& target = section == "NODE_COORD_SECTION" ? coords_ : displayCoords_;
@@ -320,8 +316,7 @@ class Parser {
         Token qToken = recordToken(section, k, "a demand");
         long long q = parseInteger(cur_, qToken, "a demand");
         if (q < 0 || q > std::numeric_limits<int>::max() / 4)
-          throw cur_.error(qToken.line, "demand of node " + std::to_string(id) + " out of range: " +
-                                            std::to_string(q));
+          throw cur_.error(qToken.line, "demand of node " + std::to_string(id) + " out of range: " + std::to_string(q));
         if (demand_[id - 1] != -1)
           throw cur_.error(idToken.line, "DEMAND_SECTION: node " + std::to_string(id) + " listed twice");
         demand_[id - 1] = static_cast<int>(q);
@@ -334,8 +329,7 @@ class Parser {
         long long id = parseInteger(cur_, t, "a depot id or -1");
         if (id == -1) break;
         if (id < 1 || id > dimension_)
-          throw cur_.error(t.line, "depot id " + std::to_string(id) + " outside 1.." +
-                                       std::to_string(dimension_));
+          throw cur_.error(t.line, "depot id " + std::to_string(id) + " outside 1.." + std::to_string(dimension_));
         if (depot_ != 0) throw cur_.error(t.line, "more than one depot: multi-depot problems are not modelled");
         depot_ = static_cast<int>(id);
       }
@@ -386,7 +380,8 @@ class Parser {
     if (demand_.empty()) throw fail("no DEMAND_SECTION");
     const bool isExplicit = edgeWeightType_ == "EXPLICIT";
     if (isExplicit && matrix_.empty()) throw fail("EDGE_WEIGHT_TYPE EXPLICIT but no EDGE_WEIGHT_SECTION");
-    if (!isExplicit && coords_.empty()) throw fail("EDGE_WEIGHT_TYPE " + edgeWeightType_ + " but no NODE_COORD_SECTION");
+    if (!isExplicit && coords_.empty())
+      throw fail("EDGE_WEIGHT_TYPE " + edgeWeightType_ + " but no NODE_COORD_SECTION");
     if (depot_ == 0) depot_ = 1;  // TSPLIB's default depot
 
     // Internal order: the depot first, then the other nodes in file order.
@@ -426,8 +421,7 @@ class Parser {
       rule = options_.roundDistances ? DistanceRule::EuclideanRounded : DistanceRule::EuclideanReal;
     }
     std::string name = name_.empty() ? file : name_;
-    return Instance(name, capacity_, std::move(demand), std::move(coords), rule, std::move(dense),
-                    std::move(fileIds));
+    return Instance(name, capacity_, std::move(demand), std::move(coords), rule, std::move(dense), std::move(fileIds));
   }
 
   LineCursor cur_;

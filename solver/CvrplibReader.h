@@ -14,7 +14,6 @@ struct ReadOptions {
 // Throws InputError naming the file and line on malformed, truncated or
 // unsupported input (a constraint the solver does not model is an error).
 Instance readCvrplib(const std::string& path, const ReadOptions& options = {});
-Instance parseCvrplib(const std::string& text, const std::string& fileName,
-                      const ReadOptions& options = {});
+Instance parseCvrplib(const std::string& text, const std::string& fileName, const ReadOptions& options = {});
 
 }  // namespace ails::solver

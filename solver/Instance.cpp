@@ -5,8 +5,8 @@
 namespace ails::solver {
 
 Instance::Instance(std::string name, int capacity, std::vector<int> demand,
-                   Eigen::Matrix<double, Eigen::Dynamic, 2> coords, DistanceRule rule,
-                   std::vector<double> dense, std::vector<int> fileIds)
+                   Eigen::Matrix<double, Eigen::Dynamic, 2> coords, DistanceRule rule, std::vector<double> dense,
+                   std::vector<int> fileIds)
     : name_(std::move(name)),
       capacity_(capacity),
       demand_(std::move(demand)),
@@ -23,8 +23,6 @@ Instance::Instance(std::string name, int capacity, std::vector<int> demand,
   }
 }
 
-int Instance::minRoutes() const {
-  return static_cast<int>((totalDemand_ + capacity_ - 1) / capacity_);
-}
+int Instance::minRoutes() const { return static_cast<int>((totalDemand_ + capacity_ - 1) / capacity_); }
 
 }  // namespace ails::solver

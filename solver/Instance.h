@@ -18,9 +18,8 @@ class Instance {
  public:
   // Coordinates may be empty (EXPLICIT without DISPLAY_DATA); `dense` may be
   // empty for coordinate rules, in which case distances are computed on demand.
-  Instance(std::string name, int capacity, std::vector<int> demand,
-           Eigen::Matrix<double, Eigen::Dynamic, 2> coords, DistanceRule rule,
-           std::vector<double> dense, std::vector<int> fileIds);
+  Instance(std::string name, int capacity, std::vector<int> demand, Eigen::Matrix<double, Eigen::Dynamic, 2> coords,
+           DistanceRule rule, std::vector<double> dense, std::vector<int> fileIds);
 
   const std::string& name() const { return name_; }
   int numNodes() const { return static_cast<int>(demand_.size()); }

@@ -72,9 +72,7 @@ void LocalSearch::attach(WorkingSolution& solution) {
   excessWeight_ = lexicographicWeight_;
 }
 
-void LocalSearch::stamp(int r) {
-  routeStamp_[r] = ++clock_;
-}
+void LocalSearch::stamp(int r) { routeStamp_[r] = ++clock_; }
 
 void LocalSearch::run(WorkingSolution& solution, Random& random) {
   bool hasEmpty = false;
@@ -237,10 +235,8 @@ double LocalSearch::swapDelta(int u, int v) const { return swapCost(endpoint(u),
 double LocalSearch::swapCost(const Endpoint& U, const Endpoint& V) const {
   const int u = U.node, v = V.node;
   if (u == v) return kNoMove;
-  if (U.succ == v && U.route == V.route)
-    return d(U.pred, v) + d(v, u) + d(u, V.succ) - U.toPred - U.toSucc - V.toSucc;
-  if (V.succ == u && U.route == V.route)
-    return d(V.pred, u) + d(u, v) + d(v, U.succ) - V.toPred - V.toSucc - U.toSucc;
+  if (U.succ == v && U.route == V.route) return d(U.pred, v) + d(v, u) + d(u, V.succ) - U.toPred - U.toSucc - V.toSucc;
+  if (V.succ == u && U.route == V.route) return d(V.pred, u) + d(u, v) + d(v, U.succ) - V.toPred - V.toSucc - U.toSucc;
   double delta = d(U.pred, v) + d(v, U.succ) + d(V.pred, u) + d(u, V.succ) - U.toPred - U.toSucc - V.toPred - V.toSucc;
   if (U.route != V.route) {
     const int qu = instance_->demand(u), qv = instance_->demand(v);

@@ -42,7 +42,7 @@ class LocalSearch {
   // the penalised objective that applying the move would make.
   double relocateDelta(int u, int v, int routeOfV) const;  // u after v (v = 0: at the start of routeOfV)
   double swapDelta(int u, int v) const;
-  double twoOptDelta(int u, int v) const;                    // same route
+  double twoOptDelta(int u, int v) const;  // same route
   double twoOptStarDelta(int u, int v, int routeOfV, bool reversed) const;
   void applyRelocate(int u, int v, int routeOfV);
   void applySwap(int u, int v);
@@ -107,17 +107,17 @@ class LocalSearch {
   std::int64_t clock_ = 0;
   std::vector<std::int64_t> routeStamp_, nodeTested_;
   std::int64_t lastSwapStarPhase_ = 0;
-  std::vector<int> polarAngle_;                   // per customer, in [0, 65536)
-  std::vector<std::pair<int, int>> sector_;       // per route: start and end angle
-  std::vector<int> order_, rank_;                 // random order of the customers and each one's place in it
+  std::vector<int> polarAngle_;              // per customer, in [0, 65536)
+  std::vector<std::pair<int, int>> sector_;  // per route: start and end angle
+  std::vector<int> order_, rank_;            // random order of the customers and each one's place in it
   std::vector<int> candidates_;
   std::vector<std::int64_t> candidateMark_;
   std::int64_t candidateEpoch_ = 0;
-  std::vector<int> reverseStart_, reverse_;       // who has v among its varphi nearest
+  std::vector<int> reverseStart_, reverse_;  // who has v among its varphi nearest
   std::vector<int> movers1_, movers2_, linkedRoutes_;
   std::vector<std::int64_t> routeMark_, moverMark_;
   std::int64_t routeEpoch_ = 0, moverEpoch_ = 0;
-  std::vector<BestThree> bestInsertion_;          // per customer, into the other route of the pair
+  std::vector<BestThree> bestInsertion_;  // per customer, into the other route of the pair
   LocalSearchStats stats_;
 };
 

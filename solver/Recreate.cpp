@@ -1,6 +1,5 @@
 #include "solver/Recreate.h"
 
-
 namespace ails::solver {
 
 void shuffle(std::vector<int>& items, Random& random) {
@@ -9,8 +8,7 @@ void shuffle(std::vector<int>& items, Random& random) {
 
 Recreate::Recreate(const NeighbourLists& neighbours, int varphi) : neighbours_(&neighbours), varphi_(varphi) {}
 
-void Recreate::insertAll(WorkingSolution& solution, std::vector<int>& customers, InsertionRule rule,
-                         Random& random) {
+void Recreate::insertAll(WorkingSolution& solution, std::vector<int>& customers, InsertionRule rule, Random& random) {
   shuffle(customers, random);
   const int limit = rule == InsertionRule::Distance ? 1 : varphi_;
   for (int u : customers) insertOne(solution, u, limit);

@@ -12,10 +12,10 @@ namespace ails::solver {
 
 struct RuinStats {
   long long calls = 0;
-  long long invalidIds = 0;     // out of range, depot or duplicate entries dropped
-  long long underfilled = 0;    // calls completed by the fallback
+  long long invalidIds = 0;   // out of range, depot or duplicate entries dropped
+  long long underfilled = 0;  // calls completed by the fallback
   long long fallbackCustomers = 0;
-  long long faultedCalls = 0;   // calls that ended with a runtime fault
+  long long faultedCalls = 0;  // calls that ended with a runtime fault
 };
 
 // The read-only view a ruin heuristic sees of `solution`.
@@ -25,8 +25,8 @@ class RuinHost {
  public:
   explicit RuinHost(const NeighbourLists& neighbours);
   // The validated selection of exactly min(omega, n) customers.
-  const std::vector<int>& select(RuinHeuristic& heuristic, const WorkingSolution& solution, int omega,
-                                 Random& random, RuinStats& stats);
+  const std::vector<int>& select(RuinHeuristic& heuristic, const WorkingSolution& solution, int omega, Random& random,
+                                 RuinStats& stats);
 
  private:
   const NeighbourLists* neighbours_;

@@ -5,15 +5,16 @@
 
 namespace ails::solver {
 
-CheckReport checkSolution(const Instance& instance, const Solution& solution,
-                          std::optional<double> claimedCost) {
+CheckReport checkSolution(const Instance& instance, const Solution& solution, std::optional<double> claimedCost) {
   CheckReport report;
   const int n = instance.numCustomers();
   std::vector<int> visits(n + 1, 0);
   int hidden = 0;
   auto violation = [&](const std::string& m) {
-    if (report.violations.size() < 50) report.violations.push_back(m);
-    else ++hidden;
+    if (report.violations.size() < 50)
+      report.violations.push_back(m);
+    else
+      ++hidden;
   };
   for (std::size_t r = 0; r < solution.routes.size(); ++r) {
     const auto& route = solution.routes[r];
@@ -41,7 +42,8 @@ CheckReport checkSolution(const Instance& instance, const Solution& solution,
   }
   for (int c = 1; c <= n; ++c) {
     if (visits[c] == 0) violation("customer " + std::to_string(c) + " is not visited");
-    if (visits[c] > 1) violation("customer " + std::to_string(c) + " is visited " + std::to_string(visits[c]) + " times");
+    if (visits[c] > 1)
+      violation("customer " + std::to_string(c) + " is visited " + std::to_string(visits[c]) + " times");
   }
   if (claimedCost && std::fabs(*claimedCost - report.cost) > 1e-6 * std::max(1.0, std::fabs(report.cost))) {
     std::ostringstream m;

@@ -34,8 +34,10 @@ void LocalSearch::computeSector(int r) {
   for (int u : nodes) {
     const int a = polarAngle_[u];
     if (positiveMod(a - start) <= positiveMod(end - start)) continue;  // already enclosed
-    if (positiveMod(a - end) <= positiveMod(start - a)) end = a;
-    else start = a;
+    if (positiveMod(a - end) <= positiveMod(start - a))
+      end = a;
+    else
+      start = a;
   }
   sector_[r] = {start, end};
 }
@@ -187,8 +189,10 @@ double LocalSearch::swapStarMove(int r1, int r2) {
       for (int k = 0; k < varphi_; ++k) {
         const int z = ring[k];
         if (s_->routeOf(z) != (side ? r1 : r2)) continue;
-        if (side) tryPair(z, w);
-        else tryPair(w, z);
+        if (side)
+          tryPair(z, w);
+        else
+          tryPair(w, z);
       }
     }
   // Plain relocations between the two routes, at the cached best position.

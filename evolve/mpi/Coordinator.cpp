@@ -19,10 +19,13 @@ std::vector<char> receiveFrom(const MPI_Status& status) {
 }  // namespace
 
 Coordinator::Coordinator(Session& session, const EvolveConfig& config, const CoordinatorOptions& options)
-    : session_(session), options_(options), evaluators_(static_cast<std::size_t>(session.size() - 1)),
+    : session_(session),
+      options_(options),
+      evaluators_(static_cast<std::size_t>(session.size() - 1)),
       aliveForBeats_(static_cast<std::size_t>(session.size() - 1)) {
   session_.markEvaluatorsUsed();
-  ConfigMessage message{toJson(config), {}, options.threadsPerEvaluator, options.heartbeatSeconds, options.timeoutSeconds};
+  ConfigMessage message{
+      toJson(config), {}, options.threadsPerEvaluator, options.heartbeatSeconds, options.timeoutSeconds};
   for (const auto& instance : config.instances) message.instanceHashes.push_back(fileHash(instance.path));
   const std::vector<char> bytes = encode(message);
   for (int r = 1; r < session.size(); ++r) {
@@ -63,8 +66,8 @@ Coordinator::Coordinator(Session& session, const EvolveConfig& config, const Coo
     throw solver::InputError("no MPI evaluator rank could start:" + refusals);
   }
   if (!refusals.empty())
-    std::fprintf(stderr, "warning: %d of %d evaluator ranks could not start:%s\n", session.size() - 1 - stats_.evaluators,
-                 session.size() - 1, refusals.c_str());
+    std::fprintf(stderr, "warning: %d of %d evaluator ranks could not start:%s\n",
+                 session.size() - 1 - stats_.evaluators, session.size() - 1, refusals.c_str());
   // Evaluators that hear nothing for the timeout end; the heartbeats keep
   // them waiting while rank 0 is busy elsewhere (generating, screening).
   if (session_.threadMultiple()) heartbeats_ = std::thread([this] { beat(); });
@@ -149,8 +152,8 @@ void Coordinator::lose(Evaluator& e, const std::string& why, RunnerStep* out) {
   ++stats_.lostEvaluators;
   stats_.threads -= e.threads;
   stats_.lostRuns += static_cast<long long>(e.running.size());
-  std::fprintf(stderr, "\nwarning: MPI rank %d (%s) %s: its %zu runs under way go to other ranks\n", e.rank, e.host.c_str(),
-               why.c_str(), e.running.size());
+  std::fprintf(stderr, "\nwarning: MPI rank %d (%s) %s: its %zu runs under way go to other ranks\n", e.rank,
+               e.host.c_str(), why.c_str(), e.running.size());
   if (out) out->lost.insert(out->lost.end(), e.running.begin(), e.running.end());
   e.running.clear();
   // If it was only stopped, it ends when it wakes; what it sends is dropped.

@@ -28,16 +28,16 @@ struct CoordinatorOptions {
 
 // Message counts and sizes, for the scaling figures.
 struct CoordinatorStats {
-  int evaluators = 0;      // ranks that started
+  int evaluators = 0;  // ranks that started
   int lostEvaluators = 0;
-  int threads = 0;         // slots over all evaluators
-  long long tasks = 0;     // runs handed out
+  int threads = 0;      // slots over all evaluators
+  long long tasks = 0;  // runs handed out
   long long taskBytes = 0;
   long long sourcesSent = 0;
   long long sourceBytes = 0;  // of the task messages that carried a source
   long long results = 0;
   long long resultBytes = 0;
-  long long lostRuns = 0;  // handed back after their rank was lost
+  long long lostRuns = 0;         // handed back after their rank was lost
   double dispatchCpuSeconds = 0;  // choosing, encoding and sending tasks
   double receiveCpuSeconds = 0;   // receiving and decoding messages
   double idleCpuSeconds = 0;      // polling when nothing had come
@@ -81,7 +81,7 @@ class Coordinator final : public JobRunner {
   Session& session_;
   CoordinatorOptions options_;
   std::vector<Evaluator> evaluators_;  // index = rank - 1
-  std::list<PendingSend> sends_;  // buffers stay put until their send completes
+  std::list<PendingSend> sends_;       // buffers stay put until their send completes
   std::vector<std::atomic<bool>> aliveForBeats_;
   std::atomic<bool> closing_{false};
   std::thread heartbeats_;

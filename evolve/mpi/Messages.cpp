@@ -52,7 +52,8 @@ class Reader {
     return s;
   }
   void end() const {
-    if (at_ != bytes_.size()) throw std::runtime_error("MPI message: " + std::to_string(bytes_.size() - at_) + " bytes left over");
+    if (at_ != bytes_.size())
+      throw std::runtime_error("MPI message: " + std::to_string(bytes_.size() - at_) + " bytes left over");
   }
 
  private:
@@ -127,7 +128,12 @@ std::vector<char> encode(const TaskResult& m) {
   const JobResult& j = m.result;
   Writer w;
   w.put<std::int64_t>(m.candidate).put<std::int32_t>(m.job);
-  w.put(j.cost).put(j.gap).put<std::int64_t>(j.iterations).put<std::int64_t>(j.iterationOfBest).put(j.seconds).put(j.cpuSeconds);
+  w.put(j.cost)
+      .put(j.gap)
+      .put<std::int64_t>(j.iterations)
+      .put<std::int64_t>(j.iterationOfBest)
+      .put(j.seconds)
+      .put(j.cpuSeconds);
   w.put<std::int64_t>(j.faults.calls).put<std::int64_t>(j.faults.invalidIds).put<std::int64_t>(j.faults.underfilled);
   w.put<std::int64_t>(j.faults.fallbackCustomers).put<std::int64_t>(j.faults.faultedCalls);
   w.put(j.lastFault).put(j.error);

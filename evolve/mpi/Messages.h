@@ -27,9 +27,9 @@ enum Tag : int {
 struct ConfigMessage {
   std::string configJson;
   std::vector<std::uint64_t> instanceHashes;
-  int threads = 0;                // per evaluator; 0: its share of its node's cores
+  int threads = 0;  // per evaluator; 0: its share of its node's cores
   double heartbeatSeconds = 2;
-  double timeoutSeconds = 60;     // silence after which the other side is taken as lost
+  double timeoutSeconds = 60;  // silence after which the other side is taken as lost
 };
 
 struct ReadyMessage {

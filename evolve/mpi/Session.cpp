@@ -66,8 +66,10 @@ int Session::end(int exitCode) {
     std::fprintf(stderr, "note: only `ails evolve` uses the other %d MPI ranks; they were not used\n", size_ - 1);
   shutdownEvaluators();
   if (rankLost_) {
-    std::fprintf(stderr, "note: a rank was lost during the run: ending the MPI job with MPI_Abort (exit code %d), "
-                         "as MPI_Finalize would wait for it\n", exitCode);
+    std::fprintf(stderr,
+                 "note: a rank was lost during the run: ending the MPI job with MPI_Abort (exit code %d), "
+                 "as MPI_Finalize would wait for it\n",
+                 exitCode);
     std::fflush(nullptr);
     MPI_Abort(MPI_COMM_WORLD, exitCode);
   }

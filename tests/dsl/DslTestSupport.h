@@ -2,10 +2,10 @@
 // Shared by the DSL tests: solution states to run heuristics against, and a
 // run of a program on one back end with everything observable recorded.
 
+#include "dsl/Frontend.h"
 #include "loader/HeuristicLoader.h"
 #include "loader/ParameterBinding.h"
 #include "loader/ProgramLoader.h"
-#include "dsl/Frontend.h"
 #include "solver/StartingState.h"
 #include "tests/solver/TestData.h"
 

@@ -73,11 +73,15 @@ TEST(HostileTest, OutOfRangeValuesAreStatuses) {
 TEST(HostileTest, DeepNestingIsADiagnosticNotAStackOverflow) {
   expectError("ruin x() { let y = " + std::string(100000, '(') + "1" + std::string(100000, ')') + " }", "E202");
   expectError("ruin x() { let y = " + std::string(100000, '-') + "1 }", "E202");
-  expectError("ruin x() { let y = not " + [] {
-    std::string s;
-    for (int i = 0; i < 50000; ++i) s += "not ";
-    return s;
-  }() + "true }", "E202");
+  expectError(
+      "ruin x() { let y = not " +
+          [] {
+            std::string s;
+            for (int i = 0; i < 50000; ++i) s += "not ";
+            return s;
+          }() +
+          "true }",
+      "E202");
   std::string ifs = "ruin x() {";
   for (int i = 0; i < 20000; ++i) ifs += " if true {";
   expectError(ifs, "E202");
@@ -147,7 +151,8 @@ TEST(HostileTest, EveryBuiltInMisusedIsADiagnostic) {
 TEST(HostileTest, RandomBytesNeverCrashTheFrontEnd) {
   solver::Random random(42);
   const std::string alphabet = "ruin(){}[]<>=+-*/%,:;#\n \t0123456789.eabcxyz_letifwhileforinnotandor\xff\xc3";
-  const std::string seedProgram = "ruin x(a: float = 1.0) { for c in customers() { if dist(c, depot()) < a { select(c) } } }";
+  const std::string seedProgram =
+      "ruin x(a: float = 1.0) { for c in customers() { if dist(c, depot()) < a { select(c) } } }";
   for (int trial = 0; trial < 3000; ++trial) {
     std::string text = seedProgram;
     const int edits = 1 + random.below(6);
@@ -155,8 +160,12 @@ TEST(HostileTest, RandomBytesNeverCrashTheFrontEnd) {
       const int at = random.below(static_cast<int>(text.size()) + 1);
       switch (random.below(3)) {
         case 0: text.insert(text.begin() + at, alphabet[random.below(static_cast<int>(alphabet.size()))]); break;
-        case 1: if (at < static_cast<int>(text.size())) text.erase(at, 1); break;
-        default: if (at < static_cast<int>(text.size())) text[at] = static_cast<char>(random.below(256)); break;
+        case 1:
+          if (at < static_cast<int>(text.size())) text.erase(at, 1);
+          break;
+        default:
+          if (at < static_cast<int>(text.size())) text[at] = static_cast<char>(random.below(256));
+          break;
       }
     }
     std::string errors;

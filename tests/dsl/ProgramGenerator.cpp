@@ -59,7 +59,8 @@ class Generator {
   std::string literal(T type) {
     switch (type) {
       case T::Int: return std::to_string(random_.below(7) - 2);
-      case T::Float: return std::to_string(random_.below(40) - 10).append(".").append(std::to_string(random_.below(10)));
+      case T::Float:
+        return std::to_string(random_.below(40) - 10).append(".").append(std::to_string(random_.below(10)));
       default: return chance(50) ? "true" : "false";
     }
   }
@@ -80,13 +81,16 @@ class Generator {
     switch (type) {
       case T::Int:
         if (r < 15) return leaf(type);
-        if (r < 35) return "(" + expr(T::Int, depth + 1) + " " + "+-*/%"[random_.below(5)] + " " + expr(T::Int, depth + 1) + ")";
+        if (r < 35)
+          return "(" + expr(T::Int, depth + 1) + " " + "+-*/%"[random_.below(5)] + " " + expr(T::Int, depth + 1) + ")";
         if (r < 40) return "count()";
         if (r < 45) return "route_size(" + expr(T::Route, depth + 1) + ")";
         if (r < 50) return "random_int(" + expr(T::Int, depth + 1) + ", " + expr(T::Int, depth + 1) + ")";
         if (r < 55) return "int(" + expr(T::Float, depth + 1) + ")";
         if (r < 60) return "int(" + expr(T::Customer, depth + 1) + ")";
-        if (r < 65) return std::string(chance(50) ? "min(" : "max(") + expr(T::Int, depth + 1) + ", " + expr(T::Int, depth + 1) + ")";
+        if (r < 65)
+          return std::string(chance(50) ? "min(" : "max(") + expr(T::Int, depth + 1) + ", " + expr(T::Int, depth + 1) +
+                 ")";
         if (r < 68) return "abs(" + expr(T::Int, depth + 1) + ")";
         if (r < 71) return "select_best(" + expr(T::Int, depth + 1) + ")";
         if (r < 75) return "-" + expr(T::Int, depth + 1);
@@ -100,8 +104,9 @@ class Generator {
         return leaf(type);
       case T::Float:
         if (r < 15) return leaf(type);
-        if (r < 35) return "(" + expr(T::Float, depth + 1) + " " + "+-*/"[random_.below(4)] + " " +
-                           expr(chance(70) ? T::Float : T::Int, depth + 1) + ")";
+        if (r < 35)
+          return "(" + expr(T::Float, depth + 1) + " " + "+-*/"[random_.below(4)] + " " +
+                 expr(chance(70) ? T::Float : T::Int, depth + 1) + ")";
         if (r < 45) return "dist(" + expr(T::Customer, depth + 1) + ", " + expr(T::Customer, depth + 1) + ")";
         if (r < 50) return "demand(" + expr(T::Customer, depth + 1) + ")";
         if (r < 55) return "random_float()";
@@ -110,8 +115,12 @@ class Generator {
           const char* f = unary[random_.below(7)];
           return std::string(f) + "(" + expr(std::string(f) == "float" ? T::Int : T::Float, depth + 1) + ")";
         }
-        if (r < 70) return std::string(chance(50) ? "pow(" : "atan2(") + expr(T::Float, depth + 1) + ", " + expr(T::Float, depth + 1) + ")";
-        if (r < 74) return std::string(chance(50) ? "min(" : "max(") + expr(T::Float, depth + 1) + ", " + expr(T::Int, depth + 1) + ")";
+        if (r < 70)
+          return std::string(chance(50) ? "pow(" : "atan2(") + expr(T::Float, depth + 1) + ", " +
+                 expr(T::Float, depth + 1) + ")";
+        if (r < 74)
+          return std::string(chance(50) ? "min(" : "max(") + expr(T::Float, depth + 1) + ", " +
+                 expr(T::Int, depth + 1) + ")";
         if (r < 78) return std::string(chance(50) ? "x(" : "y(") + expr(T::Customer, depth + 1) + ")";
         if (r < 82) return chance(50) ? "capacity()" : "avg_route_size()";
         if (r < 86) return "route_load(" + expr(T::Route, depth + 1) + ")";
@@ -130,7 +139,8 @@ class Generator {
         if (r < 36) return expr(T::Customer, depth + 1) + (chance(50) ? " == " : " != ") + expr(T::Customer, depth + 1);
         if (r < 40) return expr(T::Route, depth + 1) + " == " + expr(T::Route, depth + 1);
         if (r < 48) return "not " + expr(T::Bool, depth + 1);
-        if (r < 60) return "(" + expr(T::Bool, depth + 1) + (chance(50) ? " and " : " or ") + expr(T::Bool, depth + 1) + ")";
+        if (r < 60)
+          return "(" + expr(T::Bool, depth + 1) + (chance(50) ? " and " : " or ") + expr(T::Bool, depth + 1) + ")";
         if (r < 70) return "selected(" + expr(T::Customer, depth + 1) + ")";
         if (r < 75) return "is_depot(" + expr(T::Customer, depth + 1) + ")";
         if (r < 85) return "select(" + expr(T::Customer, depth + 1) + ")";

@@ -57,8 +57,8 @@ TEST(SolverIntegrationTest, PaperHeuristicsRunInsideAilsWithoutFaults) {
 
 TEST(SolverIntegrationTest, FaultingHeuristicIsCountedAndCompleted) {
   const solver::Instance instance = readInstance("X-n101-k25.vrp");
-  const auto program = compileText("ruin flaky() {\n  select(random_customer())\n  while true { }\n}\n", nullptr,
-                                   "flaky.rh");
+  const auto program =
+      compileText("ruin flaky() {\n  select(random_customer())\n  while true { }\n}\n", nullptr, "flaky.rh");
   DslRuin ruin(program, loader::makeExecutable(program, loader::Backend::Interpreter), {}, 1000, "flaky");
   const solver::SearchResult r = search(instance, {&ruin});
   EXPECT_TRUE(solver::checkSolution(instance, r.best, r.cost).feasible);

@@ -170,7 +170,7 @@ double shareStopped(JudgeSetting& setting, double gap) {
 
 TEST(CandidateJudge, StopsWithTheProbabilityOfThePaper) {
   JudgeSetting setting;
-  setting.setWorst({1.0, 1.0, 1.0, 1.0});  // floor p = 0.5 by default
+  setting.setWorst({1.0, 1.0, 1.0, 1.0});                // floor p = 0.5 by default
   EXPECT_NEAR(shareStopped(setting, 1.2), 0.5, 0.03);    // excess 0.2: p
   EXPECT_NEAR(shareStopped(setting, 1.55), 0.55, 0.03);  // excess 0.55
   EXPECT_NEAR(shareStopped(setting, 6.0), 0.6, 0.03);    // excess 5: at most p + 0.1

@@ -17,9 +17,9 @@ using namespace evolve;
 
 TEST(CandidateStatus, StoredNamesAreTheArchiveFormatBothWays) {
   const std::vector<std::pair<CandidateStatus, std::string>> stored{
-      {CandidateStatus::Generated, "generated"}, {CandidateStatus::Invalid, "invalid"},
-      {CandidateStatus::Duplicate, "duplicate"}, {CandidateStatus::Faulty, "faulty"},
-      {CandidateStatus::Rejected, "rejected"},   {CandidateStatus::Pending, "pending"},
+      {CandidateStatus::Generated, "generated"},        {CandidateStatus::Invalid, "invalid"},
+      {CandidateStatus::Duplicate, "duplicate"},        {CandidateStatus::Faulty, "faulty"},
+      {CandidateStatus::Rejected, "rejected"},          {CandidateStatus::Pending, "pending"},
       {CandidateStatus::EarlyStopped, "early_stopped"}, {CandidateStatus::Evaluated, "evaluated"},
   };
   for (const auto& [status, name] : stored) {

@@ -2,11 +2,11 @@
 // offline, reproducible, resumable after a stop and after kill -9, and with
 // an LLM on loopback whose recorded run a replay reproduces exactly.
 
-#include "loader/HeuristicLoader.h"
 #include "evolve/Evolution.h"
 #include "evolve/LlmGenerator.h"
 #include "evolve/OfflineGenerator.h"
 #include "evolve/SeedHeuristics.h"
+#include "loader/HeuristicLoader.h"
 #include "solver/InputError.h"
 #include "tests/evolve/EvolveTestSupport.h"
 #include "tests/evolve/LoopbackServer.h"
@@ -87,7 +87,8 @@ TEST(Evolution, OfflineRunEndsWithAPopulationOfEvaluatedHeuristics) {
       // Screened out before any run, or after the first instance's two runs
       // repeated those of a candidate of an earlier generation.
       ASSERT_TRUE(runs.empty() || runs.size() == 2u) << runs.size();
-      const auto twin = std::find_if(candidates.begin(), candidates.end(), [&](const auto& d) { return d.id == c.duplicateOf; });
+      const auto twin =
+          std::find_if(candidates.begin(), candidates.end(), [&](const auto& d) { return d.id == c.duplicateOf; });
       ASSERT_NE(twin, candidates.end());
       if (runs.size() == 2u) {
         EXPECT_LT(twin->generation, c.generation);
@@ -122,7 +123,8 @@ TEST(Evolution, ACandidateThatFaultsEarnsNoFitness) {
   config.generations = 0;
   config.populationSize = 2;
   config.seedNames = {"endless.rh", "short.rh"};
-  config.seedSources = {"ruin endless() {\n    while true {\n    }\n}\n", "ruin short() {\n    select(random_customer())\n}\n"};
+  config.seedSources = {"ruin endless() {\n    while true {\n    }\n}\n",
+                        "ruin short() {\n    select(random_customer())\n}\n"};
   config.budget.fuel = 10'000;
   const std::string path = freshPath("faulty.sqlite");
   runOffline(path, config);
@@ -133,7 +135,8 @@ TEST(Evolution, ACandidateThatFaultsEarnsNoFitness) {
     EXPECT_FALSE(c.diagnostics.empty());
   }
   EXPECT_NE(archive.candidates()[0].diagnostics.find("R1"), std::string::npos) << archive.candidates()[0].diagnostics;
-  EXPECT_NE(archive.candidates()[1].diagnostics.find("selected 1 of"), std::string::npos) << archive.candidates()[1].diagnostics;
+  EXPECT_NE(archive.candidates()[1].diagnostics.find("selected 1 of"), std::string::npos)
+      << archive.candidates()[1].diagnostics;
 }
 
 TEST(Evolution, ResumesAStoppedRunWithoutRedoingWork) {
@@ -170,10 +173,23 @@ TEST(Evolution, ResumesAStoppedRunWithoutRedoingWork) {
 }
 
 TEST(Evolution, ResumesAfterKill9WithNothingLost) {
-  const std::vector<std::string> common = {AILS_BINARY, "evolve", "--instance", "X-n101-k25,X-n148-k46",
-                                           "--instances-dir", AILS_INSTANCES_DIR, "--population", "4",
-                                           "--generations", "2", "--offspring-per-operator", "2",
-                                           "--iterations", "60", "--jobs", "2", "--quiet"};
+  const std::vector<std::string> common = {AILS_BINARY,
+                                           "evolve",
+                                           "--instance",
+                                           "X-n101-k25,X-n148-k46",
+                                           "--instances-dir",
+                                           AILS_INSTANCES_DIR,
+                                           "--population",
+                                           "4",
+                                           "--generations",
+                                           "2",
+                                           "--offspring-per-operator",
+                                           "2",
+                                           "--iterations",
+                                           "60",
+                                           "--jobs",
+                                           "2",
+                                           "--quiet"};
   auto withArchive = [&](const std::string& path, std::vector<std::string> extra) {
     std::vector<std::string> args = common;
     args.push_back("--archive");
@@ -209,14 +225,16 @@ CannedResponse scriptedModel(const std::string& body) {
   const auto request = nlohmann::json::parse(body);
   const std::string last = request["messages"].back()["content"];
   if (last.find("VERDICT") != std::string::npos)
-    return {200, chatReply(k % 3 == 0 ? "It scatters removals.\nVERDICT: NO" : "Looks promising.\nVERDICT: YES"), {}, 0};
-  const std::string valid = "{Takes the " + std::to_string(k % 7 + 2) +
-                            " nearest customers of random centres.}\n```rh\nruin centres(run: int = " + std::to_string(k % 7 + 2) +
-                            ") {\n    let target = min(omega, num_customers())\n    while count() < target {\n"
-                            "        let centre = random_customer()\n        select(centre)\n        let taken = 0\n"
-                            "        for c in neighbours(centre) {\n            if taken >= run or count() >= target {\n"
-                            "                break\n            }\n            if select(c) {\n                taken += 1\n"
-                            "            }\n        }\n    }\n}\n```\n";
+    return {
+        200, chatReply(k % 3 == 0 ? "It scatters removals.\nVERDICT: NO" : "Looks promising.\nVERDICT: YES"), {}, 0};
+  const std::string valid =
+      "{Takes the " + std::to_string(k % 7 + 2) +
+      " nearest customers of random centres.}\n```rh\nruin centres(run: int = " + std::to_string(k % 7 + 2) +
+      ") {\n    let target = min(omega, num_customers())\n    while count() < target {\n"
+      "        let centre = random_customer()\n        select(centre)\n        let taken = 0\n"
+      "        for c in neighbours(centre) {\n            if taken >= run or count() >= target {\n"
+      "                break\n            }\n            if select(c) {\n                taken += 1\n"
+      "            }\n        }\n    }\n}\n```\n";
   if (last.find("does not pass the .rh checker") != std::string::npos) return {200, chatReply(valid), {}, 0};
   if (k % 4 == 1) return {200, chatReply("{Broken.}\n```rh\nruin broken() {\n    let x = 1 + true\n}\n```"), {}, 0};
   if (k % 9 == 5) return {503, "overloaded", {}, 0};

@@ -34,8 +34,10 @@ std::string fingerprint(const Archive& archive) {
   std::ostringstream out;
   for (const auto& c : archive.candidates()) {
     out << c.generation << '/' << c.slot << ' ' << c.op << ' ' << statusName(c.status) << ' ' << c.duplicateOf << ' '
-        << c.probe << ' ' << (c.fitness ? std::to_string(*c.fitness) : "-") << ' ' << c.parents.size() << '\n' << c.source << '\n';
-    for (const auto& e : archive.evaluations(c.id)) out << "  run " << e.job << ' ' << e.result.cost << ' ' << e.result.iterations << '\n';
+        << c.probe << ' ' << (c.fitness ? std::to_string(*c.fitness) : "-") << ' ' << c.parents.size() << '\n'
+        << c.source << '\n';
+    for (const auto& e : archive.evaluations(c.id))
+      out << "  run " << e.job << ' ' << e.result.cost << ' ' << e.result.iterations << '\n';
   }
   for (int g = 0; g <= 10; ++g)
     if (const auto members = archive.population(g)) {
@@ -82,7 +84,8 @@ std::size_t waitForRuns(const std::string& path, std::size_t runs, double second
 void expectKeptAsTheyWere(const std::vector<EvaluationRecord>& before, const std::vector<EvaluationRecord>& after,
                           const std::vector<EvaluationRecord>& reference) {
   const auto find = [](const std::vector<EvaluationRecord>& runs, const EvaluationRecord& r) {
-    return std::find_if(runs.begin(), runs.end(), [&](const auto& a) { return a.candidate == r.candidate && a.job == r.job; });
+    return std::find_if(runs.begin(), runs.end(),
+                        [&](const auto& a) { return a.candidate == r.candidate && a.job == r.job; });
   };
   for (const auto& b : before) {
     const auto it = find(after, b);

@@ -4,8 +4,8 @@
 
 #include "evolve/Archive.h"
 
-#include <string>
 #include <sys/types.h>
+#include <string>
 #include <vector>
 
 namespace ails::test {

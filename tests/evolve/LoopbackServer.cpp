@@ -15,10 +15,15 @@
 namespace ails::test {
 
 std::string chatReply(const std::string& content, int promptTokens, int completionTokens) {
-  return nlohmann::json{{"id", "test"},
-                        {"object", "chat.completion"},
-                        {"choices", {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}, {"finish_reason", "stop"}}}},
-                        {"usage", {{"prompt_tokens", promptTokens}, {"completion_tokens", completionTokens}, {"total_tokens", promptTokens + completionTokens}}}}
+  return nlohmann::json{
+      {"id", "test"},
+      {"object", "chat.completion"},
+      {"choices",
+       {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}, {"finish_reason", "stop"}}}},
+      {"usage",
+       {{"prompt_tokens", promptTokens},
+        {"completion_tokens", completionTokens},
+        {"total_tokens", promptTokens + completionTokens}}}}
       .dump();
 }
 

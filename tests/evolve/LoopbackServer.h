@@ -32,7 +32,7 @@ class LoopbackServer {
   void enqueue(CannedResponse response);
   // Answers a request (its body) when the script is empty; without one, a 500.
   void setResponder(std::function<CannedResponse(const std::string&)> responder);
-  std::string baseUrl() const;  // http://127.0.0.1:PORT/v1
+  std::string baseUrl() const;                // http://127.0.0.1:PORT/v1
   std::vector<std::string> requests() const;  // bodies received, in order
   int requestCount() const;
 

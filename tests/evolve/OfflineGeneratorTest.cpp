@@ -56,7 +56,8 @@ TEST_P(OfflineOperators, MakeNewProgramsThatCheck) {
   EXPECT_GE(distinct.size(), static_cast<std::size_t>(valid) * 3 / 4) << operatorName(GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(All, OfflineOperators, ::testing::Values(Operator::O1, Operator::O2, Operator::O3, Operator::O4),
+INSTANTIATE_TEST_SUITE_P(All, OfflineOperators,
+                         ::testing::Values(Operator::O1, Operator::O2, Operator::O3, Operator::O4),
                          [](const auto& info) { return std::string(operatorName(info.param)); });
 
 }  // namespace

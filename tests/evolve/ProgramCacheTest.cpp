@@ -59,7 +59,7 @@ TEST(ProgramCache, KeepsTheMostRecentlyUsedCompiledAndEverySourceKnown) {
   const Sent a = candidate("cache_a"), b = candidate("cache_b"), c = candidate("cache_c");
   const auto programA = cache->program(a.hash, &a.source);
   const auto programB = cache->program(b.hash, &b.source);
-  EXPECT_EQ(cache->program(a.hash, nullptr), programA);  // a is now more recent than b
+  EXPECT_EQ(cache->program(a.hash, nullptr), programA);     // a is now more recent than b
   const auto programC = cache->program(c.hash, &c.source);  // over the limit: b goes
   EXPECT_EQ(cache->program(a.hash, nullptr), programA);
   const auto programBAgain = cache->program(b.hash, nullptr);  // compiled again from the source sent before: c goes

@@ -33,7 +33,8 @@ TEST(Prompts, AGenerationPromptShowsParentsOperatorAndFormat) {
 }
 
 TEST(Prompts, ParsesDescriptionThenFencedCode) {
-  const auto p = parseAnswer("{Removes a random customer.}\n\n```rh\nruin a() {\n    select(random_customer())\n}\n```\nextra");
+  const auto p =
+      parseAnswer("{Removes a random customer.}\n\n```rh\nruin a() {\n    select(random_customer())\n}\n```\nextra");
   EXPECT_EQ(p.description, "Removes a random customer.");
   EXPECT_EQ(p.code, "ruin a() {\n    select(random_customer())\n}\n");
   EXPECT_TRUE(p.problem.empty());

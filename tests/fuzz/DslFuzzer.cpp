@@ -2,11 +2,11 @@
 // (which must round-trip), compile with the JIT, run on both back ends (which
 // must agree). Any crash, sanitizer report or disagreement is a finding.
 
-#include "loader/HeuristicLoader.h"
-#include "loader/ParameterBinding.h"
 #include "dsl/DslRuin.h"
 #include "dsl/Formatter.h"
 #include "dsl/Parser.h"
+#include "loader/HeuristicLoader.h"
+#include "loader/ParameterBinding.h"
 #include "solver/CvrplibReader.h"
 #include "solver/StartingState.h"
 
@@ -25,8 +25,8 @@ struct Outcome {
   bool operator==(const Outcome&) const = default;
 };
 
-Outcome runOnce(const std::shared_ptr<const dsl::CheckedProgram>& program, loader::Backend backend, const solver::StartingState& state,
-                int omega) {
+Outcome runOnce(const std::shared_ptr<const dsl::CheckedProgram>& program, loader::Backend backend,
+                const solver::StartingState& state, int omega) {
   dsl::DslRuin ruin(program, loader::makeExecutable(program, backend),
                     loader::bindParameters(program->program, {}, "fuzz"), 20'000, "fuzz");
   solver::Random random(7);

@@ -37,7 +37,8 @@ TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) {
       const RunRecord reference = runOn(program, loader::Backend::Interpreter, state, omega, randomSeed, fuel, params);
       const RunRecord jit = runOn(program, loader::Backend::Jit, state, omega, randomSeed, fuel, params);
       ASSERT_EQ(reference, jit) << "program " << seed << " run " << run << "\ninterpreter: " << describe(reference)
-                                << "\njit:         " << describe(jit) << "\n" << source;
+                                << "\njit:         " << describe(jit) << "\n"
+                                << source;
       ++outcomes[reference.status];
       selected += static_cast<long long>(reference.selection.size());
     }

@@ -15,9 +15,12 @@ using namespace dsl;
 
 const char* callOutside(const char* symbol) {
   static std::string ir;
-  ir = std::string("declare i32 @") + symbol + "(ptr)\n"
+  ir = std::string("declare i32 @") + symbol +
+       "(ptr)\n"
        "define void @escape(ptr %ctx) {\n"
-       "  %r = call i32 @" + symbol + "(ptr %ctx)\n"
+       "  %r = call i32 @" +
+       symbol +
+       "(ptr %ctx)\n"
        "  ret void\n"
        "}\n";
   return ir.c_str();
@@ -28,11 +31,12 @@ TEST(JitTest, CodeCanReachOnlyTheRuntimeAbi) {
     const std::string error = jit::linkInSandbox(callOutside(symbol), "escape");
     EXPECT_NE(error.find(symbol), std::string::npos) << symbol << " linked: " << error;
   }
-  const std::string ok = "declare i64 @ails_rh_random_int(ptr, i64, i64, i32)\n"
-                         "define void @allowed(ptr %ctx) {\n"
-                         "  %r = call i64 @ails_rh_random_int(ptr %ctx, i64 1, i64 2, i32 0)\n"
-                         "  ret void\n"
-                         "}\n";
+  const std::string ok =
+      "declare i64 @ails_rh_random_int(ptr, i64, i64, i32)\n"
+      "define void @allowed(ptr %ctx) {\n"
+      "  %r = call i64 @ails_rh_random_int(ptr %ctx, i64 1, i64 2, i32 0)\n"
+      "  ret void\n"
+      "}\n";
   EXPECT_EQ(jit::linkInSandbox(ok, "allowed"), "");
 }
 

@@ -143,11 +143,15 @@ TEST(Reader, ErrorsNameTheFileAndLine) {
   expectError(std::string(kHeader) + coords + "DEMAND_SECTION\n1 0\n2 3\n3 4\n4 5\nDEPOT_SECTION\n1\n-1\n" +
                   "GARBAGE LINE HERE\n",
               {"bad.vrp:19:", "expected 'KEYWORD : value'"});
-  expectError(std::string(kHeader) + "EDGE_WEIGHT_TYPE : EXPLICIT\nEDGE_WEIGHT_FORMAT : FULL_MATRIX\n"
-                  "EDGE_WEIGHT_SECTION\n0 1 2 3\n9 0 4 5\n2 4 0 6\n3 5 6 0\n" + tail,
+  expectError(std::string(kHeader) +
+                  "EDGE_WEIGHT_TYPE : EXPLICIT\nEDGE_WEIGHT_FORMAT : FULL_MATRIX\n"
+                  "EDGE_WEIGHT_SECTION\n0 1 2 3\n9 0 4 5\n2 4 0 6\n3 5 6 0\n" +
+                  tail,
               {"asymmetric"});
-  expectError(std::string(kHeader) + "EDGE_WEIGHT_TYPE : EXPLICIT\nEDGE_WEIGHT_FORMAT : LOWER_ROW\n"
-                  "EDGE_WEIGHT_SECTION\n1\n2 4\n" + tail,
+  expectError(std::string(kHeader) +
+                  "EDGE_WEIGHT_TYPE : EXPLICIT\nEDGE_WEIGHT_FORMAT : LOWER_ROW\n"
+                  "EDGE_WEIGHT_SECTION\n1\n2 4\n" +
+                  tail,
               {"EDGE_WEIGHT_SECTION is truncated", "3 of 6"});
   expectError(std::string(kHeader) + "EDGE_WEIGHT_TYPE : EXPLICIT\n" + tail, {"no EDGE_WEIGHT_SECTION"});
   expectError(std::string(kHeader) + "EDGE_WEIGHT_TYPE : EUC_2D\n" + tail, {"no NODE_COORD_SECTION"});
@@ -156,9 +160,10 @@ TEST(Reader, ErrorsNameTheFileAndLine) {
   expectError("NAME : x\nDIMENSION : 4\nCAPACITY : 10\nEDGE_WEIGHT_TYPE : EUC_2D\nNODE_COORD_SECTION\n1 0 nan\n",
               {"bad.vrp:6:", "finite number"});
   expectError("NAME : x\nDIMENSION : 2000000\n", {"bad.vrp:2:", "out of range (2 to 100001)"});
-  expectError("NAME : x\nDIMENSION : 20000\nCAPACITY : 10\nEDGE_WEIGHT_TYPE : EXPLICIT\n"
-              "EDGE_WEIGHT_FORMAT : FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n",
-              {"bad.vrp:6:", "explicit matrix of 20000 nodes is too large"});
+  expectError(
+      "NAME : x\nDIMENSION : 20000\nCAPACITY : 10\nEDGE_WEIGHT_TYPE : EXPLICIT\n"
+      "EDGE_WEIGHT_FORMAT : FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n",
+      {"bad.vrp:6:", "explicit matrix of 20000 nodes is too large"});
   EXPECT_THROW(readCvrplib("/nonexistent/file.vrp"), InputError);
 }
 

@@ -63,20 +63,26 @@ TEST(LocalSearchDelta, EveryMoveMatchesFullRecomputation) {
         const int v = random.below(3) ? nb.of(u)[random.below(nb.k())] : 1 + random.below(n);
         const int rv = s.routeOf(v);
         const int anyRoute = random.below(s.numRoutes());
-        check(inst, nb, s, "relocate", [&](auto& ls) { return ls.relocateDelta(u, v, rv); },
-              [&](auto& ls) { ls.applyRelocate(u, v, rv); }, applied);
-        check(inst, nb, s, "relocate to route start", [&](auto& ls) { return ls.relocateDelta(u, 0, anyRoute); },
-              [&](auto& ls) { ls.applyRelocate(u, 0, anyRoute); }, applied);
-        check(inst, nb, s, "swap", [&](auto& ls) { return ls.swapDelta(u, v); },
-              [&](auto& ls) { ls.applySwap(u, v); }, applied);
-        check(inst, nb, s, "2-opt", [&](auto& ls) { return ls.twoOptDelta(u, v); },
-              [&](auto& ls) { ls.applyTwoOpt(u, v); }, applied);
+        check(
+            inst, nb, s, "relocate", [&](auto& ls) { return ls.relocateDelta(u, v, rv); },
+            [&](auto& ls) { ls.applyRelocate(u, v, rv); }, applied);
+        check(
+            inst, nb, s, "relocate to route start", [&](auto& ls) { return ls.relocateDelta(u, 0, anyRoute); },
+            [&](auto& ls) { ls.applyRelocate(u, 0, anyRoute); }, applied);
+        check(
+            inst, nb, s, "swap", [&](auto& ls) { return ls.swapDelta(u, v); }, [&](auto& ls) { ls.applySwap(u, v); },
+            applied);
+        check(
+            inst, nb, s, "2-opt", [&](auto& ls) { return ls.twoOptDelta(u, v); },
+            [&](auto& ls) { ls.applyTwoOpt(u, v); }, applied);
         for (bool reversed : {false, true}) {
-          check(inst, nb, s, "2-opt*", [&](auto& ls) { return ls.twoOptStarDelta(u, v, rv, reversed); },
-                [&](auto& ls) { ls.applyTwoOptStar(u, v, rv, reversed); }, applied);
-          check(inst, nb, s, "2-opt* at route start",
-                [&](auto& ls) { return ls.twoOptStarDelta(u, 0, anyRoute, reversed); },
-                [&](auto& ls) { ls.applyTwoOptStar(u, 0, anyRoute, reversed); }, applied);
+          check(
+              inst, nb, s, "2-opt*", [&](auto& ls) { return ls.twoOptStarDelta(u, v, rv, reversed); },
+              [&](auto& ls) { ls.applyTwoOptStar(u, v, rv, reversed); }, applied);
+          check(
+              inst, nb, s, "2-opt* at route start",
+              [&](auto& ls) { return ls.twoOptStarDelta(u, 0, anyRoute, reversed); },
+              [&](auto& ls) { ls.applyTwoOptStar(u, 0, anyRoute, reversed); }, applied);
         }
         const int r1 = random.below(s.numRoutes()), r2 = random.below(s.numRoutes());
         if (r1 != r2 && s.routeSize(r1) && s.routeSize(r2)) {

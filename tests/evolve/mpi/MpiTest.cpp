@@ -22,9 +22,23 @@ using namespace evolve;
 namespace fs = std::filesystem;
 
 std::vector<std::string> evolveArgs(const std::string& archive) {
-  return {AILS_BINARY, "evolve", "--archive", archive, "--instance", "X-n101-k25,X-n148-k46",
-          "--instances-dir", AILS_INSTANCES_DIR, "--population", "4", "--generations", "2",
-          "--offspring-per-operator", "2", "--iterations", "150", "--quiet"};
+  return {AILS_BINARY,
+          "evolve",
+          "--archive",
+          archive,
+          "--instance",
+          "X-n101-k25,X-n148-k46",
+          "--instances-dir",
+          AILS_INSTANCES_DIR,
+          "--population",
+          "4",
+          "--generations",
+          "2",
+          "--offspring-per-operator",
+          "2",
+          "--iterations",
+          "150",
+          "--quiet"};
 }
 
 std::vector<std::string> underMpirun(std::vector<std::string> mpirunOptions, const std::vector<std::string>& command) {
@@ -116,8 +130,9 @@ TEST(Mpi, AStoppedEvaluatorIsTimedOutAndTheRunCompletes) {
 
 TEST(Mpi, AnOtherCommandUnderMpirunLeavesTheEvaluatorsIdle) {
   const std::string solution = freshPath("solution.sol");
-  const int status = waitFor(spawn(underMpirun({}, {AILS_BINARY, "solve", std::string(AILS_INSTANCES_DIR) + "/X-n101-k25.vrp",
-                                                    "--iterations", "50", "--out", solution})));
+  const int status =
+      waitFor(spawn(underMpirun({}, {AILS_BINARY, "solve", std::string(AILS_INSTANCES_DIR) + "/X-n101-k25.vrp",
+                                     "--iterations", "50", "--out", solution})));
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "wait status " << status;
   EXPECT_TRUE(fs::exists(solution));
 }
