@@ -69,9 +69,9 @@ EvolveConfig configFromJson(const std::string& text) {
     c.seedNames = j.at("seed_names").get<std::vector<std::string>>();
     c.seedSources = j.at("seed_sources").get<std::vector<std::string>>();
     const std::string backend = j.at("backend");
-    if (backend != "jit" && backend != "interp")
-      throw solver::InputError("the archive's backend '" + backend + "' is neither jit nor interp");
-    c.backend = backend == "jit" ? loader::Backend::Jit : loader::Backend::Interpreter;
+    const std::optional<loader::Backend> named = loader::backendNamed(backend);
+    if (!named) throw solver::InputError("the archive's backend '" + backend + "' is neither jit nor interp");
+    c.backend = *named;
     c.replayFrom = j.at("replay_from");
     const json& l = j.at("llm");
     c.llm = {l.at("base_url"),    l.at("model"),   l.at("api_key_env"), l.at("temperature"),

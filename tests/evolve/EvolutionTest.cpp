@@ -173,35 +173,16 @@ TEST(Evolution, ResumesAStoppedRunWithoutRedoingWork) {
 }
 
 TEST(Evolution, ResumesAfterKill9WithNothingLost) {
-  const std::vector<std::string> common = {AILS_BINARY,
-                                           "evolve",
-                                           "--instance",
-                                           "X-n101-k25,X-n148-k46",
-                                           "--instances-dir",
-                                           AILS_INSTANCES_DIR,
-                                           "--population",
-                                           "4",
-                                           "--generations",
-                                           "2",
-                                           "--offspring-per-operator",
-                                           "2",
-                                           "--iterations",
-                                           "60",
-                                           "--jobs",
-                                           "2",
-                                           "--quiet"};
-  auto withArchive = [&](const std::string& path, std::vector<std::string> extra) {
-    std::vector<std::string> args = common;
-    args.push_back("--archive");
-    args.push_back(path);
-    args.insert(args.end(), extra.begin(), extra.end());
+  auto command = [](const std::string& path) {
+    std::vector<std::string> args = smallEvolveCommand(path, 60);
+    args.insert(args.end(), {"--jobs", "2"});
     return args;
   };
   const std::string referencePath = freshPath("cli-reference.sqlite");
-  ASSERT_EQ(waitFor(spawn(withArchive(referencePath, {}))), 0);
+  ASSERT_EQ(waitFor(spawn(command(referencePath))), 0);
 
   const std::string path = freshPath("killed.sqlite");
-  const pid_t pid = spawn(withArchive(path, {}));
+  const pid_t pid = spawn(command(path));
   waitForRuns(path, 15, 30);  // then kill it in the middle of its evaluations
   ::kill(pid, SIGKILL);
   const int status = waitFor(pid);

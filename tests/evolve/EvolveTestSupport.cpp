@@ -22,6 +22,26 @@ using evolve::EvaluationRecord;
 
 namespace fs = std::filesystem;
 
+std::vector<std::string> smallEvolveCommand(const std::string& archive, int iterations) {
+  return {AILS_BINARY,
+          "evolve",
+          "--archive",
+          archive,
+          "--instance",
+          "X-n101-k25,X-n148-k46",
+          "--instances-dir",
+          AILS_INSTANCES_DIR,
+          "--population",
+          "4",
+          "--generations",
+          "2",
+          "--offspring-per-operator",
+          "2",
+          "--iterations",
+          std::to_string(iterations),
+          "--quiet"};
+}
+
 std::string freshPath(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("ails-evolve-test-" + std::to_string(::getpid()));
   fs::create_directories(dir);

@@ -12,6 +12,9 @@ namespace ails::test {
 
 // A path in this test process's own temporary folder, with no archive there.
 std::string freshPath(const std::string& name);
+// `ails evolve` on a small run writing `archive`: the two bundled instances, population 4,
+// 2 generations, 2 offspring per operator, `iterations` per evaluation run.
+std::vector<std::string> smallEvolveCommand(const std::string& archive, int iterations);
 // What a run decided, without its timings.
 std::string fingerprint(const evolve::Archive& archive);
 // Starts a program (output to /dev/null) and waits for it: the wait status.

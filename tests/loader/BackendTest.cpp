@@ -13,6 +13,13 @@ TEST(BackendTest, NamesRoundTrip) {
     EXPECT_EQ(loader::parseBackend(loader::backendName(loader::Backend::Jit)), loader::Backend::Jit);
 }
 
+TEST(BackendTest, NamedWhetherOrNotBuiltIn) {
+  EXPECT_EQ(loader::backendNamed("jit"), loader::Backend::Jit);
+  EXPECT_EQ(loader::backendNamed("interp"), loader::Backend::Interpreter);
+  EXPECT_EQ(loader::backendNamed("auto"), std::nullopt);
+  EXPECT_EQ(loader::backendNamed("JIT"), std::nullopt);
+}
+
 TEST(BackendTest, AutoIsTheJitWhenBuiltIn) {
   const loader::Backend expected = loader::jitAvailable() ? loader::Backend::Jit : loader::Backend::Interpreter;
   EXPECT_EQ(loader::parseBackend("auto"), expected);

@@ -21,25 +21,7 @@ namespace {
 using namespace evolve;
 namespace fs = std::filesystem;
 
-std::vector<std::string> evolveArgs(const std::string& archive) {
-  return {AILS_BINARY,
-          "evolve",
-          "--archive",
-          archive,
-          "--instance",
-          "X-n101-k25,X-n148-k46",
-          "--instances-dir",
-          AILS_INSTANCES_DIR,
-          "--population",
-          "4",
-          "--generations",
-          "2",
-          "--offspring-per-operator",
-          "2",
-          "--iterations",
-          "150",
-          "--quiet"};
-}
+std::vector<std::string> evolveArgs(const std::string& archive) { return smallEvolveCommand(archive, 150); }
 
 std::vector<std::string> underMpirun(std::vector<std::string> mpirunOptions, const std::vector<std::string>& command) {
   // mpirun refuses root unless told twice; CI runs as root.
