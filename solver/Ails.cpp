@@ -21,16 +21,18 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
   LocalSearch localSearch(instance_, neighbours_, params_.varphi);
   Recreate recreate(neighbours_, params_.varphi);
   RuinHost ruinHost(neighbours_);
-  WorkingSolution reference(instance_), current(instance_);
+  // The reference solution. An iteration changes it in place under a journal
+  // and is undone unless its local optimum is accepted.
+  WorkingSolution solution(instance_);
 
-  buildGreedySolution(reference, neighbours_, random_);
-  localSearch.run(reference, random_);
+  buildGreedySolution(solution, neighbours_, random_);
+  localSearch.run(solution, random_);
 
   SearchResult result;
   result.secondsToFirstSolution = elapsed();
-  result.initialCost = reference.cost();
-  result.best = reference.toSolution();
-  result.cost = reference.cost();
+  result.initialCost = solution.cost();
+  result.best = solution.toSolution();
+  result.cost = solution.cost();
 
   const int n = instance_.numCustomers();
   std::vector<OmegaControl> omegas;
@@ -55,7 +57,7 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
     p.seconds = now;
     p.iteration = iteration;
     p.bestCost = result.cost;
-    p.currentCost = reference.cost();
+    p.currentCost = solution.cost();
     for (const auto& o : omegas) p.omegas.push_back(o.value());
     p.eta = acceptance.eta();
     return p;
@@ -71,22 +73,23 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
   std::vector<int> removed;
   while (!finished()) {
     ++iteration;
-    current = reference;
     const int h = random_.below(static_cast<int>(ruins_.size()));
-    const auto& selection = ruinHost.select(*ruins_[h], current, omegas[h].omega(), random_, result.ruins[h].faults);
+    const auto& selection = ruinHost.select(*ruins_[h], solution, omegas[h].omega(), random_, result.ruins[h].faults);
     removed.assign(selection.begin(), selection.end());
-    current.clearTouched();
-    for (int c : removed) current.remove(c);
+    solution.beginJournal();
+    solution.clearChangedNodes();
+    for (int c : removed) solution.remove(c);
     const InsertionRule rule = random_.below(2) ? InsertionRule::Cost : InsertionRule::Distance;
-    recreate.insertAll(current, removed, rule, random_);
-    localSearch.run(current, random_);
+    recreate.insertAll(solution, removed, rule, random_);
+    localSearch.run(solution, random_);
     ++result.ruins[h].uses;
 
-    const double distance = current.edgeDistance(reference);
+    const double distance = solution.edgeDistanceToJournalStart();
+    const double cost = solution.cost();
     now = elapsed();
-    if (current.cost() < result.cost - params_.epsilon) {
-      result.cost = current.cost();
-      result.best = current.toSolution();
+    if (cost < result.cost - params_.epsilon) {
+      result.cost = cost;
+      result.best = solution.toSolution();
       result.secondsToBest = now;
       result.iterationOfBest = iteration;
       ++result.ruins[h].improvements;
@@ -94,7 +97,7 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
     }
     referenceDistance.step(expectedIterations());
     omegas[h].record(distance, referenceDistance.value());
-    if (acceptance.accept(current.cost(), expectedIterations())) std::swap(reference, current);
+    if (!acceptance.accept(cost, expectedIterations())) solution.rollBack();
     if (observer && now - lastTick >= 0.5) {
       lastTick = now;
       observer->onTick(progress());

@@ -11,7 +11,10 @@ WorkingSolution::WorkingSolution(const Instance& instance)
       position_(instance.numNodes(), -1),
       pred_(instance.numNodes(), 0),
       succ_(instance.numNodes(), 0),
-      loadThrough_(instance.numNodes(), 0) {}
+      loadThrough_(instance.numNodes(), 0),
+      isChanged_(instance.numNodes(), 0),
+      startPred_(instance.numNodes(), 0),
+      startSucc_(instance.numNodes(), 0) {}
 
 int WorkingSolution::numNonEmptyRoutes() const {
   return static_cast<int>(std::count_if(routes_.begin(), routes_.end(), [](const auto& r) { return !r.empty(); }));
@@ -38,20 +41,22 @@ int WorkingSolution::unroutedCount() const {
 void WorkingSolution::refreshRoute(int r) {
   const auto& nodes = routes_[r];
   const Instance& inst = *instance_;
+  const int size = static_cast<int>(nodes.size());
   int load = 0, previous = 0;
   double cost = 0;
-  for (int p = 0; p < static_cast<int>(nodes.size()); ++p) {
+  for (int p = 0; p < size; ++p) {
     const int u = nodes[p];
+    const int next = p + 1 < size ? nodes[p + 1] : 0;
+    if (pred_[u] != previous || succ_[u] != next) markChanged(u);
     routeOf_[u] = r;
     position_[u] = p;
     pred_[u] = previous;
-    if (previous != 0) succ_[previous] = u;
+    succ_[u] = next;
     load += inst.demand(u);
     loadThrough_[u] = load;
     cost += inst.dist(previous, u);
     previous = u;
   }
-  if (previous != 0) succ_[previous] = 0;
   cost += inst.dist(previous, 0);
   routeLoad_[r] = load;
   routeCost_[r] = nodes.empty() ? 0.0 : cost;
@@ -63,6 +68,8 @@ void WorkingSolution::refreshRoute(int r) {
 void WorkingSolution::remove(int u) {
   const int r = routeOf_[u];
   assert(r >= 0);
+  save(r);
+  markChanged(u);
   auto& nodes = routes_[r];
   nodes.erase(nodes.begin() + position_[u]);
   routeOf_[u] = -1;
@@ -73,12 +80,14 @@ void WorkingSolution::remove(int u) {
 
 void WorkingSolution::insertAt(int u, int r, int position) {
   assert(routeOf_[u] < 0);
+  save(r);
   auto& nodes = routes_[r];
   nodes.insert(nodes.begin() + position, u);
   refreshRoute(r);
 }
 
 int WorkingSolution::addEmptyRoute() {
+  save(numRoutes());
   routes_.emplace_back();
   routeLoad_.push_back(0);
   routeSize_.push_back(0);
@@ -93,6 +102,8 @@ void WorkingSolution::removeEmptyRoutes() {
   for (int r = 0; r < numRoutes(); ++r) {
     if (routes_[r].empty()) continue;
     if (kept != r) {
+      save(kept);
+      save(r);
       std::swap(routes_[kept], routes_[r]);
       routeLoad_[kept] = routeLoad_[r];
       routeSize_[kept] = routeSize_[r];
@@ -103,6 +114,7 @@ void WorkingSolution::removeEmptyRoutes() {
     }
     ++kept;
   }
+  for (int r = kept; r < numRoutes(); ++r) save(r);
   routes_.resize(kept);
   routeLoad_.resize(kept);
   routeSize_.resize(kept);
@@ -112,6 +124,7 @@ void WorkingSolution::removeEmptyRoutes() {
 }
 
 void WorkingSolution::setRoute(int r, std::vector<int> nodes) {
+  save(r);
   routes_[r] = std::move(nodes);
   refreshRoute(r);
 }
@@ -127,6 +140,8 @@ Solution WorkingSolution::toSolution() const {
 }
 
 void WorkingSolution::assign(const Solution& solution) {
+  journaling_ = false;
+  saved_.clear();
   routes_.clear();
   routeLoad_.clear();
   routeSize_.clear();
@@ -139,6 +154,72 @@ void WorkingSolution::assign(const Solution& solution) {
     const int r = addEmptyRoute();
     setRoute(r, nodes);
   }
+}
+
+void WorkingSolution::markChanged(int u) {
+  if (isChanged_[u]) return;
+  isChanged_[u] = 1;
+  changed_.push_back(u);
+}
+
+void WorkingSolution::clearChangedNodes() {
+  for (int u : changed_) isChanged_[u] = 0;
+  changed_.clear();
+}
+
+void WorkingSolution::beginJournal() {
+  journaling_ = true;
+  ++journal_;
+  journalRoutes_ = numRoutes();
+  saved_.clear();
+  clearTouched();
+}
+
+void WorkingSolution::save(int r) {
+  if (!journaling_) return;
+  if (static_cast<int>(savedIn_.size()) <= r) savedIn_.resize(r + 1, 0);
+  if (savedIn_[r] == journal_) return;
+  savedIn_[r] = journal_;
+  // A slot made after the journal began has nothing to restore: rollBack drops it.
+  assert(r >= journalRoutes_ || r < numRoutes());
+  if (r < journalRoutes_) saved_.push_back({r, routes_[r]});
+}
+
+void WorkingSolution::rollBack() {
+  journaling_ = false;
+  const auto k = static_cast<std::size_t>(journalRoutes_);
+  routes_.resize(k);
+  routeLoad_.resize(k);
+  routeSize_.resize(k);
+  routeFirst_.resize(k);
+  routeCost_.resize(k);
+  touched_.resize(k);
+  for (SavedRoute& saved : saved_) routes_[saved.slot] = std::move(saved.nodes);
+  for (const SavedRoute& saved : saved_) refreshRoute(saved.slot);
+  saved_.clear();
+}
+
+int WorkingSolution::edgeDistanceToJournalStart() {
+  // Every customer of a changed route was, at the journal's start, in a saved one.
+  for (const SavedRoute& saved : saved_) {
+    int previous = 0;
+    for (int u : saved.nodes) {
+      startPred_[u] = previous;
+      if (previous) startSucc_[previous] = u;
+      previous = u;
+    }
+    if (previous) startSucc_[previous] = 0;
+  }
+  int distance = 0;
+  for (int r = 0; r < numRoutes(); ++r) {
+    if (r >= static_cast<int>(savedIn_.size()) || savedIn_[r] != journal_) continue;
+    for (int u : routes_[r]) {
+      const int next = succ_[u];
+      if (startSucc_[u] != next && startPred_[u] != next) ++distance;
+      if (pred_[u] == 0 && startSucc_[u] != 0 && startPred_[u] != 0) ++distance;
+    }
+  }
+  return distance;
 }
 
 int WorkingSolution::edgeDistance(const WorkingSolution& other) const {

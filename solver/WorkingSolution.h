@@ -7,6 +7,7 @@
 #include "solver/Instance.h"
 #include "solver/Solution.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace ails::solver {
@@ -52,12 +53,29 @@ class WorkingSolution {
   int addEmptyRoute();
   void removeEmptyRoutes();
   void setRoute(int r, std::vector<int> nodes);
-  std::vector<int>& mutableRoute(int r) { return routes_[r]; }
+  std::vector<int>& mutableRoute(int r) {
+    save(r);
+    return routes_[r];
+  }
   void refreshRoute(int r);  // after editing mutableRoute(r)
 
   const std::vector<char>& touched() const { return touched_; }
   void markAllTouched();
   void clearTouched();
+
+  // Customers removed, or whose predecessor or successor changed, since the
+  // last clearChangedNodes(): where a local search can find a new move.
+  const std::vector<int>& changedNodes() const { return changed_; }
+  void clearChangedNodes();
+
+  // An undo log of whole routes: after beginJournal() every route is saved
+  // before its first change, so that rollBack() restores the solution as it
+  // was in time proportional to the changed routes (AILS keeps one solution
+  // and undoes a rejected iteration instead of copying the reference).
+  void beginJournal();
+  void rollBack();
+  // |E(this) \ E(journal start)|, from the changed routes only.
+  int edgeDistanceToJournalStart();
 
   Solution toSolution() const;
   void assign(const Solution& solution);
@@ -72,6 +90,23 @@ class WorkingSolution {
   std::vector<double> routeCost_;
   std::vector<char> touched_;
   std::vector<int> routeOf_, position_, pred_, succ_, loadThrough_;
+
+  void markChanged(int u);
+  std::vector<int> changed_;
+  std::vector<char> isChanged_;
+
+  // Called before a route slot changes (its content, or its existence).
+  void save(int r);
+  struct SavedRoute {
+    int slot;
+    std::vector<int> nodes;
+  };
+  bool journaling_ = false;
+  int journalRoutes_ = 0;  // number of routes when the journal began
+  std::vector<SavedRoute> saved_;
+  std::vector<std::int64_t> savedIn_;  // per slot: the journal that saved it
+  std::int64_t journal_ = 0;
+  std::vector<int> startPred_, startSucc_;  // scratch for the edge distance
 };
 
 }  // namespace ails::solver

@@ -14,6 +14,7 @@ add_executable(solver_tests
   RuinHostTest.cpp
   SolutionCheckerTest.cpp
   SolutionIoTest.cpp
+  WorkingSolutionTest.cpp
 )
 target_link_libraries(solver_tests PRIVATE ails_solver_test_support GTest::gtest_main)
 target_compile_definitions(solver_tests PRIVATE AILS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
