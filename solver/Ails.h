@@ -5,13 +5,13 @@
 
 #include "solver/AdaptiveControl.h"
 #include "solver/AilsParams.h"
-#include "solver/LocalSearch.h"
 #include "solver/NeighbourLists.h"
 #include "solver/Recreate.h"
 #include "solver/RuinHeuristic.h"
 #include "solver/RuinHost.h"
 #include "solver/Solution.h"
 #include "solver/WorkingSolution.h"
+#include "solver/search/LocalSearch.h"
 
 #include <cstdint>
 #include <optional>

@@ -4,15 +4,19 @@ add_library(ails_solver STATIC
   Construction.cpp
   CvrplibReader.cpp
   Instance.cpp
-  LocalSearch.cpp
   NeighbourLists.cpp
   Recreate.cpp
   RuinHost.cpp
   SolutionChecker.cpp
   SolutionIo.cpp
   StartingState.cpp
-  SwapStar.cpp
   WorkingSolution.cpp
+  search/LocalSearch.cpp
+  search/Relocate.cpp
+  search/Swap.cpp
+  search/SwapStar.cpp
+  search/TwoOpt.cpp
+  search/TwoOptStar.cpp
 )
 target_include_directories(ails_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ails_solver PUBLIC Eigen3::Eigen)

@@ -2,8 +2,8 @@
 
 #include "solver/AilsParams.h"
 #include "solver/Construction.h"
-#include "solver/LocalSearch.h"
 #include "solver/RuinHost.h"
+#include "solver/search/LocalSearch.h"
 
 #include <algorithm>
 

@@ -9,7 +9,6 @@ add_executable(solver_tests
   BuiltinRuinsTest.cpp
   ConstructionTest.cpp
   CvrplibReaderTest.cpp
-  LocalSearchTest.cpp
   RecreateTest.cpp
   RuinHostTest.cpp
   SolutionCheckerTest.cpp
@@ -19,3 +18,5 @@ add_executable(solver_tests
 target_link_libraries(solver_tests PRIVATE ails_solver_test_support GTest::gtest_main)
 target_compile_definitions(solver_tests PRIVATE AILS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(search)

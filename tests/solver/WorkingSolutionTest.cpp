@@ -3,7 +3,6 @@
 // from the changed routes equals the full one; the changed-node list names
 // exactly the customers moved or given new neighbours.
 
-#include "solver/LocalSearch.h"
 #include "solver/WorkingSolution.h"
 #include "tests/solver/TestData.h"
 

@@ -1,0 +1,233 @@
+#include "solver/search/LocalSearch.h"
+
+#include "solver/Recreate.h"
+#include "solver/search/Relocate.h"
+#include "solver/search/Swap.h"
+#include "solver/search/TwoOpt.h"
+
+#include <algorithm>
+
+namespace ails::solver {
+
+LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi)
+    : instance_(&instance),
+      neighbours_(&neighbours),
+      varphi_(std::min(varphi, neighbours.k())),
+      context_(instance),
+      swapStar_(instance, neighbours, std::min(varphi, neighbours.k())),
+      nodeTested_(instance.numNodes(), 0),
+      rank_(instance.numNodes(), 0),
+      candidateMark_(instance.numNodes(), 0) {
+  // Reverse granular neighbourhoods, in compressed rows.
+  reverseStart_.assign(instance.numNodes() + 1, 0);
+  for (int u = 1; u < instance.numNodes(); ++u)
+    for (int k = 0; k < varphi_; ++k) ++reverseStart_[neighbours.of(u)[k] + 1];
+  for (int v = 0; v < instance.numNodes(); ++v) reverseStart_[v + 1] += reverseStart_[v];
+  reverse_.resize(reverseStart_.back());
+  std::vector<int> fill(reverseStart_.begin(), reverseStart_.end() - 1);
+  for (int u = 1; u < instance.numNodes(); ++u)
+    for (int k = 0; k < varphi_; ++k) reverse_[fill[neighbours.of(u)[k]]++] = u;
+
+  // One unit of excess must outweigh any distance a move can save (at most
+  // six edges change, none longer than twice the farthest customer).
+  double farthest = 0;
+  for (int i = 1; i < instance.numNodes(); ++i) farthest = std::max(farthest, instance.dist(0, i));
+  lexicographicWeight_ = 20.0 * farthest + 1.0;
+  // The repair starts with HGS-CVRP's initial penalty, the longest distance per
+  // unit of the largest demand, so that over-capacity is first removed where
+  // it is cheap; the weight then grows a hundredfold while excess remains.
+  int largestDemand = 1;
+  double longest = 0;
+  for (int i = 1; i < instance.numNodes(); ++i) {
+    largestDemand = std::max(largestDemand, instance.demand(i));
+    for (int k = 0; k < neighbours.k(); ++k) longest = std::max(longest, instance.dist(i, neighbours.of(i)[k]));
+  }
+  initialWeight_ = std::clamp(std::max(longest, farthest) / largestDemand, 0.1, lexicographicWeight_);
+  context_.setExcessWeight(lexicographicWeight_);
+}
+
+double LocalSearch::objective(const WorkingSolution& s) const {
+  return s.cost() + context_.excessWeight() * static_cast<double>(s.excess());
+}
+
+void LocalSearch::attach(WorkingSolution& solution) {
+  context_.bind(solution);
+  routeStamp_.assign(solution.numRoutes(), 0);
+  lastSwapStarPhase_ = 0;
+  for (int r = 0; r < solution.numRoutes(); ++r) routeStamp_[r] = solution.touched()[r] ? 1 : 0;
+  std::fill(nodeTested_.begin(), nodeTested_.end(), 0);
+  clock_ = 1;
+  context_.setExcessWeight(lexicographicWeight_);
+}
+
+void LocalSearch::run(WorkingSolution& solution, Random& random) {
+  bool hasEmpty = false;
+  for (int r = 0; r < solution.numRoutes(); ++r) hasEmpty |= solution.routeSize(r) == 0;
+  if (!hasEmpty) solution.addEmptyRoute();
+  attach(solution);
+  if (solution.excess() > 0) context_.setExcessWeight(initialWeight_);
+
+  order_.clear();
+  for (int u = 1; u < instance_->numNodes(); ++u)
+    if (solution.contains(u)) order_.push_back(u);
+  shuffle(order_, random);
+  for (int i = 0; i < static_cast<int>(order_.size()); ++i) rank_[order_[i]] = i;
+
+  // Node moves until none improves, then SWAP*; a new route only when the
+  // solution is still over capacity after both (as AILS-II's feasibility
+  // phase does), since opening one reshapes much of the solution.
+  std::int64_t passStart = 0;
+  for (;;) {
+    collectCandidates(passStart);
+    passStart = clock_;
+    bool improved = false;
+    for (int u : candidates_) improved |= improveNode(u);
+    if (improved || swapStarPhase()) continue;
+    if (s().excess() == 0) break;
+    if (context_.excessWeight() < lexicographicWeight_) {
+      context_.setExcessWeight(std::min(lexicographicWeight_, 100 * context_.excessWeight()));
+      for (int r = 0; r < s().numRoutes(); ++r)
+        if (s().routeLoad(r) > instance_->capacity()) stamp(r);
+      continue;
+    }
+    if (!openRouteForExcess()) break;
+  }
+  solution.removeEmptyRoutes();
+  solution.clearTouched();
+}
+
+// The customers of routes changed since `since` and those that have one of
+// them among their varphi nearest: nobody else can have an improving move.
+void LocalSearch::collectCandidates(std::int64_t since) {
+  candidates_.clear();
+  ++candidateEpoch_;
+  auto add = [&](int w) {
+    if (candidateMark_[w] == candidateEpoch_) return;
+    candidateMark_[w] = candidateEpoch_;
+    candidates_.push_back(w);
+  };
+  for (int r = 0; r < s().numRoutes(); ++r) {
+    if (routeStamp_[r] <= since) continue;
+    for (int w : s().route(r)) {
+      add(w);
+      for (int i = reverseStart_[w]; i < reverseStart_[w + 1]; ++i) add(reverse_[i]);
+    }
+  }
+  std::sort(candidates_.begin(), candidates_.end(), [&](int a, int b) { return rank_[a] < rank_[b]; });
+}
+
+bool LocalSearch::improveNode(int u) {
+  const std::int64_t lastTested = nodeTested_[u];
+  nodeTested_[u] = clock_;
+  bool improved = false;
+  const int* ring = neighbours_->of(u);
+  const MoveContext& c = context_;
+  Endpoint U = c.endpoint(u);
+  for (int k = 0; k < varphi_; ++k) {
+    const int v = ring[k];
+    const int rv = s().routeOf(v);
+    if (routeStamp_[U.route] <= lastTested && routeStamp_[rv] <= lastTested) continue;
+    const Endpoint V = c.endpoint(v);
+    const Gap afterV{v, V.succ, V.route, V.loadThrough, V.toSucc};
+    const bool vFirst = V.pred == 0;
+    const Gap start = vFirst ? Gap{0, v, V.route, 0, V.toPred} : Gap{};
+    const int ru = U.route;
+    if (relocateCost(c, U, afterV) < -kImprovement) {
+      applyRelocate(context_, u, v, rv);
+      ++stats_.relocate;
+    } else if (vFirst && relocateCost(c, U, start) < -kImprovement) {
+      applyRelocate(context_, u, 0, rv);
+      ++stats_.relocate;
+    } else if (swapCost(c, U, V) < -kImprovement) {
+      applySwap(context_, u, v);
+      ++stats_.swap;
+    } else if (ru == rv) {
+      if (twoOptCost(c, U, V) >= -kImprovement) continue;
+      applyTwoOpt(context_, u, v);
+      ++stats_.twoOpt;
+    } else if (twoOptStarCost(c, U, afterV, false) < -kImprovement) {
+      twoOptStar_.apply(context_, u, v, rv, false);
+      ++stats_.twoOptStar;
+    } else if (twoOptStarCost(c, U, afterV, true) < -kImprovement) {
+      twoOptStar_.apply(context_, u, v, rv, true);
+      ++stats_.twoOptStar;
+    } else if (vFirst && twoOptStarCost(c, U, start, false) < -kImprovement) {
+      twoOptStar_.apply(context_, u, 0, rv, false);
+      ++stats_.twoOptStar;
+    } else if (vFirst && twoOptStarCost(c, U, start, true) < -kImprovement) {
+      twoOptStar_.apply(context_, u, 0, rv, true);
+      ++stats_.twoOptStar;
+    } else {
+      continue;
+    }
+    stamp(ru);
+    stamp(rv);
+    improved = true;
+    U = c.endpoint(u);
+  }
+  return improved;
+}
+
+// Moves the customer of an overloaded route whose move to an empty route is cheapest.
+bool LocalSearch::openRouteForExcess() {
+  int empty = -1;
+  for (int r = s().numRoutes() - 1; r >= 0 && empty < 0; --r)
+    if (s().routeSize(r) == 0) empty = r;
+  if (empty < 0) return false;
+  double bestDelta = -kImprovement;
+  int best = 0;
+  const Gap start = context_.routeStart(empty);
+  for (int r = 0; r < s().numRoutes(); ++r) {
+    if (s().routeLoad(r) <= instance_->capacity()) continue;
+    for (int u : s().route(r)) {
+      const double delta = relocateCost(context_, context_.endpoint(u), start);
+      if (delta < bestDelta) bestDelta = delta, best = u;
+    }
+  }
+  if (best == 0) return false;
+  const int from = s().routeOf(best);
+  applyRelocate(context_, best, 0, empty);
+  ++stats_.relocate;
+  stamp(from);
+  stamp(empty);
+  s().addEmptyRoute();
+  routeStamp_.push_back(++clock_);
+  return true;
+}
+
+// Tries the routes changed since the previous phase against the routes they
+// are linked to by a neighbour; true if some move improved.
+bool LocalSearch::swapStarPhase() {
+  swapStar_.beginPhase();
+  const std::int64_t since = lastSwapStarPhase_;
+  lastSwapStarPhase_ = clock_;
+  bool improved = false;
+  if (routeMark_.size() < static_cast<std::size_t>(s().numRoutes())) routeMark_.resize(s().numRoutes(), 0);
+  for (int r1 = 0; r1 < s().numRoutes(); ++r1) {
+    if (routeStamp_[r1] <= since) continue;
+    linkedRoutes_.clear();
+    ++routeEpoch_;
+    for (int u : s().route(r1)) {
+      const int* ring = neighbours_->of(u);
+      for (int k = 0; k < varphi_; ++k) {
+        const int r2 = s().routeOf(ring[k]);
+        if (r2 == r1 || routeMark_[r2] == routeEpoch_) continue;
+        routeMark_[r2] = routeEpoch_;
+        linkedRoutes_.push_back(r2);
+      }
+    }
+    for (int r2 : linkedRoutes_) {
+      if (r2 < r1 && routeStamp_[r2] > since) continue;  // done from r2's side
+      if (!swapStar_.sectorsOverlap(context_, r1, r2)) continue;
+      if (swapStar_.improve(context_, r1, r2) < 0) {
+        ++stats_.swapStar;
+        stamp(r1);
+        stamp(r2);
+        improved = true;
+      }
+    }
+  }
+  return improved;
+}
+
+}  // namespace ails::solver

@@ -1,0 +1,83 @@
+#pragma once
+// Granular local search of AILS: intra-route relocate, swap and 2-opt,
+// inter-route relocate, swap, 2-opt* and SWAP* (one operator per file beside
+// this one), each move evaluated in O(1), restricted to the varphi nearest
+// neighbours, first improvement in a random order.
+//
+// The feasibility phase and the local search run as one descent on distance
+// plus a weighted capacity excess. The weight starts moderate, so that excess
+// is removed where that is cheap, and grows a hundredfold whenever the descent stops
+// with excess left, up to a weight larger than any distance change one move
+// can make (a lexicographic objective). Only then is a new route opened: an
+// empty route is kept available so that a repair always exists. The result is
+// feasible and a local optimum for every move that keeps it feasible.
+//
+// Timestamps (as in HGS-CVRP) skip the pairs whose routes have not changed
+// since the pair was last examined, and each pass visits only the customers of
+// changed routes and those that have one of them among their varphi nearest:
+// after ruin and recreate only the touched part of the solution is searched.
+
+#include "solver/NeighbourLists.h"
+#include "solver/Random.h"
+#include "solver/WorkingSolution.h"
+#include "solver/search/MoveContext.h"
+#include "solver/search/SwapStar.h"
+#include "solver/search/TwoOptStar.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace ails::solver {
+
+struct LocalSearchStats {
+  long long relocate = 0, swap = 0, twoOpt = 0, twoOptStar = 0, swapStar = 0;
+};
+
+class LocalSearch {
+ public:
+  LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi);
+
+  // Improves `solution` to a local optimum; the result is feasible.
+  void run(WorkingSolution& solution, Random& random);
+
+  // Binds a solution without searching it (run() does this itself), with the
+  // lexicographic weight: for the tests, which evaluate operators on context().
+  void attach(WorkingSolution& solution);
+  const MoveContext& context() const { return context_; }
+  MoveContext& context() { return context_; }
+  SwapStar& swapStar() { return swapStar_; }
+
+  // Penalised objective of a solution: cost + weight * excess.
+  double objective(const WorkingSolution& solution) const;
+  const LocalSearchStats& stats() const { return stats_; }
+
+ private:
+  WorkingSolution& s() { return context_.solution(); }
+  void stamp(int r) { routeStamp_[r] = ++clock_; }
+  void collectCandidates(std::int64_t since);
+  bool improveNode(int u);
+  bool openRouteForExcess();
+  bool swapStarPhase();
+
+  const Instance* instance_;
+  const NeighbourLists* neighbours_;
+  int varphi_;
+  MoveContext context_;
+  SwapStar swapStar_;
+  TwoOptStar twoOptStar_;
+  double initialWeight_, lexicographicWeight_;
+  std::int64_t clock_ = 0;
+  std::vector<std::int64_t> routeStamp_, nodeTested_;
+  std::int64_t lastSwapStarPhase_ = 0;
+  std::vector<int> order_, rank_;  // random order of the customers and each one's place in it
+  std::vector<int> candidates_;
+  std::vector<std::int64_t> candidateMark_;
+  std::int64_t candidateEpoch_ = 0;
+  std::vector<int> reverseStart_, reverse_;  // who has v among its varphi nearest
+  std::vector<int> linkedRoutes_;
+  std::vector<std::int64_t> routeMark_;
+  std::int64_t routeEpoch_ = 0;
+  LocalSearchStats stats_;
+};
+
+}  // namespace ails::solver

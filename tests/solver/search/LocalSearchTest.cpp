@@ -1,0 +1,69 @@
+// The local search ends feasible and at a local optimum of every operator.
+
+#include "solver/search/LocalSearch.h"
+
+#include "solver/SolutionChecker.h"
+#include "solver/search/Relocate.h"
+#include "solver/search/Swap.h"
+#include "solver/search/TwoOpt.h"
+#include "solver/search/TwoOptStar.h"
+#include "tests/solver/TestData.h"
+#include "tests/solver/search/MoveCheck.h"
+
+#include <gtest/gtest.h>
+
+namespace ails::test {
+namespace {
+
+using namespace solver;
+
+void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingSolution& s) {
+  LocalSearch ls(inst, nb, 40);
+  ls.attach(s);
+  const MoveContext& c = ls.context();
+  for (int u = 1; u <= inst.numCustomers(); ++u)
+    for (int k = 0; k < nb.k(); ++k) {
+      const int v = nb.of(u)[k];
+      const Endpoint U = c.endpoint(u), V = c.endpoint(v);
+      const Gap afterV = c.gapAfter(v);
+      EXPECT_GE(relocateCost(c, U, afterV), -1e-6);
+      EXPECT_GE(swapCost(c, U, V), -1e-6);
+      EXPECT_GE(twoOptCost(c, U, V), -1e-6);
+      EXPECT_GE(twoOptStarCost(c, U, afterV, false), -1e-6);
+      EXPECT_GE(twoOptStarCost(c, U, afterV, true), -1e-6);
+    }
+  for (int r1 = 0; r1 < s.numRoutes(); ++r1)
+    for (int r2 = r1 + 1; r2 < s.numRoutes(); ++r2) {
+      WorkingSolution copy = s;
+      LocalSearch other(inst, nb, 40);
+      other.attach(copy);
+      other.swapStar().beginPhase();
+      if (other.swapStar().sectorsOverlap(other.context(), r1, r2)) {
+        EXPECT_GE(other.swapStar().improve(other.context(), r1, r2), -1e-6) << "SWAP* still improves";
+      }
+    }
+}
+
+TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
+  for (const MoveCase& c : moveCases()) {
+    const Instance& inst = c.instance;
+    NeighbourLists nb(inst, 40);
+    Random random(3);
+    for (int trial = 0; trial < 5; ++trial) {
+      WorkingSolution s(inst);
+      s.assign(randomSolution(inst, 1 + random.below(4), random));
+      s.markAllTouched();
+      LocalSearch ls(inst, nb, 40);
+      const double start = ls.objective(s);
+      ls.run(s, random);
+      EXPECT_LT(ls.objective(s), start);
+      EXPECT_EQ(s.excess(), 0) << c.name;
+      EXPECT_TRUE(checkSolution(inst, s.toSolution(), s.cost()).feasible);
+      expectBookkeepingMatchesARebuild(s);
+      expectLocalOptimum(inst, nb, s);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ails::test
