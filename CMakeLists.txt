@@ -50,6 +50,7 @@ if(AILS_WITH_MPI)
   endif()
 endif()
 
+add_subdirectory(stats)
 add_subdirectory(solver)
 add_subdirectory(dsl)
 if(AILS_WITH_JIT)

@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One folder per source folder; each builds one test executable.
+add_subdirectory(stats)
 add_subdirectory(solver)
 add_subdirectory(dsl)
 add_subdirectory(loader)

@@ -1,0 +1,8 @@
+# Statistics for comparing runs: paired differences, bootstrap intervals, the Wilcoxon signed-rank test.
+add_library(ails_stats STATIC
+  Bootstrap.cpp
+  Means.cpp
+  PairedComparison.cpp
+  Wilcoxon.cpp
+)
+target_include_directories(ails_stats PUBLIC ${PROJECT_SOURCE_DIR})
