@@ -1,8 +1,7 @@
 #include "app/BenchCommand.h"
 
+#include "app/BenchPlan.h"
 #include "app/BenchReport.h"
-#include "app/BestKnown.h"
-#include "app/InstancePaths.h"
 #include "app/ProgressLine.h"
 #include "app/Protocols.h"
 #include "solver/Ails.h"
@@ -14,10 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -27,7 +23,6 @@
 #include <unistd.h>
 
 namespace ails::app {
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -77,6 +72,7 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
   cmd->add_option("--svg-dir", a.svgDir, "Draw each instance's convergence (gap vs time) as SVG here");
   cmd->add_flag("--list", a.list, "List the protocols and exit");
   addSearchOptions(*cmd, a.search);
+
   return cmd;
 }
 
@@ -87,37 +83,19 @@ int runBench(const BenchArgs& a) {
                 << " seed(s) - " << p.use << '\n';
     return 0;
   }
-  const auto protocol = findProtocol(a.protocol);
-  if (!protocol && a.instances.empty()) throw solver::InputError("--protocol " + a.protocol + ": unknown protocol");
   makeRuins(a.search);  // reject unknown heuristics before starting
-  const std::string dir = a.instancesDir.empty() ? defaultInstancesDir() : a.instancesDir;
-  const double factor = a.factor.value_or(protocol ? protocol->timeFactor : 0.1);
-  std::vector<unsigned> seeds = a.seeds;
-  if (seeds.empty())
-    for (int s = 1; s <= (protocol ? protocol->seeds : 1); ++s) seeds.push_back(s);
-  const auto& names = a.instances.empty() ? protocol->instances : a.instances;
+  const BenchPlan plan = planBench({a.protocol, a.instances, a.instancesDir, a.factor, a.seeds});
 
   std::vector<BenchRun> runs;
-  for (const auto& name : names) {
-    const std::string path = findInstance(dir, name);
-    const std::string stem = fs::path(path).stem().string();
-    int customers = 0;
-    {
-      // Only the header is needed here; a full read happens in the run.
-      std::ifstream in(path);
-      std::string line;
-      while (std::getline(in, line))
-        if (line.rfind("DIMENSION", 0) == 0) customers = std::atoi(line.substr(line.find(':') + 1).c_str()) - 1;
-    }
-    for (unsigned seed : seeds) {
+  for (const PlannedInstance& instance : plan.instances)
+    for (unsigned seed : plan.seeds) {
       BenchRun r;
-      r.name = stem, r.path = path, r.seed = seed;
-      r.n = protocolSize(stem, customers);
-      r.budgetSeconds = factor * r.n;
-      r.bks = lookUpBestKnown(path, stem);
+      r.name = instance.name, r.path = instance.path, r.seed = seed;
+      r.n = instance.n;
+      r.budgetSeconds = plan.budgetSeconds(instance);
+      r.bks = instance.bks;
       runs.push_back(r);
     }
-  }
   // Longest runs first, so that the parallel runs end together.
   std::vector<std::size_t> order(runs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -153,8 +131,8 @@ int runBench(const BenchArgs& a) {
         ++finished;
       }
     });
-  std::fprintf(stderr, "bench %s: %zu runs on %d jobs, instances from %s\n",
-               a.instances.empty() ? a.protocol.c_str() : "(custom)", runs.size(), jobs, dir.c_str());
+  std::fprintf(stderr, "bench %s: %zu runs on %d jobs, instances from %s\n", plan.label.c_str(), runs.size(), jobs,
+               plan.instancesDir.c_str());
   const bool terminal = isatty(2);
   double lastPrint = -100;
   while (finished.load() < static_cast<int>(runs.size())) {
@@ -171,13 +149,13 @@ int runBench(const BenchArgs& a) {
   std::fprintf(stderr, "%sdone in %s\n", terminal ? "\n" : "", formatClock(elapsed()).c_str());
 
   std::ostringstream title;
-  title << (a.instances.empty() ? a.protocol : std::string("custom")) << ": ";
+  title << plan.label << ": ";
   if (a.iterations)
     title << *a.iterations << " iterations";
   else
-    title << factor << " x n s";
+    title << plan.factor << " x n s";
   title << ", seeds";
-  for (unsigned s : seeds) title << ' ' << s;
+  for (unsigned s : plan.seeds) title << ' ' << s;
   title << ", ruin";
   for (const auto& r : a.search.ruins) title << ' ' << r;
   const std::string markdown = benchTable(runs, title.str());

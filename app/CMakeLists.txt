@@ -1,20 +1,27 @@
+# The protocols, instance lookup and benchmark planning the commands share: a library, so
+# that the tests can link it.
+add_library(ails_bench_harness STATIC
+  BenchPlan.cpp
+  BestKnown.cpp
+  InstancePaths.cpp
+  Protocols.cpp
+)
+target_link_libraries(ails_bench_harness PUBLIC ails_solver)
+
 # The command lines: `ails` (solve, check-solution, bench, evolve) and `ails-dsl`.
 add_executable(ails
   BenchCommand.cpp
   BenchReport.cpp
-  BestKnown.cpp
   CheckSolutionCommand.cpp
   EvolveCommand.cpp
   EvolveReport.cpp
-  InstancePaths.cpp
   ProgressLine.cpp
-  Protocols.cpp
   SearchOptions.cpp
   SolveCommand.cpp
   Svg.cpp
   main.cpp
 )
-target_link_libraries(ails PRIVATE ails_evolve ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(ails PRIVATE ails_bench_harness ails_evolve ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 if(AILS_WITH_MPI)
   target_link_libraries(ails PRIVATE ails_evolve_mpi)
 endif()
