@@ -1,12 +1,20 @@
-# The protocols, instance lookup and benchmark planning the commands share: a library, so
-# that the tests can link it.
+# The parts of the side-by-side harness with the protocol and instance lookup it shares with
+# the commands: a library, so that the tests can link it.
 add_library(ails_bench_harness STATIC
+  Ails2Output.cpp
+  ArmRun.cpp
+  ArmSpec.cpp
   BenchPlan.cpp
   BestKnown.cpp
+  ChildProcess.cpp
   InstancePaths.cpp
+  PairedReport.cpp
   Protocols.cpp
+  RunCsv.cpp
+  RunRecord.cpp
+  Scheduling.cpp
 )
-target_link_libraries(ails_bench_harness PUBLIC ails_solver)
+target_link_libraries(ails_bench_harness PUBLIC ails_solver ails_stats PRIVATE nlohmann_json::nlohmann_json)
 
 # The command lines: `ails` (solve, check-solution, bench, evolve) and `ails-dsl`.
 add_executable(ails

@@ -27,3 +27,15 @@ add_test(NAME cli.dsl_tool_and_solve_with_rh
 add_test(NAME cli.evolve_report_export_resume
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
           -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)
+
+# The parts of the side-by-side harness.
+add_executable(bench_harness_tests
+  Ails2OutputTest.cpp
+  ArmSpecTest.cpp
+  ChildProcessTest.cpp
+  PairedReportTest.cpp
+  RunCsvTest.cpp
+)
+target_link_libraries(bench_harness_tests PRIVATE ails_bench_harness GTest::gtest GTest::gtest_main)
+target_compile_definitions(bench_harness_tests PRIVATE AILS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(bench_harness_tests DISCOVERY_TIMEOUT 60)

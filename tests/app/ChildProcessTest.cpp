@@ -1,0 +1,62 @@
+#include "app/ChildProcess.h"
+
+#include "app/Scheduling.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace ails::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+ChildCommand shell(const std::string& script, const std::string& name, double timeout = 30) {
+  const fs::path dir = fs::temp_directory_path();
+  return {{"/bin/sh", "-c", script}, -1, timeout, (dir / (name + ".out")).string(), (dir / (name + ".err")).string()};
+}
+
+TEST(BenchChildProcess, KeepsOutputAndExitCode) {
+  const ChildCommand command = shell("echo hello; echo trouble >&2; echo more >&2; exit 3", "ails-child-exit");
+  const ChildOutcome outcome = runTogether({command}).front();
+  EXPECT_TRUE(outcome.started);
+  EXPECT_FALSE(outcome.succeeded());
+  EXPECT_EQ(outcome.exitCode, 3);
+  EXPECT_EQ(outcome.describe(), "exit code 3");
+  EXPECT_EQ(readFileText(command.stdoutPath), "hello\n");
+  EXPECT_EQ(firstLine(readFileText(command.stderrPath)), "trouble");
+}
+
+TEST(BenchChildProcess, RunsChildrenAtTheSameTime) {
+  const ChildOutcome a = runTogether({shell("sleep 0.3", "ails-child-a"), shell("sleep 0.3", "ails-child-b")})[1];
+  EXPECT_TRUE(a.succeeded());
+  EXPECT_GE(a.seconds, 0.3);
+  EXPECT_LT(a.seconds, 0.55);  // not one after the other
+}
+
+TEST(BenchChildProcess, KillsAChildAfterItsTimeout) {
+  const ChildOutcome outcome = runTogether({shell("sleep 10", "ails-child-slow", 0.2)}).front();
+  EXPECT_TRUE(outcome.timedOut);
+  EXPECT_FALSE(outcome.succeeded());
+  EXPECT_LT(outcome.seconds, 2);
+  EXPECT_EQ(outcome.describe().rfind("timed out after", 0), 0u);
+}
+
+TEST(BenchChildProcess, PinsTheChildToItsCpu) {
+  const int cpu = usableCpus().back();
+  ChildCommand command = shell("grep Cpus_allowed_list /proc/self/status", "ails-child-pinned");
+  command.cpu = cpu;
+  EXPECT_TRUE(runTogether({command}).front().succeeded());
+  EXPECT_EQ(readFileText(command.stdoutPath), "Cpus_allowed_list:\t" + std::to_string(cpu) + "\n");
+}
+
+TEST(BenchChildProcess, SaysWhyAProgramDidNotStart) {
+  ChildCommand command = shell("", "ails-child-missing");
+  command.argv = {"/nonexistent/program"};
+  const ChildOutcome outcome = runTogether({command}).front();
+  EXPECT_FALSE(outcome.started);
+  EXPECT_NE(outcome.describe().find("cannot run /nonexistent/program"), std::string::npos) << outcome.describe();
+}
+
+}  // namespace
+}  // namespace ails::app
