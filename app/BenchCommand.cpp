@@ -73,6 +73,32 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
   cmd->add_flag("--list", a.list, "List the protocols and exit");
   addSearchOptions(*cmd, a.search);
 
+  auto& side = a.side;
+  CLI::Option* arm = cmd->add_option("--arm", side.arms,
+                                     "NAME=ails2:DIR (AILS-II through DIR/run.sh) or NAME=solve[:\"ARGS\"] (ails solve "
+                                     "with ARGS added), repeatable; the first arm is the reference")
+                         ->group("Side by side");
+  CLI::Option* resume =
+      cmd->add_option("--resume", side.resume, "Skip the runs already in this CSV, and go on writing it")
+          ->group("Side by side");
+  CLI::Option* fromCsv = cmd->add_option("--from-csv", side.fromCsv, "Print the report of this CSV, run nothing")
+                             ->check(CLI::ExistingFile)
+                             ->group("Side by side");
+  cmd->add_option("--tie-tolerance", side.tieTolerance, "Gap difference (pp) that still counts as a tie")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber)
+      ->group("Side by side");
+  resume->needs(arm);
+  fromCsv->excludes(arm)->excludes(resume)->excludes(cmd->get_option("--csv"));
+  // Each arm carries its own solve options; the in-process runs' options do not apply to arms.
+  for (CLI::Option* option : cmd->get_options())
+    if (option->get_group() == "Search" || option->get_group() == "AILS parameters" || option->check_name("--jobs") ||
+        option->check_name("--iterations") || option->check_name("--svg-dir"))
+      arm->excludes(option), fromCsv->excludes(option);
+  cmd->footer(
+      "Side by side, e.g.: ails bench -p Q11 --seeds 1,2 --arm ails2=ails2:../shared/anchors/ails2 --arm ours=solve "
+      "--arm en=\"solve:--ruin heuristics/en.rh\" --csv q11-side.csv\n"
+      "Every (instance, seed) is run by all arms at once, arm i pinned to core i mod the core count.");
   return cmd;
 }
 
@@ -82,6 +108,12 @@ int runBench(const BenchArgs& a) {
       std::cout << p.name << ": " << p.instances.size() << " instances, " << p.timeFactor << " x n s, " << p.seeds
                 << " seed(s) - " << p.use << '\n';
     return 0;
+  }
+  if (!a.side.arms.empty() || !a.side.fromCsv.empty()) {
+    ArmBenchOptions side = a.side;
+    side.csv = a.csv, side.markdown = a.markdown;
+    if (!side.fromCsv.empty()) return printArmReport(side);
+    return runArmBench({a.protocol, a.instances, a.instancesDir, a.factor, a.seeds}, side);
   }
   makeRuins(a.search);  // reject unknown heuristics before starting
   const BenchPlan plan = planBench({a.protocol, a.instances, a.instancesDir, a.factor, a.seeds});

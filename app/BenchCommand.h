@@ -1,7 +1,9 @@
 #pragma once
 // `ails bench`: runs a benchmark protocol (docs/BENCHMARK.md), one run per
-// job in parallel, and prints a markdown table of checked results.
+// job in parallel, and prints a markdown table of checked results; with --arm,
+// compares solvers or configurations side by side (app/ArmBench.h).
 
+#include "app/ArmBench.h"
 #include "app/SearchOptions.h"
 
 #include <CLI/CLI.hpp>
@@ -23,6 +25,7 @@ struct BenchArgs {
   std::string csv, markdown, svgDir;
   bool list = false;
   SearchOptions search;
+  ArmBenchOptions side;  // --arm, --resume, --from-csv, --tie-tolerance (csv and markdown are copied in)
 };
 
 CLI::App* addBenchCommand(CLI::App& app, BenchArgs& args);

@@ -1,7 +1,8 @@
-# The parts of the side-by-side harness with the protocol and instance lookup it shares with
-# the commands: a library, so that the tests can link it.
+# The side-by-side harness of `ails bench --arm` with the protocol and instance lookup it
+# shares with the commands: a library, so that the tests can link it.
 add_library(ails_bench_harness STATIC
   Ails2Output.cpp
+  ArmBench.cpp
   ArmRun.cpp
   ArmSpec.cpp
   BenchPlan.cpp

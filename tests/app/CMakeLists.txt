@@ -20,6 +20,9 @@ add_test(NAME cli.bad_instance_is_a_clear_error
 add_test(NAME cli.bench_runs_and_checks
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${WORK}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench.cmake)
+add_test(NAME cli.bench_side_by_side
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench_side_by_side.cmake)
 add_test(NAME cli.dsl_tool_and_solve_with_rh
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DINSTANCE=${X101}
           -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK} -DHAVE_JIT=${HAVE_JIT}
@@ -28,7 +31,7 @@ add_test(NAME cli.evolve_report_export_resume
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
           -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)
 
-# The parts of the side-by-side harness.
+# The side-by-side harness (app/ArmBench.h and its parts).
 add_executable(bench_harness_tests
   Ails2OutputTest.cpp
   ArmSpecTest.cpp
