@@ -178,8 +178,9 @@ int runArmBench(const BenchSelection& selection, const ArmBenchOptions& options)
     std::fprintf(stderr, "%s does not exist yet: starting a new comparison\n", options.resume.c_str());
   }
 
-  if (const std::string why = raiseAutogroupPriority(); !why.empty())
-    std::fprintf(stderr, "warning: no higher priority for the benchmark (%s); going on\n", why.c_str());
+  const AutogroupPriority priority;
+  if (!priority.error().empty())
+    std::fprintf(stderr, "warning: no higher priority for the benchmark (%s); going on\n", priority.error().c_str());
   const std::vector<int> cpus = usableCpus();
   if (arms.size() > cpus.size())
     std::fprintf(stderr, "warning: %zu arms on %zu cores: some arms share a core, which slows both\n", arms.size(),

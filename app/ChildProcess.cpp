@@ -11,6 +11,7 @@
 #include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -26,7 +27,10 @@ struct StartFailure {
 };
 
 // Between fork and exec only async-signal-safe calls are allowed.
-[[noreturn]] void becomeChild(char* const* argv, int cpu, int out, int err, int reportPipe) {
+[[noreturn]] void becomeChild(char* const* argv, int cpu, int out, int err, int reportPipe, pid_t parent) {
+  // Dies with the benchmark, even when it is killed, rather than run on unseen.
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(127);
   if (cpu >= 0) {
     cpu_set_t set;
     CPU_ZERO(&set);
@@ -54,6 +58,7 @@ pid_t start(const ChildCommand& command, ChildOutcome& outcome) {
   const int out = open(command.stdoutPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   const int err = open(command.stderrPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   int report[2] = {-1, -1};
+  const pid_t parent = getpid();
   pid_t pid = -1;
   if (command.argv.empty())
     outcome.startError = "no command";
@@ -64,7 +69,7 @@ pid_t start(const ChildCommand& command, ChildOutcome& outcome) {
   else if ((pid = fork()) < 0)
     outcome.startError = std::string("fork: ") + std::strerror(errno);
   else if (pid == 0)
-    becomeChild(argv.data(), command.cpu, out, err, report[1]);
+    becomeChild(argv.data(), command.cpu, out, err, report[1], parent);
   for (int fd : {out, err, report[1]})
     if (fd >= 0) close(fd);
   if (pid > 0) {

@@ -1,6 +1,7 @@
 #pragma once
 // Child processes started together, each pinned to one CPU, with their output
-// in files and a deadline after which they are killed.
+// in files and a deadline after which they are killed; they are also killed
+// when this process dies.
 
 #include <string>
 #include <vector>

@@ -1,12 +1,42 @@
 #include "app/Scheduling.h"
 
 #include <cerrno>
+#include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
+#include <fcntl.h>
 #include <sched.h>
+#include <unistd.h>
 
 namespace ails::app {
+namespace {
+
+const char* const kAutogroup = "/proc/self/autogroup";
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+// The previous nice value as text, kept where a signal handler can write it back.
+char previousNice[16];
+std::size_t previousLength = 0;
+struct sigaction previousActions[3];
+
+// open and write only: it also runs in a signal handler.
+int writeAutogroup(const char* text, std::size_t length) {
+  const int fd = open(kAutogroup, O_WRONLY);
+  if (fd < 0) return errno;
+  const int error = write(fd, text, length) == static_cast<ssize_t>(length) ? 0 : errno;
+  close(fd);
+  return error;
+}
+
+extern "C" void restoreAndDie(int signal) {
+  writeAutogroup(previousNice, previousLength);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+}  // namespace
 
 std::vector<int> usableCpus() {
   cpu_set_t set;
@@ -19,12 +49,36 @@ std::vector<int> usableCpus() {
   return cpus;
 }
 
-std::string raiseAutogroupPriority() {
-  std::ofstream autogroup("/proc/self/autogroup");
-  if (!autogroup) return std::string("cannot open /proc/self/autogroup: ") + std::strerror(errno);
-  autogroup << "-20" << std::flush;
-  if (!autogroup) return std::string("cannot write /proc/self/autogroup: ") + std::strerror(errno);
-  return "";
+std::optional<int> autogroupNice() {
+  std::ifstream in(kAutogroup);
+  std::string group, word;
+  int nice = 0;
+  if (in >> group >> word >> nice && word == "nice") return nice;
+  return std::nullopt;
+}
+
+AutogroupPriority::AutogroupPriority() {
+  const auto nice = autogroupNice();
+  if (!nice) {
+    error_ = std::string("cannot read ") + kAutogroup;
+    return;
+  }
+  previousLength = std::snprintf(previousNice, sizeof previousNice, "%d", *nice);
+  if (const int error = writeAutogroup("-20", 3)) {
+    error_ = std::string("cannot write ") + kAutogroup + ": " + std::strerror(error);
+    return;
+  }
+  raised_ = true;
+  struct sigaction action {};
+  action.sa_handler = restoreAndDie;
+  sigemptyset(&action.sa_mask);
+  for (int i = 0; i < 3; ++i) sigaction(kSignals[i], &action, &previousActions[i]);
+}
+
+AutogroupPriority::~AutogroupPriority() {
+  if (!raised_) return;
+  writeAutogroup(previousNice, previousLength);
+  for (int i = 0; i < 3; ++i) sigaction(kSignals[i], &previousActions[i], nullptr);
 }
 
 }  // namespace ails::app

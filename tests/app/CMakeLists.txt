@@ -38,6 +38,7 @@ add_executable(bench_harness_tests
   ChildProcessTest.cpp
   PairedReportTest.cpp
   RunCsvTest.cpp
+  SchedulingTest.cpp
 )
 target_link_libraries(bench_harness_tests PRIVATE ails_bench_harness GTest::gtest GTest::gtest_main)
 target_compile_definitions(bench_harness_tests PRIVATE AILS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
