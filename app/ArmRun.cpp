@@ -109,7 +109,9 @@ void readAils2Result(RunRecord& r, const ArmTask& task) {
   r.status = RunStatus::Ok;
   r.feasible = true;  // as AILS-II claims: it prints no routes to check
   setCost(r, task, best->cost);
-  r.note = "cost as AILS-II printed it (no routes to check), its best within the budget by its own clock";
+  r.note =
+      "cost as AILS-II printed it (no routes to check), its best within the budget by its own clock; it has no seed "
+      "option, so its seeds are independent runs";
 }
 
 }  // namespace

@@ -5,8 +5,10 @@
 #include <fstream>
 #include <sstream>
 
-namespace ails::app {
+namespace ails::test {
 namespace {
+
+using namespace app;
 
 // What `run.sh X-n101-k25.vrp 27591 5` printed (AILS-II at commit e631331, Java 17).
 std::string capturedOutput() {
@@ -57,4 +59,4 @@ TEST(BenchAils2Output, TakesTheBestWithinTheBudget) {
 }
 
 }  // namespace
-}  // namespace ails::app
+}  // namespace ails::test

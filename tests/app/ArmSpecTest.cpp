@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
-namespace ails::app {
+namespace ails::test {
 namespace {
+
+using namespace app;
 
 using Words = std::vector<std::string>;
 
@@ -48,4 +50,4 @@ TEST(BenchArmSpec, RejectsTwoArmsOfOneName) {
 }
 
 }  // namespace
-}  // namespace ails::app
+}  // namespace ails::test

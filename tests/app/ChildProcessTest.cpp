@@ -6,8 +6,10 @@
 
 #include <filesystem>
 
-namespace ails::app {
+namespace ails::test {
 namespace {
+
+using namespace app;
 
 namespace fs = std::filesystem;
 
@@ -59,4 +61,4 @@ TEST(BenchChildProcess, SaysWhyAProgramDidNotStart) {
 }
 
 }  // namespace
-}  // namespace ails::app
+}  // namespace ails::test

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
-namespace ails::app {
+namespace ails::test {
 namespace {
+
+using namespace app;
 
 // Three arms on two instances with three seeds. Against a, b's differences are
 // -0.3, 0, -0.4 (I1) and -0.1, +0.2, -0.5 (I2): 4 wins, 1 tie, 1 loss, mean
@@ -48,4 +50,4 @@ TEST(BenchPairedReport, TheToleranceMakesTies) {
 }
 
 }  // namespace
-}  // namespace ails::app
+}  // namespace ails::test

@@ -6,8 +6,10 @@
 
 #include <filesystem>
 
-namespace ails::app {
+namespace ails::test {
 namespace {
+
+using namespace app;
 
 RunRecord checkedRun() {
   RunRecord r;
@@ -81,4 +83,4 @@ TEST(BenchRunCsv, NamesTheLineOfABadField) {
 }
 
 }  // namespace
-}  // namespace ails::app
+}  // namespace ails::test

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
-namespace ails::app {
+namespace ails::test {
 namespace {
+
+using namespace app;
 
 TEST(BenchScheduling, ListsTheUsableCpus) {
   const std::vector<int> cpus = usableCpus();
@@ -23,4 +25,4 @@ TEST(BenchScheduling, TheAutogroupPriorityComesBack) {
 }
 
 }  // namespace
-}  // namespace ails::app
+}  // namespace ails::test

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace ails::stats {
+namespace ails::test {
 namespace {
+
+using namespace stats;
 
 TEST(StatsBootstrap, QuantilesInterpolateBetweenOrderStatistics) {
   const std::vector<double> sorted{1, 2, 3, 4};
@@ -58,4 +60,4 @@ TEST(StatsBootstrap, RejectsNoValuesAndBadOptions) {
 }
 
 }  // namespace
-}  // namespace ails::stats
+}  // namespace ails::test

@@ -4,8 +4,10 @@
 
 #include <stdexcept>
 
-namespace ails::stats {
+namespace ails::test {
 namespace {
+
+using namespace stats;
 
 TEST(StatsMeans, MeanOfNothingIsZero) {
   EXPECT_DOUBLE_EQ(mean({}), 0);
@@ -25,4 +27,4 @@ TEST(StatsMeans, GroupsKeepTheOrderTheyFirstAppearIn) {
 TEST(StatsMeans, GroupsNeedOneGroupPerValue) { EXPECT_THROW(groupMeans({"a"}, {1, 2}), std::invalid_argument); }
 
 }  // namespace
-}  // namespace ails::stats
+}  // namespace ails::test

@@ -4,8 +4,10 @@
 
 #include <stdexcept>
 
-namespace ails::stats {
+namespace ails::test {
 namespace {
+
+using namespace stats;
 
 TEST(StatsPaired, CountsWinsTiesLossesAndSummarisesTheDifferences) {
   // Differences 0, -0.5, 0.5, -1, -3. Wilcoxon on the four non-zero ones: ranks
@@ -43,4 +45,4 @@ TEST(StatsPaired, RejectsUnpairedSamples) {
 }
 
 }  // namespace
-}  // namespace ails::stats
+}  // namespace ails::test

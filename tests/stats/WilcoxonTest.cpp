@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdint>
 
-namespace ails::stats {
+namespace ails::test {
 namespace {
+
+using namespace stats;
 
 // Darwin's Zea mays differences (Fisher, The Design of Experiments, 1935): 15
 // untied pairs, W- = 10 + 14 = 24; the exact two-sided p by enumerating all 2^15
@@ -85,4 +87,4 @@ TEST(StatsWilcoxon, NothingLeftGivesPOne) {
 }
 
 }  // namespace
-}  // namespace ails::stats
+}  // namespace ails::test
