@@ -36,21 +36,28 @@ std::vector<const RunRecord*> runsOf(const std::vector<RunRecord>& records, cons
   return out;
 }
 
-// The mean gap of the arm's good runs on the instance, marked when some failed.
-std::string gapCell(const std::vector<const RunRecord*>& runs, std::optional<double>& meanGap) {
-  std::vector<double> gaps, costs;
+// Per instance, the mean gap of the arm's runs that gave a solution (on instances with a BKS).
+std::map<std::string, double> meanGapByInstance(const std::vector<RunRecord>& records, const std::string& arm) {
+  std::vector<std::string> instances;
+  std::vector<double> gaps;
+  for (const RunRecord& r : records)
+    if (r.arm == arm && r.ok() && r.gap) instances.push_back(r.instance), gaps.push_back(*r.gap);
+  std::map<std::string, double> out;
+  for (const stats::GroupMean& g : stats::groupMeans(instances, gaps)) out[g.group] = g.mean;
+  return out;
+}
+
+// An arm's cell on an instance: its mean gap (without a BKS, its mean cost), marked when runs failed.
+std::string gapCell(const std::vector<const RunRecord*>& runs, const std::map<std::string, double>& meanGaps) {
+  std::vector<double> costs;
   for (const RunRecord* r : runs)
-    if (r->ok()) (r->gap ? gaps.push_back(*r->gap) : costs.push_back(*r->cost));
-  const std::size_t bad = runs.size() - gaps.size() - costs.size();
-  std::string cell;
-  if (!gaps.empty()) {
-    meanGap = stats::mean(gaps);
-    cell = format("%.3f", *meanGap);
-  } else if (!costs.empty()) {
-    cell = "cost " + solver::formatCost(stats::mean(costs));
-  }
-  if (bad == runs.size() && bad > 0) return "FAILED (" + std::to_string(bad) + ")";
-  if (bad > 0) cell += " (" + std::to_string(bad) + " of " + std::to_string(runs.size()) + " failed)";
+    if (r->ok()) costs.push_back(*r->cost);
+  const std::size_t bad = runs.size() - costs.size();
+  if (costs.empty()) return bad ? "FAILED (" + std::to_string(bad) + ")" : "";
+  const auto gap = meanGaps.find(runs.front()->instance);
+  std::string cell =
+      gap != meanGaps.end() ? format("%.3f", gap->second) : "cost " + solver::formatCost(stats::mean(costs));
+  if (bad) cell += " (" + std::to_string(bad) + " of " + std::to_string(runs.size()) + " failed)";
   return cell;
 }
 
@@ -60,23 +67,23 @@ void gapTable(std::ostringstream& out, const std::vector<RunRecord>& records, co
   out << "\n|---|---|";
   for (std::size_t i = 0; i < arms.size(); ++i) out << "---|";
   out << '\n';
-  std::map<std::string, std::vector<double>> instanceMeans;
+  std::map<std::string, std::map<std::string, double>> meanGaps;
+  for (const auto& arm : arms) meanGaps[arm] = meanGapByInstance(records, arm);
   for (const std::string& instance : instancesInOrder(records)) {
     double budget = 0;
     for (const RunRecord& r : records)
       if (r.instance == instance) budget = r.budget;
     out << "| " << instance << " | " << format("%g", budget) << " |";
-    for (const auto& arm : arms) {
-      std::optional<double> meanGap;
-      out << ' ' << gapCell(runsOf(records, arm, instance), meanGap) << " |";
-      if (meanGap) instanceMeans[arm].push_back(*meanGap);
-    }
+    for (const auto& arm : arms) out << ' ' << gapCell(runsOf(records, arm, instance), meanGaps[arm]) << " |";
     out << '\n';
   }
+  // The mean over the instances, each counted once whatever its number of good runs.
   out << "| **mean** | |";
-  for (const auto& arm : arms)
-    out << (instanceMeans[arm].empty() ? std::string(" |")
-                                       : " **" + format("%.3f", stats::mean(instanceMeans[arm])) + "** |");
+  for (const auto& arm : arms) {
+    std::vector<double> means;
+    for (const auto& [instance, gap] : meanGaps[arm]) means.push_back(gap);
+    out << (means.empty() ? std::string(" |") : " **" + format("%.3f", stats::mean(means)) + "** |");
+  }
   out << "\n\n";
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 
 namespace ails::test {
@@ -30,10 +31,12 @@ TEST(BenchChildProcess, KeepsOutputAndExitCode) {
 }
 
 TEST(BenchChildProcess, RunsChildrenAtTheSameTime) {
-  const ChildOutcome a = runTogether({shell("sleep 0.3", "ails-child-a"), shell("sleep 0.3", "ails-child-b")})[1];
-  EXPECT_TRUE(a.succeeded());
-  EXPECT_GE(a.seconds, 0.3);
-  EXPECT_LT(a.seconds, 0.55);  // not one after the other
+  const auto start = std::chrono::steady_clock::now();
+  const auto outcomes = runTogether({shell("sleep 0.5", "ails-child-a"), shell("sleep 0.5", "ails-child-b")});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_TRUE(outcomes[0].succeeded() && outcomes[1].succeeded());
+  EXPECT_GE(outcomes[1].seconds, 0.5);
+  EXPECT_LT(seconds, 0.9);  // one after the other would take a second
 }
 
 TEST(BenchChildProcess, KillsAChildAfterItsTimeout) {
