@@ -1,20 +1,36 @@
+# The side-by-side harness of `ails bench --arm` with the protocol and instance lookup it
+# shares with the commands: a library, so that the tests can link it.
+add_library(ails_bench_harness STATIC
+  Ails2Output.cpp
+  ArmBench.cpp
+  ArmRun.cpp
+  ArmSpec.cpp
+  BenchPlan.cpp
+  BestKnown.cpp
+  ChildProcess.cpp
+  InstancePaths.cpp
+  PairedReport.cpp
+  Protocols.cpp
+  RunCsv.cpp
+  RunRecord.cpp
+  Scheduling.cpp
+)
+target_link_libraries(ails_bench_harness PUBLIC ails_solver ails_stats PRIVATE nlohmann_json::nlohmann_json)
+
 # The command lines: `ails` (solve, check-solution, bench, evolve) and `ails-dsl`.
 add_executable(ails
   BenchCommand.cpp
   BenchReport.cpp
-  BestKnown.cpp
   CheckSolutionCommand.cpp
   EvolveCommand.cpp
   EvolveReport.cpp
-  InstancePaths.cpp
   ProgressLine.cpp
-  Protocols.cpp
   SearchOptions.cpp
   SolveCommand.cpp
   Svg.cpp
   main.cpp
 )
-target_link_libraries(ails PRIVATE ails_evolve ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(ails PRIVATE ails_bench_harness ails_evolve ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 if(AILS_WITH_MPI)
   target_link_libraries(ails PRIVATE ails_evolve_mpi)
 endif()
