@@ -2,10 +2,25 @@
 
 #include "loader/HeuristicLoader.h"
 #include "loader/RuinSpec.h"
+#include "solver/AilsRules.h"
 #include "solver/BuiltinRuins.h"
 #include "solver/InputError.h"
 
 namespace ails::app {
+
+namespace {
+
+std::string rulesHelp() {
+  std::string text = "A rule of the search, repeatable, as NAME=VALUE (the first value is the default):";
+  for (const auto& rule : solver::ruleDescriptions()) {
+    text += "\n  " + rule.name + " = ";
+    for (std::size_t i = 0; i < rule.values.size(); ++i) text += (i ? " | " : "") + rule.values[i];
+    text += ": " + rule.meaning;
+  }
+  return text;
+}
+
+}  // namespace
 
 void addSearchOptions(CLI::App& command, SearchOptions& o) {
   command
@@ -54,6 +69,22 @@ void addSearchOptions(CLI::App& command, SearchOptions& o) {
   command.add_option("--epsilon", p.epsilon, "Least improvement that counts as a new best")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber)
+      ->group("AILS parameters");
+  // Checked before it is applied, so that a bad value is a usage error, not an exception.
+  const CLI::Validator knownRule(
+      [](std::string& value) {
+        solver::AilsParams scratch;
+        try {
+          solver::setRule(scratch, value);
+        } catch (const solver::InputError& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      },
+      "NAME=VALUE");
+  command.add_option("--rule", o.rules, rulesHelp())
+      ->check(knownRule)
+      ->each([&p](const std::string& value) { solver::setRule(p, value); })
       ->group("AILS parameters");
 }
 

@@ -21,6 +21,7 @@ struct SearchOptions {
   std::string backend = "auto";
   long long fuel = dsl::kDefaultFuel;
   bool noRound = false;
+  std::vector<std::string> rules;  // --rule NAME=VALUE, applied to params as parsed
   solver::ReadOptions readOptions() const { return {!noRound}; }
 };
 

@@ -18,7 +18,7 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
-  LocalSearch localSearch(instance_, neighbours_, params_.varphi);
+  LocalSearch localSearch(instance_, neighbours_, params_.varphi, params_.searchScope);
   Recreate recreate(neighbours_, params_.varphi);
   RuinHost ruinHost(neighbours_);
   // The reference solution. An iteration changes it in place under a journal
@@ -44,12 +44,15 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
   AcceptanceCriterion acceptance(params_.etaMin, params_.etaMax, params_.gamma);
 
   // The decay schedules need the run's length in iterations; under a time
-  // limit it is extrapolated from the pace so far.
+  // limit it is extrapolated from the pace so far, timed from the run's start
+  // or from the first iteration (ScheduleClock).
   long long iteration = 0;
   double now = elapsed(), lastTick = now;
+  const double scheduleStart = params_.scheduleClock == ScheduleClock::FirstIteration ? now : 0.0;
   auto expectedIterations = [&] {
     if (stop.iterations) return static_cast<double>(*stop.iterations);
-    if (stop.seconds && now > 0) return static_cast<double>(iteration) * *stop.seconds / now;
+    if (stop.seconds && now > scheduleStart)
+      return static_cast<double>(iteration) * *stop.seconds / (now - scheduleStart);
     return 1e6;
   };
   auto progress = [&] {

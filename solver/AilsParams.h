@@ -1,17 +1,33 @@
 #pragma once
-// AILS-II's parameters with the paper's defaults.
+// AILS-II's parameters with the paper's defaults, and the rules where this
+// solver can work either as AILS-II does or in its own way (each measured in
+// docs/AILS-II-DIFFERENCES.md; set by name with `--rule`, solver/AilsRules.h).
 
 namespace ails::solver {
 
+// Which customers a local search starts from after ruin and recreate.
+enum class SearchScope {
+  ChangedRoutes,  // every customer of a changed route and whoever has one among its varphi nearest
+  ChangedNodes,   // only customers whose neighbours changed (AILS-II's flags, FILO's selective caching)
+};
+
+// Where the clock of the decay schedules (omega's d_r, the acceptance eta) starts under a time limit.
+enum class ScheduleClock {
+  RunStart,        // with the run: construction and the first local search are charged
+  FirstIteration,  // at the first iteration, as AILS-II
+};
+
 struct AilsParams {
   int varphi = 40;        // granular neighbourhood: nearest customers tried by moves and insertion
-  int knnSize = 100;      // length of the stored neighbour lists (concentric ruin reads this far)
+  int knnSize = 100;      // length of the stored neighbour lists (concentric ruin range)
   int gamma = 30;         // iterations between omega and eta updates; window of the dynamic means
   double dMin = 15;       // final reference distance between reference and local optimum
   double dMax = 30;       // initial reference distance (also the initial omega)
   double etaMin = 0.01;   // final acceptance-threshold weight
   double etaMax = 1.0;    // initial acceptance-threshold weight
   double epsilon = 0.01;  // a new best must improve by more than this
+  SearchScope searchScope = SearchScope::ChangedRoutes;
+  ScheduleClock scheduleClock = ScheduleClock::RunStart;
 };
 
 }  // namespace ails::solver

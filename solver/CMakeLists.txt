@@ -1,5 +1,6 @@
 add_library(ails_solver STATIC
   Ails.cpp
+  AilsRules.cpp
   BuiltinRuins.cpp
   Construction.cpp
   CvrplibReader.cpp

@@ -129,7 +129,14 @@ void WorkingSolution::setRoute(int r, std::vector<int> nodes) {
   refreshRoute(r);
 }
 
-void WorkingSolution::markAllTouched() { std::fill(touched_.begin(), touched_.end(), 1); }
+void WorkingSolution::markAllTouched() {
+  std::fill(touched_.begin(), touched_.end(), 1);
+  for (int r = 0; r < numRoutes(); ++r) markRouteChanged(r);
+}
+
+void WorkingSolution::markRouteChanged(int r) {
+  for (int u : routes_[r]) markChanged(u);
+}
 void WorkingSolution::clearTouched() { std::fill(touched_.begin(), touched_.end(), 0); }
 
 Solution WorkingSolution::toSolution() const {

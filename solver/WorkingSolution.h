@@ -60,6 +60,7 @@ class WorkingSolution {
   void refreshRoute(int r);  // after editing mutableRoute(r)
 
   const std::vector<char>& touched() const { return touched_; }
+  // Every route touched and every customer changed: a solution searched from scratch.
   void markAllTouched();
   void clearTouched();
 
@@ -67,6 +68,7 @@ class WorkingSolution {
   // last clearChangedNodes(): where a local search can find a new move.
   const std::vector<int>& changedNodes() const { return changed_; }
   void clearChangedNodes();
+  void markRouteChanged(int r);
 
   // An undo log of whole routes: after beginJournal() every route is saved
   // before its first change, so that rollBack() restores the solution as it

@@ -9,10 +9,11 @@
 
 namespace ails::solver {
 
-LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi)
+LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi, SearchScope scope)
     : instance_(&instance),
       neighbours_(&neighbours),
       varphi_(std::min(varphi, neighbours.k())),
+      scope_(scope),
       context_(instance),
       swapStar_(instance, neighbours, std::min(varphi, neighbours.k())),
       nodeTested_(instance.numNodes(), 0),
@@ -52,11 +53,10 @@ double LocalSearch::objective(const WorkingSolution& s) const {
 
 void LocalSearch::attach(WorkingSolution& solution) {
   context_.bind(solution);
-  routeStamp_.assign(solution.numRoutes(), 0);
-  lastSwapStarPhase_ = 0;
-  for (int r = 0; r < solution.numRoutes(); ++r) routeStamp_[r] = solution.touched()[r] ? 1 : 0;
-  std::fill(nodeTested_.begin(), nodeTested_.end(), 0);
-  clock_ = 1;
+  base_ = ++clock_;
+  routeStamp_.resize(solution.numRoutes());
+  for (int r = 0; r < solution.numRoutes(); ++r) routeStamp_[r] = solution.touched()[r] ? ++clock_ : base_;
+  lastSwapStarPhase_ = base_;
   context_.setExcessWeight(lexicographicWeight_);
 }
 
@@ -67,18 +67,20 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
   attach(solution);
   if (solution.excess() > 0) context_.setExcessWeight(initialWeight_);
 
-  order_.clear();
-  for (int u = 1; u < instance_->numNodes(); ++u)
-    if (solution.contains(u)) order_.push_back(u);
-  shuffle(order_, random);
-  for (int i = 0; i < static_cast<int>(order_.size()); ++i) rank_[order_[i]] = i;
+  if (scope_ == SearchScope::ChangedRoutes) {
+    order_.clear();
+    for (int u = 1; u < instance_->numNodes(); ++u)
+      if (solution.contains(u)) order_.push_back(u);
+    shuffle(order_, random);
+    for (int i = 0; i < static_cast<int>(order_.size()); ++i) rank_[order_[i]] = i;
+  }
 
   // Node moves until none improves, then SWAP*; a new route only when the
   // solution is still over capacity after both (as AILS-II's feasibility
   // phase does), since opening one reshapes much of the solution.
-  std::int64_t passStart = 0;
+  std::int64_t passStart = base_;
   for (;;) {
-    collectCandidates(passStart);
+    collectCandidates(passStart, random);
     passStart = clock_;
     bool improved = false;
     for (int u : candidates_) improved |= improveNode(u);
@@ -87,7 +89,10 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
     if (context_.excessWeight() < lexicographicWeight_) {
       context_.setExcessWeight(std::min(lexicographicWeight_, 100 * context_.excessWeight()));
       for (int r = 0; r < s().numRoutes(); ++r)
-        if (s().routeLoad(r) > instance_->capacity()) stamp(r);
+        if (s().routeLoad(r) > instance_->capacity()) {
+          stamp(r);
+          s().markRouteChanged(r);
+        }
       continue;
     }
     if (!openRouteForExcess()) break;
@@ -96,10 +101,19 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
   solution.clearTouched();
 }
 
-// The customers of routes changed since `since` and those that have one of
-// them among their varphi nearest: nobody else can have an improving move.
-void LocalSearch::collectCandidates(std::int64_t since) {
+// Route scope: the customers of routes changed since `since` and those that
+// have one of them among their varphi nearest (nobody else can have an
+// improving move), in the run's random order. Node scope: the customers whose
+// neighbours changed since the last pass, in a random order.
+void LocalSearch::collectCandidates(std::int64_t since, Random& random) {
   candidates_.clear();
+  if (scope_ == SearchScope::ChangedNodes) {
+    for (int u : s().changedNodes())
+      if (s().contains(u)) candidates_.push_back(u);
+    s().clearChangedNodes();
+    shuffle(candidates_, random);
+    return;
+  }
   ++candidateEpoch_;
   auto add = [&](int w) {
     if (candidateMark_[w] == candidateEpoch_) return;
@@ -117,7 +131,7 @@ void LocalSearch::collectCandidates(std::int64_t since) {
 }
 
 bool LocalSearch::improveNode(int u) {
-  const std::int64_t lastTested = nodeTested_[u];
+  const std::int64_t lastTested = std::max(nodeTested_[u], base_);
   nodeTested_[u] = clock_;
   bool improved = false;
   const int* ring = neighbours_->of(u);

@@ -13,10 +13,14 @@
 // feasible and a local optimum for every move that keeps it feasible.
 //
 // Timestamps (as in HGS-CVRP) skip the pairs whose routes have not changed
-// since the pair was last examined, and each pass visits only the customers of
-// changed routes and those that have one of them among their varphi nearest:
-// after ruin and recreate only the touched part of the solution is searched.
+// since the pair was last examined. Each pass starts from the customers of
+// changed routes and those that have one of them among their varphi nearest
+// (SearchScope::ChangedRoutes), or only from the customers whose neighbours
+// changed in the previous pass (ChangedNodes, as AILS-II's flags): after ruin
+// and recreate only the touched part of the solution is searched, and nothing
+// in a run costs O(n) but the route scope's random order.
 
+#include "solver/AilsParams.h"
 #include "solver/NeighbourLists.h"
 #include "solver/Random.h"
 #include "solver/WorkingSolution.h"
@@ -35,7 +39,8 @@ struct LocalSearchStats {
 
 class LocalSearch {
  public:
-  LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi);
+  LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi,
+              SearchScope scope = SearchScope::ChangedRoutes);
 
   // Improves `solution` to a local optimum; the result is feasible.
   void run(WorkingSolution& solution, Random& random);
@@ -54,7 +59,7 @@ class LocalSearch {
  private:
   WorkingSolution& s() { return context_.solution(); }
   void stamp(int r) { routeStamp_[r] = ++clock_; }
-  void collectCandidates(std::int64_t since);
+  void collectCandidates(std::int64_t since, Random& random);
   bool improveNode(int u);
   bool openRouteForExcess();
   bool swapStarPhase();
@@ -62,11 +67,13 @@ class LocalSearch {
   const Instance* instance_;
   const NeighbourLists* neighbours_;
   int varphi_;
+  SearchScope scope_;
   MoveContext context_;
   SwapStar swapStar_;
   TwoOptStar twoOptStar_;
   double initialWeight_, lexicographicWeight_;
-  std::int64_t clock_ = 0;
+  // One clock for the object's life: stamps older than attach()'s `base_` mean "not this run".
+  std::int64_t clock_ = 0, base_ = 0;
   std::vector<std::int64_t> routeStamp_, nodeTested_;
   std::int64_t lastSwapStarPhase_ = 0;
   std::vector<int> order_, rank_;  // random order of the customers and each one's place in it

@@ -9,8 +9,8 @@ double swapCost(const MoveContext& c, const Endpoint& U, const Endpoint& V) {
     if (U.succ == v) return c.d(U.pred, v) + c.d(v, u) + c.d(u, V.succ) - U.toPred - U.toSucc - V.toSucc;
     if (V.succ == u) return c.d(V.pred, u) + c.d(u, v) + c.d(v, U.succ) - V.toPred - V.toSucc - U.toSucc;
   }
-  const double distance = c.d(U.pred, v) + c.d(v, U.succ) + c.d(V.pred, u) + c.d(u, V.succ) - U.toPred - U.toSucc -
-                          V.toPred - V.toSucc;
+  const double distance =
+      c.d(U.pred, v) + c.d(v, U.succ) + c.d(V.pred, u) + c.d(u, V.succ) - U.toPred - U.toSucc - V.toPred - V.toSucc;
   if (U.route == V.route) return distance;
   const int lu = c.solution().routeLoad(U.route), lv = c.solution().routeLoad(V.route);
   if (distance >= c.penalty(lu) + c.penalty(lv)) return kNoMove;

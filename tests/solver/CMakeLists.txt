@@ -5,6 +5,7 @@ target_compile_definitions(ails_solver_test_support PUBLIC AILS_INSTANCES_DIR="$
 
 add_executable(solver_tests
   AdaptiveControlTest.cpp
+  AilsRulesTest.cpp
   AilsTest.cpp
   BuiltinRuinsTest.cpp
   ConstructionTest.cpp

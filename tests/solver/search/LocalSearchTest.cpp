@@ -65,5 +65,34 @@ TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
   }
 }
 
+// After a ruin and recreate, the node scope searches only around the changed
+// customers: the result is feasible and its bookkeeping intact.
+TEST(LocalSearch, NodeScopeRepairsAndImprovesAroundTheChangedCustomers) {
+  for (const MoveCase& c : moveCases()) {
+    const Instance& inst = c.instance;
+    NeighbourLists nb(inst, 40);
+    Random random(8);
+    WorkingSolution s(inst);
+    s.assign(randomSolution(inst, 3, random));
+    s.markAllTouched();
+    LocalSearch ls(inst, nb, 40, SearchScope::ChangedNodes);
+    ls.run(s, random);
+    for (int trial = 0; trial < 30; ++trial) {
+      s.beginJournal();
+      s.clearChangedNodes();
+      std::vector<int> removed;
+      for (int k = 0; k < 8; ++k) {
+        const int u = 1 + random.below(inst.numCustomers());
+        if (s.contains(u)) s.remove(u), removed.push_back(u);
+      }
+      for (int u : removed) s.insertAt(u, random.below(s.numRoutes()), 0);
+      ls.run(s, random);
+      EXPECT_EQ(s.excess(), 0) << c.name;
+      EXPECT_TRUE(checkSolution(inst, s.toSolution(), s.cost()).feasible);
+      expectBookkeepingMatchesARebuild(s);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ails::test

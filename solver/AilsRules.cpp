@@ -1,0 +1,63 @@
+#include "solver/AilsRules.h"
+
+#include "solver/InputError.h"
+
+namespace ails::solver {
+namespace {
+
+// A rule stored as an enum field of AilsParams, its values in the enum's order.
+template <typename Enum>
+RuleDescription enumRule(std::string name, std::vector<std::string> values, std::string meaning,
+                         Enum AilsParams::*field) {
+  return {std::move(name), std::move(values), std::move(meaning),
+          [field](const AilsParams& p) { return static_cast<int>(p.*field); },
+          [field](AilsParams& p, int value) { p.*field = static_cast<Enum>(value); }};
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string text;
+  for (const auto& w : words) text += (text.empty() ? "" : ", ") + w;
+  return text;
+}
+
+}  // namespace
+
+const std::vector<RuleDescription>& ruleDescriptions() {
+  static const std::vector<RuleDescription> all = {
+      enumRule("ls-scope", {"routes", "nodes"},
+               "where the local search starts after a ruin: every customer of a changed route and whoever has "
+               "one among its varphi nearest (routes), or only the customers whose neighbours changed (nodes, as "
+               "AILS-II)",
+               &AilsParams::searchScope),
+      enumRule("schedule-clock", {"run", "first-iteration"},
+               "where the clock of the d_r and eta schedules starts under a time limit: with the run, or at the "
+               "first iteration (as AILS-II)",
+               &AilsParams::scheduleClock),
+  };
+  return all;
+}
+
+void setRule(AilsParams& params, const std::string& assignment) {
+  const auto equals = assignment.find('=');
+  if (equals == std::string::npos) throw InputError("--rule " + assignment + ": expected NAME=VALUE");
+  const std::string name = assignment.substr(0, equals), value = assignment.substr(equals + 1);
+  std::vector<std::string> names;
+  for (const RuleDescription& rule : ruleDescriptions()) {
+    names.push_back(rule.name);
+    if (rule.name != name) continue;
+    for (std::size_t i = 0; i < rule.values.size(); ++i)
+      if (rule.values[i] == value) return rule.set(params, static_cast<int>(i));
+    throw InputError("--rule " + assignment + ": unknown value for " + name + " (choices: " + joined(rule.values) +
+                     ")");
+  }
+  throw InputError("--rule " + assignment + ": unknown rule " + name + " (rules: " + joined(names) + ")");
+}
+
+std::vector<std::string> ruleSettings(const AilsParams& params) {
+  std::vector<std::string> settings;
+  for (const RuleDescription& rule : ruleDescriptions())
+    settings.push_back(rule.name + "=" + rule.values[rule.get(params)]);
+  return settings;
+}
+
+}  // namespace ails::solver

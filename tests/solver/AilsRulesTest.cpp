@@ -1,0 +1,40 @@
+#include "solver/AilsRules.h"
+
+#include "solver/InputError.h"
+
+#include <gtest/gtest.h>
+
+namespace ails::test {
+namespace {
+
+using namespace solver;
+
+TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
+  AilsParams params;
+  EXPECT_EQ(ruleSettings(params), (std::vector<std::string>{"ls-scope=routes", "schedule-clock=run"}));
+  setRule(params, "ls-scope=nodes");
+  setRule(params, "schedule-clock=first-iteration");
+  EXPECT_EQ(params.searchScope, SearchScope::ChangedNodes);
+  EXPECT_EQ(params.scheduleClock, ScheduleClock::FirstIteration);
+  EXPECT_EQ(ruleSettings(params), (std::vector<std::string>{"ls-scope=nodes", "schedule-clock=first-iteration"}));
+}
+
+TEST(AilsRules, RefusesUnknownNamesAndValuesNamingTheChoices) {
+  AilsParams params;
+  auto message = [&](const std::string& assignment) {
+    try {
+      setRule(params, assignment);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("ls-scope=everything"),
+            "--rule ls-scope=everything: unknown value for ls-scope (choices: routes, nodes)");
+  EXPECT_EQ(message("scope=nodes"), "--rule scope=nodes: unknown rule scope (rules: ls-scope, schedule-clock)");
+  EXPECT_EQ(message("ls-scope"), "--rule ls-scope: expected NAME=VALUE");
+  EXPECT_EQ(params.searchScope, SearchScope::ChangedRoutes);  // nothing half-set
+}
+
+}  // namespace
+}  // namespace ails::test
