@@ -11,6 +11,18 @@ enum class SearchScope {
   ChangedNodes,   // only customers whose neighbours changed (AILS-II's flags, FILO's selective caching)
 };
 
+// Which of a customer's improving moves the local search applies.
+enum class MoveChoice {
+  First,        // the first found, neighbours nearest first
+  BestPerNode,  // the best over all its neighbours, repeated until none improves
+};
+
+// The weight of the capacity excess when a local search starts over capacity.
+enum class RepairWeight {
+  Graded,         // HGS-CVRP's moderate penalty, grown a hundredfold while excess remains
+  Lexicographic,  // excess first, at any distance (AILS-II's feasibility phase reduces it first)
+};
+
 // Where the clock of the decay schedules (omega's d_r, the acceptance eta) starts under a time limit.
 enum class ScheduleClock {
   RunStart,        // with the run: construction and the first local search are charged
@@ -28,6 +40,8 @@ struct AilsParams {
   double epsilon = 0.01;  // a new best must improve by more than this
   SearchScope searchScope = SearchScope::ChangedRoutes;
   ScheduleClock scheduleClock = ScheduleClock::RunStart;
+  MoveChoice moveChoice = MoveChoice::First;
+  RepairWeight repairWeight = RepairWeight::Graded;
 };
 
 }  // namespace ails::solver

@@ -33,6 +33,14 @@ const std::vector<RuleDescription>& ruleDescriptions() {
                "where the clock of the d_r and eta schedules starts under a time limit: with the run, or at the "
                "first iteration (as AILS-II)",
                &AilsParams::scheduleClock),
+      enumRule("move-choice", {"first", "best-per-node"},
+               "which improving move of a customer the local search applies: the first found, or the best over "
+               "its neighbours (AILS-II applies the best per pair of routes)",
+               &AilsParams::moveChoice),
+      enumRule("repair-weight", {"graded", "lexicographic"},
+               "the weight of capacity excess when the local search starts over capacity: moderate and grown "
+               "while excess remains (graded), or above any distance at once (lexicographic)",
+               &AilsParams::repairWeight),
   };
   return all;
 }

@@ -9,11 +9,13 @@
 
 namespace ails::solver {
 
-LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi, SearchScope scope)
+LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi, SearchScope scope,
+                         MoveChoice choice, RepairWeight repair)
     : instance_(&instance),
       neighbours_(&neighbours),
       varphi_(std::min(varphi, neighbours.k())),
       scope_(scope),
+      choice_(choice),
       context_(instance),
       swapStar_(instance, neighbours, std::min(varphi, neighbours.k())),
       nodeTested_(instance.numNodes(), 0),
@@ -43,7 +45,9 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
     largestDemand = std::max(largestDemand, instance.demand(i));
     for (int k = 0; k < neighbours.k(); ++k) longest = std::max(longest, instance.dist(i, neighbours.of(i)[k]));
   }
-  initialWeight_ = std::clamp(std::max(longest, farthest) / largestDemand, 0.1, lexicographicWeight_);
+  initialWeight_ = repair == RepairWeight::Lexicographic
+                       ? lexicographicWeight_
+                       : std::clamp(std::max(longest, farthest) / largestDemand, 0.1, lexicographicWeight_);
   context_.setExcessWeight(lexicographicWeight_);
 }
 
@@ -130,54 +134,85 @@ void LocalSearch::collectCandidates(std::int64_t since, Random& random) {
   std::sort(candidates_.begin(), candidates_.end(), [&](int a, int b) { return rank_[a] < rank_[b]; });
 }
 
+// The moves of u with its neighbour v in AILS's order: relocations, swap,
+// 2-opt, then the 2-opt* variants. With `firstOnly` the first improving one,
+// otherwise the best.
+LocalSearch::NodeMove LocalSearch::pairMove(const Endpoint& U, int v, bool firstOnly) const {
+  const MoveContext& c = context_;
+  const Endpoint V = c.endpoint(v);
+  const Gap afterV{v, V.succ, V.route, V.loadThrough, V.toSucc};
+  const bool vFirst = V.pred == 0;
+  const Gap start{0, v, V.route, 0, V.toPred};
+  NodeMove best;
+  auto found = [&](double delta, MoveKind kind, int after, bool reversed) {
+    if (delta < best.delta) best = {delta, kind, after, V.route, reversed};
+    return firstOnly && best.delta < -kImprovement;
+  };
+  if (found(relocateCost(c, U, afterV), MoveKind::Relocate, v, false)) return best;
+  if (vFirst && found(relocateCost(c, U, start), MoveKind::Relocate, 0, false)) return best;
+  if (found(swapCost(c, U, V), MoveKind::Swap, v, false)) return best;
+  if (found(twoOptCost(c, U, V), MoveKind::TwoOpt, v, false)) return best;
+  for (bool reversed : {false, true})
+    if (found(twoOptStarCost(c, U, afterV, reversed), MoveKind::TwoOptStar, v, reversed)) return best;
+  if (vFirst)
+    for (bool reversed : {false, true})
+      if (found(twoOptStarCost(c, U, start, reversed), MoveKind::TwoOptStar, 0, reversed)) return best;
+  return best;
+}
+
+void LocalSearch::apply(int u, const NodeMove& m) {
+  const int ru = s().routeOf(u);
+  switch (m.kind) {
+    case MoveKind::Relocate:
+      applyRelocate(context_, u, m.after, m.route);
+      ++stats_.relocate;
+      break;
+    case MoveKind::Swap:
+      applySwap(context_, u, m.after);
+      ++stats_.swap;
+      break;
+    case MoveKind::TwoOpt:
+      applyTwoOpt(context_, u, m.after);
+      ++stats_.twoOpt;
+      break;
+    case MoveKind::TwoOptStar:
+      twoOptStar_.apply(context_, u, m.after, m.route, m.reversed);
+      ++stats_.twoOptStar;
+      break;
+  }
+  stamp(ru);
+  stamp(m.route);
+}
+
+// First improvement: each neighbour's first improving move is applied at
+// once. Best per node: the best move over all neighbours, until none improves.
 bool LocalSearch::improveNode(int u) {
   const std::int64_t lastTested = std::max(nodeTested_[u], base_);
   nodeTested_[u] = clock_;
-  bool improved = false;
   const int* ring = neighbours_->of(u);
-  const MoveContext& c = context_;
-  Endpoint U = c.endpoint(u);
-  for (int k = 0; k < varphi_; ++k) {
-    const int v = ring[k];
-    const int rv = s().routeOf(v);
-    if (routeStamp_[U.route] <= lastTested && routeStamp_[rv] <= lastTested) continue;
-    const Endpoint V = c.endpoint(v);
-    const Gap afterV{v, V.succ, V.route, V.loadThrough, V.toSucc};
-    const bool vFirst = V.pred == 0;
-    const Gap start = vFirst ? Gap{0, v, V.route, 0, V.toPred} : Gap{};
-    const int ru = U.route;
-    if (relocateCost(c, U, afterV) < -kImprovement) {
-      applyRelocate(context_, u, v, rv);
-      ++stats_.relocate;
-    } else if (vFirst && relocateCost(c, U, start) < -kImprovement) {
-      applyRelocate(context_, u, 0, rv);
-      ++stats_.relocate;
-    } else if (swapCost(c, U, V) < -kImprovement) {
-      applySwap(context_, u, v);
-      ++stats_.swap;
-    } else if (ru == rv) {
-      if (twoOptCost(c, U, V) >= -kImprovement) continue;
-      applyTwoOpt(context_, u, v);
-      ++stats_.twoOpt;
-    } else if (twoOptStarCost(c, U, afterV, false) < -kImprovement) {
-      twoOptStar_.apply(context_, u, v, rv, false);
-      ++stats_.twoOptStar;
-    } else if (twoOptStarCost(c, U, afterV, true) < -kImprovement) {
-      twoOptStar_.apply(context_, u, v, rv, true);
-      ++stats_.twoOptStar;
-    } else if (vFirst && twoOptStarCost(c, U, start, false) < -kImprovement) {
-      twoOptStar_.apply(context_, u, 0, rv, false);
-      ++stats_.twoOptStar;
-    } else if (vFirst && twoOptStarCost(c, U, start, true) < -kImprovement) {
-      twoOptStar_.apply(context_, u, 0, rv, true);
-      ++stats_.twoOptStar;
-    } else {
-      continue;
+  const bool firstOnly = choice_ == MoveChoice::First;
+  bool improved = false;
+  for (bool again = true; again;) {
+    again = false;
+    Endpoint U = context_.endpoint(u);
+    NodeMove best;
+    for (int k = 0; k < varphi_; ++k) {
+      const int v = ring[k];
+      if (routeStamp_[U.route] <= lastTested && routeStamp_[s().routeOf(v)] <= lastTested) continue;
+      const NodeMove move = pairMove(U, v, firstOnly);
+      if (move.delta >= -kImprovement) continue;
+      if (!firstOnly) {
+        if (move.delta < best.delta) best = move;
+        continue;
+      }
+      apply(u, move);
+      improved = true;
+      U = context_.endpoint(u);
     }
-    stamp(ru);
-    stamp(rv);
-    improved = true;
-    U = c.endpoint(u);
+    if (best.delta < -kImprovement) {
+      apply(u, best);
+      improved = again = true;
+    }
   }
   return improved;
 }

@@ -40,7 +40,8 @@ struct LocalSearchStats {
 class LocalSearch {
  public:
   LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi,
-              SearchScope scope = SearchScope::ChangedRoutes);
+              SearchScope scope = SearchScope::ChangedRoutes, MoveChoice choice = MoveChoice::First,
+              RepairWeight repair = RepairWeight::Graded);
 
   // Improves `solution` to a local optimum; the result is feasible.
   void run(WorkingSolution& solution, Random& random);
@@ -57,7 +58,19 @@ class LocalSearch {
   const LocalSearchStats& stats() const { return stats_; }
 
  private:
+  enum class MoveKind { Relocate, Swap, TwoOpt, TwoOptStar };
+  struct NodeMove {
+    double delta = kNoMove;
+    MoveKind kind = MoveKind::Relocate;
+    int after = 0;  // the neighbour v, or 0 for a route start (relocate, 2-opt*)
+    int route = 0;  // v's route
+    bool reversed = false;
+  };
+  NodeMove pairMove(const Endpoint& u, int v, bool firstOnly) const;
+  void apply(int u, const NodeMove& move);
+
   WorkingSolution& s() { return context_.solution(); }
+  const WorkingSolution& s() const { return context_.solution(); }
   void stamp(int r) { routeStamp_[r] = ++clock_; }
   void collectCandidates(std::int64_t since, Random& random);
   bool improveNode(int u);
@@ -68,10 +81,11 @@ class LocalSearch {
   const NeighbourLists* neighbours_;
   int varphi_;
   SearchScope scope_;
+  MoveChoice choice_;
   MoveContext context_;
   SwapStar swapStar_;
   TwoOptStar twoOptStar_;
-  double initialWeight_, lexicographicWeight_;
+  double initialWeight_, lexicographicWeight_;  // equal under RepairWeight::Lexicographic
   // One clock for the object's life: stamps older than attach()'s `base_` mean "not this run".
   std::int64_t clock_ = 0, base_ = 0;
   std::vector<std::int64_t> routeStamp_, nodeTested_;

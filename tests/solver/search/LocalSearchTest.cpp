@@ -44,7 +44,11 @@ void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingS
     }
 }
 
-TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
+// Every move choice and repair weight, in the route scope.
+class LocalSearchRules : public ::testing::TestWithParam<std::tuple<MoveChoice, RepairWeight>> {};
+
+TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
+  const auto [choice, repair] = GetParam();
   for (const MoveCase& c : moveCases()) {
     const Instance& inst = c.instance;
     NeighbourLists nb(inst, 40);
@@ -53,7 +57,7 @@ TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
       WorkingSolution s(inst);
       s.assign(randomSolution(inst, 1 + random.below(4), random));
       s.markAllTouched();
-      LocalSearch ls(inst, nb, 40);
+      LocalSearch ls(inst, nb, 40, SearchScope::ChangedRoutes, choice, repair);
       const double start = ls.objective(s);
       ls.run(s, random);
       EXPECT_LT(ls.objective(s), start);
@@ -64,6 +68,10 @@ TEST(LocalSearch, ReachesAFeasibleLocalOptimumOfEveryMove) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(AllChoices, LocalSearchRules,
+                         ::testing::Combine(::testing::Values(MoveChoice::First, MoveChoice::BestPerNode),
+                                            ::testing::Values(RepairWeight::Graded, RepairWeight::Lexicographic)));
 
 // After a ruin and recreate, the node scope searches only around the changed
 // customers: the result is feasible and its bookkeeping intact.
