@@ -2,6 +2,7 @@ add_library(ails_solver STATIC
   Ails.cpp
   BuiltinRuins.cpp
   Construction.cpp
+  CustomerKdTree.cpp
   CvrplibReader.cpp
   Instance.cpp
   LocalSearch.cpp

@@ -235,7 +235,7 @@ class Parser {
       if (type != "CVRP") throw cur_.error(lineNo, "TYPE " + shown(value) + " is not supported (only CVRP)");
     } else if (key == "DIMENSION") {
       long long d = parseInteger(cur_, valueToken, "DIMENSION");
-      // The neighbour lists cost O(n^2) distance evaluations: beyond this they take minutes.
+      // A bound on what the search can handle in its time budget (30,001-node Flanders2 is the largest we run).
       if (d < 2 || d > kMaxDimension)
         throw cur_.error(
             lineNo, "DIMENSION " + std::to_string(d) + " out of range (2 to " + std::to_string(kMaxDimension) + ")");

@@ -47,6 +47,16 @@ class Instance {
   const double* xs() const { return hasCoordinates() ? coords_.data() : nullptr; }
   const double* ys() const { return hasCoordinates() ? coords_.data() + coords_.rows() : nullptr; }
 
+  // A coordinate rule applied to a Euclidean length. It is non-decreasing, so
+  // it turns a lower bound on a length into one on the distance (the k-d tree prunes with it).
+  double distanceOfLength(double euclidean) const {
+    switch (rule_) {
+      case DistanceRule::EuclideanRounded: return std::floor(euclidean + 0.5);
+      case DistanceRule::EuclideanCeil: return std::ceil(euclidean);
+      default: return euclidean;
+    }
+  }
+
   // Dense storage is used up to this many nodes for coordinate rules (134 MB).
   static constexpr int kMaxDenseNodes = 4096;
 
@@ -54,12 +64,7 @@ class Instance {
   double computedDistance(int i, int j) const {
     const double dx = coords_(i, 0) - coords_(j, 0);
     const double dy = coords_(i, 1) - coords_(j, 1);
-    const double d = std::sqrt(dx * dx + dy * dy);
-    switch (rule_) {
-      case DistanceRule::EuclideanRounded: return std::floor(d + 0.5);
-      case DistanceRule::EuclideanCeil: return std::ceil(d);
-      default: return d;
-    }
+    return distanceOfLength(std::sqrt(dx * dx + dy * dy));
   }
 
   std::string name_;

@@ -1,36 +1,44 @@
 #include "solver/NeighbourLists.h"
 
+#include "solver/CustomerKdTree.h"
+#include "solver/NearestKeeper.h"
+
 #include <algorithm>
-#include <queue>
-#include <utility>
+#include <stdexcept>
 
 namespace ails::solver {
 
-NeighbourLists::NeighbourLists(const Instance& instance, int k)
+NeighbourLists::NeighbourLists(const Instance& instance, int k, NeighbourSearch search)
     : k_(std::max(0, std::min(k, instance.numCustomers() - 1))) {
-  const int n = instance.numNodes();
-  flat_.resize(static_cast<std::size_t>(n) * k_);
+  const bool treeFits = instance.hasCoordinates() && instance.rule() != DistanceRule::Explicit;
+  if (search == NeighbourSearch::KdTree && !treeFits)
+    throw std::invalid_argument("the k-d tree needs coordinates and a coordinate distance rule");
+  if (search == NeighbourSearch::Automatic)
+    search = treeFits && instance.numNodes() >= kKdTreeFromNodes ? NeighbourSearch::KdTree : NeighbourSearch::Scan;
+
+  flat_.resize(static_cast<std::size_t>(instance.numNodes()) * k_);
   if (k_ == 0) return;
-  // A bounded max-heap per node keeps the scan at O(n^2) comparisons and O(k) memory.
-  using Entry = std::pair<double, int>;
-  std::vector<Entry> heap;
-  heap.reserve(k_ + 1);
-  for (int i = 0; i < n; ++i) {
-    heap.clear();
-    for (int j = 1; j < n; ++j) {
-      if (j == i) continue;
-      Entry e{instance.dist(i, j), j};
-      if (static_cast<int>(heap.size()) < k_) {
-        heap.push_back(e);
-        std::push_heap(heap.begin(), heap.end());
-      } else if (e < heap.front()) {
-        std::pop_heap(heap.begin(), heap.end());
-        heap.back() = e;
-        std::push_heap(heap.begin(), heap.end());
-      }
-    }
-    std::sort_heap(heap.begin(), heap.end());
-    for (int m = 0; m < k_; ++m) flat_[static_cast<std::size_t>(i) * k_ + m] = heap[m].second;
+  if (search == NeighbourSearch::KdTree)
+    searchKdTree(instance);
+  else
+    scan(instance);
+}
+
+void NeighbourLists::scan(const Instance& instance) {
+  NearestKeeper keeper(k_);
+  for (int i = 0; i < instance.numNodes(); ++i) {
+    for (int j = 1; j < instance.numNodes(); ++j)
+      if (j != i) keeper.offer(instance.dist(i, j), j);
+    keeper.takeSortedIds(flat_.data() + static_cast<std::size_t>(i) * k_);
+  }
+}
+
+void NeighbourLists::searchKdTree(const Instance& instance) {
+  const CustomerKdTree tree(instance);
+  NearestKeeper keeper(k_);
+  for (int i = 0; i < instance.numNodes(); ++i) {
+    tree.collectNearest(i, keeper);
+    keeper.takeSortedIds(flat_.data() + static_cast<std::size_t>(i) * k_);
   }
 }
 

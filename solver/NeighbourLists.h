@@ -9,14 +9,28 @@
 
 namespace ails::solver {
 
+// How the lists are found; both ways give the same lists.
+enum class NeighbourSearch {
+  Automatic,  // the k-d tree for coordinate rules from kKdTreeFromNodes nodes, else the scan
+  Scan,       // every pair: O(n^2) distances, the only way for an EXPLICIT matrix
+  KdTree,     // CustomerKdTree: about O(n (k + log n)); needs coordinates and a coordinate rule
+};
+
 class NeighbourLists {
  public:
-  NeighbourLists(const Instance& instance, int k);
+  NeighbourLists(const Instance& instance, int k, NeighbourSearch search = NeighbourSearch::Automatic);
 
   int k() const { return k_; }
   const int* of(int node) const { return flat_.data() + static_cast<std::size_t>(node) * k_; }
 
+  // Where the tree starts to pay (k = 100, measured: 200 nodes 6 ms against the scan's 2 ms, 1,000 nodes 16
+  // against 33 ms, 30,001 nodes 0.36 s against 5.6 s).
+  static constexpr int kKdTreeFromNodes = 1000;
+
  private:
+  void scan(const Instance& instance);
+  void searchKdTree(const Instance& instance);
+
   int k_;
   std::vector<int> flat_;
 };

@@ -10,6 +10,7 @@ add_executable(solver_tests
   ConstructionTest.cpp
   CvrplibReaderTest.cpp
   LocalSearchTest.cpp
+  NeighbourListsTest.cpp
   RecreateTest.cpp
   RuinHostTest.cpp
   SolutionCheckerTest.cpp
