@@ -22,16 +22,15 @@ void buildGreedySolution(WorkingSolution& s, const NeighbourLists& neighbours, R
     const int u = order[i];
     const int q = inst.demand(u);
     InsertionChoice best;
-    auto consider = [&](int v) {
-      if (s.routeLoad(s.routeOf(v)) + q <= capacity) offerInsertionsAround(s, u, v, best);
-    };
-    // Nearest routed neighbours first; a full scan only when none has room.
+    // Nearest routed neighbours first; every route with room only when none of theirs has any.
     const int* ring = neighbours.of(u);
     for (int k = 0; k < neighbours.k(); ++k)
-      if (s.contains(ring[k])) consider(ring[k]);
+      if (s.contains(ring[k]) && s.routeLoad(s.routeOf(ring[k])) + q <= capacity)
+        offerInsertionsAround(s, u, ring[k], best);
     if (best.route < 0)
       for (int r = 0; r < s.numRoutes(); ++r)
-        for (int v : s.route(r)) consider(v);
+        if (s.routeLoad(r) + q <= capacity)
+          for (int v : s.route(r)) offerInsertionsAround(s, u, v, best);
     if (best.route < 0) best = {0, s.addEmptyRoute(), 0};
     s.insertAt(u, best.route, best.position);
   }
