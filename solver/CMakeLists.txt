@@ -3,6 +3,7 @@ add_library(ails_solver STATIC
   AilsRules.cpp
   BuiltinRuins.cpp
   Construction.cpp
+  CustomerKdTree.cpp
   CvrplibReader.cpp
   Instance.cpp
   NeighbourLists.cpp
