@@ -10,8 +10,8 @@
 #include "solver/AilsParams.h"
 #include "solver/Construction.h"
 #include "solver/CvrplibReader.h"
-#include "solver/search/LocalSearch.h"
 #include "solver/NeighbourLists.h"
+#include "solver/search/LocalSearch.h"
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -78,7 +78,7 @@ bool measure(const std::string& path, int scanUpTo) {
   const double greedyCost = solution.cost();
 
   start = Clock::now();
-  solver::LocalSearch(instance, neighbours, params.varphi).run(solution, random);
+  solver::LocalSearch(instance, neighbours, params).run(solution, random);
   const double searchSeconds = secondsSince(start);
 
   std::printf("| %s | %d | %.3f | %.3f | %s | %s | %.3f (%.0f) | %.3f (%.0f) | %.3f | %.1f |\n",

@@ -18,9 +18,8 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
-  LocalSearch localSearch(instance_, neighbours_, params_.varphi, params_.searchScope, params_.moveChoice,
-                          params_.repairWeight);
-  Recreate recreate(neighbours_, params_.varphi);
+  LocalSearch localSearch(instance_, neighbours_, params_);
+  Recreate recreate(neighbours_, params_.varphi, params_.recreate);
   RuinHost ruinHost(neighbours_);
   // The reference solution. An iteration changes it in place under a journal
   // and is undone unless its local optimum is accepted.

@@ -23,6 +23,20 @@ enum class RepairWeight {
   Lexicographic,  // excess first, at any distance (AILS-II's feasibility phase reduces it first)
 };
 
+// Where SWAP* is exact (every customer, every position) and where granular
+// (neighbour pairs, positions next to neighbours).
+enum class SwapStarRule {
+  ExactShort,  // exact where L1 L2 <= varphi (L1 + L2), granular on longer routes
+  Granular,    // granular everywhere
+  Off,         // no SWAP* (AILS-II's inter-route moves are relocate, SWAP* and 2-opt* per node)
+};
+
+// How ruined customers go back (solver/Recreate.h).
+enum class RecreateRule {
+  Ails2,  // random order; nearest neighbour or cheapest of varphi, drawn per iteration; capacity ignored
+  Sisr,   // SISR's orders and blinks, a position with room preferred
+};
+
 // Where the clock of the decay schedules (omega's d_r, the acceptance eta) starts under a time limit.
 enum class ScheduleClock {
   RunStart,        // with the run: construction and the first local search are charged
@@ -42,6 +56,8 @@ struct AilsParams {
   ScheduleClock scheduleClock = ScheduleClock::RunStart;
   MoveChoice moveChoice = MoveChoice::First;
   RepairWeight repairWeight = RepairWeight::Graded;
+  SwapStarRule swapStar = SwapStarRule::ExactShort;
+  RecreateRule recreate = RecreateRule::Ails2;
 };
 
 }  // namespace ails::solver

@@ -41,6 +41,14 @@ const std::vector<RuleDescription>& ruleDescriptions() {
                "the weight of capacity excess when the local search starts over capacity: moderate and grown "
                "while excess remains (graded), or above any distance at once (lexicographic)",
                &AilsParams::repairWeight),
+      enumRule("swap-star", {"exact-short", "granular", "off"},
+               "SWAP* between two routes: exact on short routes and granular on long ones, granular everywhere, "
+               "or not at all",
+               &AilsParams::swapStar),
+      enumRule("recreate", {"ails2", "sisr"},
+               "how ruined customers go back: AILS-II's random order and distance or cost insertion, or SISR's "
+               "orders (random, demand, far, close), blinks and preference for a position with room",
+               &AilsParams::recreate),
   };
   return all;
 }

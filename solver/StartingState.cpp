@@ -15,7 +15,7 @@ StartingState::StartingState(Instance inst, std::uint64_t seed, bool polish)
       solution(instance) {
   Random random(seed);
   buildGreedySolution(solution, neighbours, random);
-  if (polish) LocalSearch(instance, neighbours, AilsParams{}.varphi).run(solution, random);
+  if (polish) LocalSearch(instance, neighbours).run(solution, random);
 }
 
 SolutionView StartingState::view() const { return makeSolutionView(solution, neighbours); }

@@ -9,15 +9,15 @@
 
 namespace ails::solver {
 
-LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi, SearchScope scope,
-                         MoveChoice choice, RepairWeight repair)
+LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbours, const AilsParams& params)
     : instance_(&instance),
       neighbours_(&neighbours),
-      varphi_(std::min(varphi, neighbours.k())),
-      scope_(scope),
-      choice_(choice),
+      varphi_(std::min(params.varphi, neighbours.k())),
+      scope_(params.searchScope),
+      choice_(params.moveChoice),
+      swapStarRule_(params.swapStar),
       context_(instance),
-      swapStar_(instance, neighbours, std::min(varphi, neighbours.k())),
+      swapStar_(instance, neighbours, varphi_, params.swapStar == SwapStarRule::Granular),
       nodeTested_(instance.numNodes(), 0),
       rank_(instance.numNodes(), 0),
       candidateMark_(instance.numNodes(), 0) {
@@ -45,7 +45,7 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
     largestDemand = std::max(largestDemand, instance.demand(i));
     for (int k = 0; k < neighbours.k(); ++k) longest = std::max(longest, instance.dist(i, neighbours.of(i)[k]));
   }
-  initialWeight_ = repair == RepairWeight::Lexicographic
+  initialWeight_ = params.repairWeight == RepairWeight::Lexicographic
                        ? lexicographicWeight_
                        : std::clamp(std::max(longest, farthest) / largestDemand, 0.1, lexicographicWeight_);
   context_.setExcessWeight(lexicographicWeight_);
@@ -88,7 +88,7 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
     passStart = clock_;
     bool improved = false;
     for (int u : candidates_) improved |= improveNode(u);
-    if (improved || swapStarPhase()) continue;
+    if (improved || (swapStarRule_ != SwapStarRule::Off && swapStarPhase())) continue;
     if (s().excess() == 0) break;
     if (context_.excessWeight() < lexicographicWeight_) {
       context_.setExcessWeight(std::min(lexicographicWeight_, 100 * context_.excessWeight()));

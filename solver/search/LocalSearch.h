@@ -39,9 +39,8 @@ struct LocalSearchStats {
 
 class LocalSearch {
  public:
-  LocalSearch(const Instance& instance, const NeighbourLists& neighbours, int varphi,
-              SearchScope scope = SearchScope::ChangedRoutes, MoveChoice choice = MoveChoice::First,
-              RepairWeight repair = RepairWeight::Graded);
+  // Reads varphi and the rules (scope, move choice, repair weight, SWAP*) from `params`.
+  LocalSearch(const Instance& instance, const NeighbourLists& neighbours, const AilsParams& params = {});
 
   // Improves `solution` to a local optimum; the result is feasible.
   void run(WorkingSolution& solution, Random& random);
@@ -82,6 +81,7 @@ class LocalSearch {
   int varphi_;
   SearchScope scope_;
   MoveChoice choice_;
+  SwapStarRule swapStarRule_;
   MoveContext context_;
   SwapStar swapStar_;
   TwoOptStar twoOptStar_;

@@ -9,10 +9,11 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 int positiveMod(int a) { return ((a % 65536) + 65536) % 65536; }
 }  // namespace
 
-SwapStar::SwapStar(const Instance& instance, const NeighbourLists& neighbours, int varphi)
+SwapStar::SwapStar(const Instance& instance, const NeighbourLists& neighbours, int varphi, bool alwaysGranular)
     : instance_(&instance),
       neighbours_(&neighbours),
       varphi_(varphi),
+      alwaysGranular_(alwaysGranular),
       polarAngle_(instance.numNodes(), 0),
       moverMark_(instance.numNodes(), 0),
       bestInsertion_(instance.numNodes()) {
@@ -134,7 +135,7 @@ double SwapStar::improve(MoveContext& c, int r1, int r2) {
   if (r1 == r2) return 0.0;
   WorkingSolution& s = c.solution();
   const int n1 = s.routeSize(r1), n2 = s.routeSize(r2);
-  const bool exact = n1 * n2 <= varphi_ * (n1 + n2);
+  const bool exact = !alwaysGranular_ && n1 * n2 <= varphi_ * (n1 + n2);
   collectMovers(c, r1, r2, exact);
   if (movers1_.empty() && movers2_.empty()) return 0.0;
   preprocessInsertions(c, movers1_, r2, exact);

@@ -22,7 +22,8 @@ namespace ails::solver {
 
 class SwapStar {
  public:
-  SwapStar(const Instance& instance, const NeighbourLists& neighbours, int varphi);
+  // `alwaysGranular`: the granular SWAP* also on short routes.
+  SwapStar(const Instance& instance, const NeighbourLists& neighbours, int varphi, bool alwaysGranular = false);
 
   // Sectors are cached within a phase (a pass over the changed routes) and
   // recomputed for the routes a move changes; a new phase forgets them all.
@@ -48,6 +49,7 @@ class SwapStar {
   const Instance* instance_;
   const NeighbourLists* neighbours_;
   int varphi_;
+  bool alwaysGranular_;
   std::vector<int> polarAngle_;              // per customer, in [0, 65536)
   std::vector<std::pair<int, int>> sector_;  // per route: start and end angle
   std::vector<std::int64_t> sectorPhase_;    // per route: the phase its sector was computed in

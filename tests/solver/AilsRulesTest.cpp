@@ -9,21 +9,26 @@ namespace {
 
 using namespace solver;
 
+using Settings = std::vector<std::string>;
+
 TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   AilsParams params;
-  EXPECT_EQ(ruleSettings(params), (std::vector<std::string>{"ls-scope=routes", "schedule-clock=run",
-                                                            "move-choice=first", "repair-weight=graded"}));
-  setRule(params, "ls-scope=nodes");
-  setRule(params, "schedule-clock=first-iteration");
-  setRule(params, "move-choice=best-per-node");
-  setRule(params, "repair-weight=lexicographic");
+  EXPECT_EQ(ruleSettings(params), (Settings{"ls-scope=routes", "schedule-clock=run", "move-choice=first",
+                                            "repair-weight=graded", "swap-star=exact-short", "recreate=ails2"}));
+  const Settings changed{"ls-scope=nodes",
+                         "schedule-clock=first-iteration",
+                         "move-choice=best-per-node",
+                         "repair-weight=lexicographic",
+                         "swap-star=off",
+                         "recreate=sisr"};
+  for (const std::string& setting : changed) setRule(params, setting);
   EXPECT_EQ(params.searchScope, SearchScope::ChangedNodes);
   EXPECT_EQ(params.scheduleClock, ScheduleClock::FirstIteration);
   EXPECT_EQ(params.moveChoice, MoveChoice::BestPerNode);
   EXPECT_EQ(params.repairWeight, RepairWeight::Lexicographic);
-  EXPECT_EQ(ruleSettings(params),
-            (std::vector<std::string>{"ls-scope=nodes", "schedule-clock=first-iteration", "move-choice=best-per-node",
-                                      "repair-weight=lexicographic"}));
+  EXPECT_EQ(params.swapStar, SwapStarRule::Off);
+  EXPECT_EQ(params.recreate, RecreateRule::Sisr);
+  EXPECT_EQ(ruleSettings(params), changed);
 }
 
 TEST(AilsRules, RefusesUnknownNamesAndValuesNamingTheChoices) {
@@ -39,7 +44,8 @@ TEST(AilsRules, RefusesUnknownNamesAndValuesNamingTheChoices) {
   EXPECT_EQ(message("ls-scope=everything"),
             "--rule ls-scope=everything: unknown value for ls-scope (choices: routes, nodes)");
   EXPECT_EQ(message("scope=nodes"),
-            "--rule scope=nodes: unknown rule scope (rules: ls-scope, schedule-clock, move-choice, repair-weight)");
+            "--rule scope=nodes: unknown rule scope (rules: ls-scope, schedule-clock, move-choice, repair-weight, "
+            "swap-star, recreate)");
   EXPECT_EQ(message("ls-scope"), "--rule ls-scope: expected NAME=VALUE");
   EXPECT_EQ(params.searchScope, SearchScope::ChangedRoutes);  // nothing half-set
 }

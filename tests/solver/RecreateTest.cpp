@@ -64,6 +64,32 @@ TEST(Recreate, PutsEveryRemovedCustomerBackAndLeavesTheOthersInOrder) {
   }
 }
 
+// SISR's recreate: everyone back, the other customers in order, and less
+// excess than AILS-II's capacity-blind insertion leaves on the same ruins.
+TEST(Recreate, SisrPutsEveryoneBackAndPrefersPositionsWithRoom) {
+  long long sisrExcess = 0, ails2Excess = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    for (const RecreateRule rule : {RecreateRule::Sisr, RecreateRule::Ails2}) {
+      GreedyX101 f;
+      Random random(seed);
+      std::vector<int> removed = removeRandomCustomers(f.solution, 30, random);
+      std::vector<int> sortedRemoved = removed;
+      std::sort(sortedRemoved.begin(), sortedRemoved.end());
+      const Solution before = f.solution.toSolution();
+      Recreate(f.neighbours, 40, rule).insertAll(f.solution, removed, InsertionRule::Cost, random);
+      ASSERT_EQ(f.solution.unroutedCount(), 0);
+      expectBookkeepingMatchesARebuild(f.solution);
+      Solution kept = f.solution.toSolution();
+      for (auto& route : kept.routes)
+        std::erase_if(route, [&](int u) { return std::binary_search(sortedRemoved.begin(), sortedRemoved.end(), u); });
+      std::erase_if(kept.routes, [](const auto& route) { return route.empty(); });
+      EXPECT_EQ(kept.routes, before.routes) << "seed " << seed;
+      (rule == RecreateRule::Sisr ? sisrExcess : ails2Excess) += f.solution.excess();
+    }
+  }
+  EXPECT_LT(sisrExcess, ails2Excess);
+}
+
 TEST(Recreate, CostAndLoadsAgreeWithAFullRecomputation) {
   for (const InsertionRule rule : {InsertionRule::Distance, InsertionRule::Cost}) {
     GreedyX101 f;

@@ -18,7 +18,7 @@ namespace {
 using namespace solver;
 
 void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingSolution& s) {
-  LocalSearch ls(inst, nb, 40);
+  LocalSearch ls(inst, nb);
   ls.attach(s);
   const MoveContext& c = ls.context();
   for (int u = 1; u <= inst.numCustomers(); ++u)
@@ -35,7 +35,7 @@ void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingS
   for (int r1 = 0; r1 < s.numRoutes(); ++r1)
     for (int r2 = r1 + 1; r2 < s.numRoutes(); ++r2) {
       WorkingSolution copy = s;
-      LocalSearch other(inst, nb, 40);
+      LocalSearch other(inst, nb);
       other.attach(copy);
       other.swapStar().beginPhase();
       if (other.swapStar().sectorsOverlap(other.context(), r1, r2)) {
@@ -44,11 +44,12 @@ void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingS
     }
 }
 
-// Every move choice and repair weight, in the route scope.
+// Every move choice and repair weight, in the route scope with SWAP* as it is by default.
 class LocalSearchRules : public ::testing::TestWithParam<std::tuple<MoveChoice, RepairWeight>> {};
 
 TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
-  const auto [choice, repair] = GetParam();
+  AilsParams params;
+  std::tie(params.moveChoice, params.repairWeight) = GetParam();
   for (const MoveCase& c : moveCases()) {
     const Instance& inst = c.instance;
     NeighbourLists nb(inst, 40);
@@ -57,7 +58,7 @@ TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
       WorkingSolution s(inst);
       s.assign(randomSolution(inst, 1 + random.below(4), random));
       s.markAllTouched();
-      LocalSearch ls(inst, nb, 40, SearchScope::ChangedRoutes, choice, repair);
+      LocalSearch ls(inst, nb, params);
       const double start = ls.objective(s);
       ls.run(s, random);
       EXPECT_LT(ls.objective(s), start);
@@ -83,7 +84,9 @@ TEST(LocalSearch, NodeScopeRepairsAndImprovesAroundTheChangedCustomers) {
     WorkingSolution s(inst);
     s.assign(randomSolution(inst, 3, random));
     s.markAllTouched();
-    LocalSearch ls(inst, nb, 40, SearchScope::ChangedNodes);
+    AilsParams params;
+    params.searchScope = SearchScope::ChangedNodes;
+    LocalSearch ls(inst, nb, params);
     ls.run(s, random);
     for (int trial = 0; trial < 30; ++trial) {
       s.beginJournal();

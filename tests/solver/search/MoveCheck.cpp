@@ -40,7 +40,7 @@ int checkMoveDeltas(const std::string& what, const Evaluate& evaluate, const App
         p.routeOfV = base.routeOf(p.v);
         p.anyRoute = random.below(base.numRoutes());
         WorkingSolution copy = base;
-        LocalSearch ls(inst, nb, 40);
+        LocalSearch ls(inst, nb);
         ls.attach(copy);
         const double predicted = evaluate(ls.context(), p);
         if (!std::isfinite(predicted)) continue;

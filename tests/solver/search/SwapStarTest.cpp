@@ -10,7 +10,11 @@ namespace {
 
 using namespace solver;
 
-TEST(SwapStar, PredictedChangeMatchesFullRecomputation) {
+class SwapStarModes : public ::testing::TestWithParam<bool> {};
+
+TEST_P(SwapStarModes, PredictedChangeMatchesFullRecomputation) {
+  AilsParams params;
+  params.swapStar = GetParam() ? SwapStarRule::Granular : SwapStarRule::ExactShort;
   for (const MoveCase& c : moveCases()) {
     const Instance& inst = c.instance;
     NeighbourLists nb(inst, 40);
@@ -23,7 +27,7 @@ TEST(SwapStar, PredictedChangeMatchesFullRecomputation) {
         const int r1 = random.below(s.numRoutes()), r2 = random.below(s.numRoutes());
         if (r1 == r2 || !s.routeSize(r1) || !s.routeSize(r2)) continue;
         WorkingSolution copy = s;
-        LocalSearch ls(inst, nb, 40);
+        LocalSearch ls(inst, nb, params);
         ls.attach(copy);
         const double before = ls.objective(copy);
         const double predicted = ls.swapStar().improve(ls.context(), r1, r2);
@@ -33,9 +37,11 @@ TEST(SwapStar, PredictedChangeMatchesFullRecomputation) {
         improving += predicted < 0;
       }
     }
-    EXPECT_GT(improving, 200) << c.name;
+    EXPECT_GT(improving, GetParam() ? 50 : 200) << c.name;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(ExactAndGranular, SwapStarModes, ::testing::Bool());
 
 }  // namespace
 }  // namespace ails::test
