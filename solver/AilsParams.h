@@ -31,6 +31,9 @@ enum class SwapStarRule {
   Off,         // no SWAP* (AILS-II's inter-route moves are relocate, SWAP* and 2-opt* per node)
 };
 
+// Whether strings of two and three customers move too (solver/search/OrOpt.h).
+enum class OrOptRule { Off, On };
+
 // How ruined customers go back (solver/Recreate.h).
 enum class RecreateRule {
   Ails2,  // random order; nearest neighbour or cheapest of varphi, drawn per iteration; capacity ignored
@@ -58,6 +61,7 @@ struct AilsParams {
   RepairWeight repairWeight = RepairWeight::Graded;
   SwapStarRule swapStar = SwapStarRule::ExactShort;
   RecreateRule recreate = RecreateRule::Ails2;
+  OrOptRule orOpt = OrOptRule::Off;
 };
 
 }  // namespace ails::solver

@@ -49,6 +49,10 @@ const std::vector<RuleDescription>& ruleDescriptions() {
                "how ruined customers go back: AILS-II's random order and distance or cost insertion, or SISR's "
                "orders (random, demand, far, close), blinks and preference for a position with room",
                &AilsParams::recreate),
+      enumRule("or-opt", {"off", "on"},
+               "whether the local search also moves strings of two and three consecutive customers, in order or "
+               "reversed, into the same or another route",
+               &AilsParams::orOpt),
   };
   return all;
 }

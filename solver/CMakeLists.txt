@@ -14,6 +14,7 @@ add_library(ails_solver STATIC
   StartingState.cpp
   WorkingSolution.cpp
   search/LocalSearch.cpp
+  search/OrOpt.cpp
   search/Relocate.cpp
   search/Swap.cpp
   search/SwapStar.cpp

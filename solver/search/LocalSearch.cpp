@@ -1,6 +1,7 @@
 #include "solver/search/LocalSearch.h"
 
 #include "solver/Recreate.h"
+#include "solver/search/OrOpt.h"
 #include "solver/search/Relocate.h"
 #include "solver/search/Swap.h"
 #include "solver/search/TwoOpt.h"
@@ -16,6 +17,7 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
       scope_(params.searchScope),
       choice_(params.moveChoice),
       swapStarRule_(params.swapStar),
+      orOpt_(params.orOpt == OrOptRule::On),
       context_(instance),
       swapStar_(instance, neighbours, varphi_, params.swapStar == SwapStarRule::Granular),
       nodeTested_(instance.numNodes(), 0),
@@ -135,7 +137,8 @@ void LocalSearch::collectCandidates(std::int64_t since, Random& random) {
 }
 
 // The moves of u with its neighbour v in AILS's order: relocations, swap,
-// 2-opt, then the 2-opt* variants. With `firstOnly` the first improving one,
+// 2-opt, then the 2-opt* variants, and under OrOptRule::On the strings of two
+// and three from u. With `firstOnly` the first improving one,
 // otherwise the best.
 LocalSearch::NodeMove LocalSearch::pairMove(const Endpoint& U, int v, bool firstOnly) const {
   const MoveContext& c = context_;
@@ -144,8 +147,8 @@ LocalSearch::NodeMove LocalSearch::pairMove(const Endpoint& U, int v, bool first
   const bool vFirst = V.pred == 0;
   const Gap start{0, v, V.route, 0, V.toPred};
   NodeMove best;
-  auto found = [&](double delta, MoveKind kind, int after, bool reversed) {
-    if (delta < best.delta) best = {delta, kind, after, V.route, reversed};
+  auto found = [&](double delta, MoveKind kind, int after, bool reversed, int last = 0) {
+    if (delta < best.delta) best = {delta, kind, after, V.route, reversed, last};
     return firstOnly && best.delta < -kImprovement;
   };
   if (found(relocateCost(c, U, afterV), MoveKind::Relocate, v, false)) return best;
@@ -157,6 +160,15 @@ LocalSearch::NodeMove LocalSearch::pairMove(const Endpoint& U, int v, bool first
   if (vFirst)
     for (bool reversed : {false, true})
       if (found(twoOptStarCost(c, U, start, reversed), MoveKind::TwoOptStar, 0, reversed)) return best;
+  if (!orOpt_) return best;
+  for (int length : {2, 3}) {
+    const int last = orOptLast(c, U.node, length);
+    if (!last) break;
+    for (bool reversed : {false, true}) {
+      if (found(orOptCost(c, U, last, afterV, reversed), MoveKind::OrOpt, v, reversed, last)) return best;
+      if (vFirst && found(orOptCost(c, U, last, start, reversed), MoveKind::OrOpt, 0, reversed, last)) return best;
+    }
+  }
   return best;
 }
 
@@ -178,6 +190,10 @@ void LocalSearch::apply(int u, const NodeMove& m) {
     case MoveKind::TwoOptStar:
       twoOptStar_.apply(context_, u, m.after, m.route, m.reversed);
       ++stats_.twoOptStar;
+      break;
+    case MoveKind::OrOpt:
+      applyOrOpt(context_, u, m.last, m.after, m.route, m.reversed);
+      ++stats_.orOpt;
       break;
   }
   stamp(ru);

@@ -1,7 +1,7 @@
 #pragma once
 // Granular local search of AILS: intra-route relocate, swap and 2-opt,
-// inter-route relocate, swap, 2-opt* and SWAP* (one operator per file beside
-// this one), each move evaluated in O(1), restricted to the varphi nearest
+// inter-route relocate, swap, 2-opt* and SWAP*, and Or-opt as a rule (one
+// operator per file beside this one), each move evaluated in O(1), restricted to the varphi nearest
 // neighbours, first improvement in a random order.
 //
 // The feasibility phase and the local search run as one descent on distance
@@ -34,7 +34,7 @@
 namespace ails::solver {
 
 struct LocalSearchStats {
-  long long relocate = 0, swap = 0, twoOpt = 0, twoOptStar = 0, swapStar = 0;
+  long long relocate = 0, swap = 0, twoOpt = 0, twoOptStar = 0, swapStar = 0, orOpt = 0;
 };
 
 class LocalSearch {
@@ -57,13 +57,14 @@ class LocalSearch {
   const LocalSearchStats& stats() const { return stats_; }
 
  private:
-  enum class MoveKind { Relocate, Swap, TwoOpt, TwoOptStar };
+  enum class MoveKind { Relocate, Swap, TwoOpt, TwoOptStar, OrOpt };
   struct NodeMove {
     double delta = kNoMove;
     MoveKind kind = MoveKind::Relocate;
     int after = 0;  // the neighbour v, or 0 for a route start (relocate, 2-opt*)
     int route = 0;  // v's route
     bool reversed = false;
+    int last = 0;  // an Or-opt string's last customer
   };
   NodeMove pairMove(const Endpoint& u, int v, bool firstOnly) const;
   void apply(int u, const NodeMove& move);
@@ -82,6 +83,7 @@ class LocalSearch {
   SearchScope scope_;
   MoveChoice choice_;
   SwapStarRule swapStarRule_;
+  bool orOpt_;
   MoveContext context_;
   SwapStar swapStar_;
   TwoOptStar twoOptStar_;

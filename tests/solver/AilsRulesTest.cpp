@@ -13,14 +13,16 @@ using Settings = std::vector<std::string>;
 
 TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   AilsParams params;
-  EXPECT_EQ(ruleSettings(params), (Settings{"ls-scope=routes", "schedule-clock=run", "move-choice=first",
-                                            "repair-weight=graded", "swap-star=exact-short", "recreate=ails2"}));
+  EXPECT_EQ(ruleSettings(params),
+            (Settings{"ls-scope=routes", "schedule-clock=run", "move-choice=first", "repair-weight=graded",
+                      "swap-star=exact-short", "recreate=ails2", "or-opt=off"}));
   const Settings changed{"ls-scope=nodes",
                          "schedule-clock=first-iteration",
                          "move-choice=best-per-node",
                          "repair-weight=lexicographic",
                          "swap-star=off",
-                         "recreate=sisr"};
+                         "recreate=sisr",
+                         "or-opt=on"};
   for (const std::string& setting : changed) setRule(params, setting);
   EXPECT_EQ(params.searchScope, SearchScope::ChangedNodes);
   EXPECT_EQ(params.scheduleClock, ScheduleClock::FirstIteration);
@@ -28,6 +30,7 @@ TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   EXPECT_EQ(params.repairWeight, RepairWeight::Lexicographic);
   EXPECT_EQ(params.swapStar, SwapStarRule::Off);
   EXPECT_EQ(params.recreate, RecreateRule::Sisr);
+  EXPECT_EQ(params.orOpt, OrOptRule::On);
   EXPECT_EQ(ruleSettings(params), changed);
 }
 
@@ -45,7 +48,7 @@ TEST(AilsRules, RefusesUnknownNamesAndValuesNamingTheChoices) {
             "--rule ls-scope=everything: unknown value for ls-scope (choices: routes, nodes)");
   EXPECT_EQ(message("scope=nodes"),
             "--rule scope=nodes: unknown rule scope (rules: ls-scope, schedule-clock, move-choice, repair-weight, "
-            "swap-star, recreate)");
+            "swap-star, recreate, or-opt)");
   EXPECT_EQ(message("ls-scope"), "--rule ls-scope: expected NAME=VALUE");
   EXPECT_EQ(params.searchScope, SearchScope::ChangedRoutes);  // nothing half-set
 }

@@ -1,6 +1,7 @@
 add_executable(solver_search_tests
   LocalSearchTest.cpp
   MoveCheck.cpp
+  OrOptTest.cpp
   RelocateTest.cpp
   SwapStarTest.cpp
   SwapTest.cpp

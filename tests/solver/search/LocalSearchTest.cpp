@@ -3,6 +3,7 @@
 #include "solver/search/LocalSearch.h"
 
 #include "solver/SolutionChecker.h"
+#include "solver/search/OrOpt.h"
 #include "solver/search/Relocate.h"
 #include "solver/search/Swap.h"
 #include "solver/search/TwoOpt.h"
@@ -17,7 +18,7 @@ namespace {
 
 using namespace solver;
 
-void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingSolution& s) {
+void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingSolution& s, bool orOpt) {
   LocalSearch ls(inst, nb);
   ls.attach(s);
   const MoveContext& c = ls.context();
@@ -31,6 +32,9 @@ void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingS
       EXPECT_GE(twoOptCost(c, U, V), -1e-6);
       EXPECT_GE(twoOptStarCost(c, U, afterV, false), -1e-6);
       EXPECT_GE(twoOptStarCost(c, U, afterV, true), -1e-6);
+      for (int length : {2, 3})
+        for (bool reversed : {false, true})
+          if (orOpt) EXPECT_GE(orOptCost(c, U, orOptLast(c, u, length), afterV, reversed), -1e-6);
     }
   for (int r1 = 0; r1 < s.numRoutes(); ++r1)
     for (int r2 = r1 + 1; r2 < s.numRoutes(); ++r2) {
@@ -44,12 +48,12 @@ void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingS
     }
 }
 
-// Every move choice and repair weight, in the route scope with SWAP* as it is by default.
-class LocalSearchRules : public ::testing::TestWithParam<std::tuple<MoveChoice, RepairWeight>> {};
+// Every move choice, repair weight and Or-opt setting, in the route scope with SWAP* as it is by default.
+class LocalSearchRules : public ::testing::TestWithParam<std::tuple<MoveChoice, RepairWeight, OrOptRule>> {};
 
 TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
   AilsParams params;
-  std::tie(params.moveChoice, params.repairWeight) = GetParam();
+  std::tie(params.moveChoice, params.repairWeight, params.orOpt) = GetParam();
   for (const MoveCase& c : moveCases()) {
     const Instance& inst = c.instance;
     NeighbourLists nb(inst, 40);
@@ -65,14 +69,15 @@ TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
       EXPECT_EQ(s.excess(), 0) << c.name;
       EXPECT_TRUE(checkSolution(inst, s.toSolution(), s.cost()).feasible);
       expectBookkeepingMatchesARebuild(s);
-      expectLocalOptimum(inst, nb, s);
+      expectLocalOptimum(inst, nb, s, params.orOpt == OrOptRule::On);
     }
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllChoices, LocalSearchRules,
                          ::testing::Combine(::testing::Values(MoveChoice::First, MoveChoice::BestPerNode),
-                                            ::testing::Values(RepairWeight::Graded, RepairWeight::Lexicographic)));
+                                            ::testing::Values(RepairWeight::Graded, RepairWeight::Lexicographic),
+                                            ::testing::Values(OrOptRule::Off, OrOptRule::On)));
 
 // After a ruin and recreate, the node scope searches only around the changed
 // customers: the result is feasible and its bookkeeping intact.
