@@ -21,6 +21,7 @@ enum class MoveChoice {
 enum class RepairWeight {
   Graded,         // HGS-CVRP's moderate penalty, grown a hundredfold while excess remains
   Lexicographic,  // excess first, at any distance (AILS-II's feasibility phase reduces it first)
+  Adaptive,       // graded, from a start that adapts to the share of feasible first descents (HGS-CVRP)
 };
 
 // Where SWAP* is exact (every customer, every position) and where granular

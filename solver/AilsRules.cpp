@@ -37,9 +37,10 @@ const std::vector<RuleDescription>& ruleDescriptions() {
                "which improving move of a customer the local search applies: the first found, or the best over "
                "its neighbours (AILS-II applies the best per pair of routes)",
                &AilsParams::moveChoice),
-      enumRule("repair-weight", {"graded", "lexicographic"},
+      enumRule("repair-weight", {"graded", "lexicographic", "adaptive"},
                "the weight of capacity excess when the local search starts over capacity: moderate and grown "
-               "while excess remains (graded), or above any distance at once (lexicographic)",
+               "while excess remains (graded), above any distance at once (lexicographic), or graded from a start "
+               "adapted every 100 repairs towards 15-25 % feasible first descents (adaptive, HGS-CVRP)",
                &AilsParams::repairWeight),
       enumRule("swap-star", {"exact-short", "granular", "off"},
                "SWAP* between two routes: exact on short routes and granular on long ones, granular everywhere, "

@@ -18,6 +18,7 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
       choice_(params.moveChoice),
       swapStarRule_(params.swapStar),
       orOpt_(params.orOpt == OrOptRule::On),
+      adaptiveWeight_(params.repairWeight == RepairWeight::Adaptive),
       context_(instance),
       swapStar_(instance, neighbours, varphi_, params.swapStar == SwapStarRule::Granular),
       nodeTested_(instance.numNodes(), 0),
@@ -71,7 +72,9 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
   for (int r = 0; r < solution.numRoutes(); ++r) hasEmpty |= solution.routeSize(r) == 0;
   if (!hasEmpty) solution.addEmptyRoute();
   attach(solution);
-  if (solution.excess() > 0) context_.setExcessWeight(initialWeight_);
+  const bool startsOverCapacity = solution.excess() > 0;
+  if (startsOverCapacity) context_.setExcessWeight(initialWeight_);
+  bool firstDescent = true;
 
   if (scope_ == SearchScope::ChangedRoutes) {
     order_.clear();
@@ -91,6 +94,8 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
     bool improved = false;
     for (int u : candidates_) improved |= improveNode(u);
     if (improved || (swapStarRule_ != SwapStarRule::Off && swapStarPhase())) continue;
+    if (startsOverCapacity && firstDescent) adaptWeight(s().excess() == 0);
+    firstDescent = false;
     if (s().excess() == 0) break;
     if (context_.excessWeight() < lexicographicWeight_) {
       context_.setExcessWeight(std::min(lexicographicWeight_, 100 * context_.excessWeight()));
@@ -105,6 +110,19 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
   }
   solution.removeEmptyRoutes();
   solution.clearTouched();
+}
+
+// HGS-CVRP's penalty management: every 100 repairs, the starting weight grows
+// by 1.2 when fewer than 15 % of first descents ended feasible and shrinks by
+// 0.85 when more than 25 % did.
+void LocalSearch::adaptWeight(bool feasible) {
+  if (!adaptiveWeight_) return;
+  feasibleDescents_ += feasible;
+  if (++descents_ < 100) return;
+  const double fraction = feasibleDescents_ / static_cast<double>(descents_);
+  if (fraction < 0.15) initialWeight_ = std::min(lexicographicWeight_, 1.2 * initialWeight_);
+  if (fraction > 0.25) initialWeight_ = std::max(0.1, 0.85 * initialWeight_);
+  descents_ = feasibleDescents_ = 0;
 }
 
 // Route scope: the customers of routes changed since `since` and those that

@@ -87,7 +87,10 @@ class LocalSearch {
   MoveContext context_;
   SwapStar swapStar_;
   TwoOptStar twoOptStar_;
+  void adaptWeight(bool firstDescentFeasible);
   double initialWeight_, lexicographicWeight_;  // equal under RepairWeight::Lexicographic
+  bool adaptiveWeight_;
+  int descents_ = 0, feasibleDescents_ = 0;  // since the weight last adapted
   // One clock for the object's life: stamps older than attach()'s `base_` mean "not this run".
   std::int64_t clock_ = 0, base_ = 0;
   std::vector<std::int64_t> routeStamp_, nodeTested_;

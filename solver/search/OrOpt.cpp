@@ -26,8 +26,8 @@ double orOptCost(const MoveContext& c, const Endpoint& U, int last, const Gap& g
     if (pa >= pu - 1 && pa <= pl) return kNoMove;
   }
   const int first = reversed ? last : u, end = reversed ? u : last;
-  const double distance = c.d(U.pred, next) - U.toPred - c.d(last, next) + c.d(g.after, first) +
-                          c.d(end, g.before) - g.length;
+  const double distance =
+      c.d(U.pred, next) - U.toPred - c.d(last, next) + c.d(g.after, first) + c.d(end, g.before) - g.length;
   if (U.route == g.route) return distance;
   const int lu = s.routeLoad(U.route), lv = s.routeLoad(g.route);
   if (distance >= c.penalty(lu) + c.penalty(lv)) return kNoMove;

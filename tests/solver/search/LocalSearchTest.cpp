@@ -76,7 +76,8 @@ TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
 
 INSTANTIATE_TEST_SUITE_P(AllChoices, LocalSearchRules,
                          ::testing::Combine(::testing::Values(MoveChoice::First, MoveChoice::BestPerNode),
-                                            ::testing::Values(RepairWeight::Graded, RepairWeight::Lexicographic),
+                                            ::testing::Values(RepairWeight::Graded, RepairWeight::Lexicographic,
+                                                              RepairWeight::Adaptive),
                                             ::testing::Values(OrOptRule::Off, OrOptRule::On)));
 
 // After a ruin and recreate, the node scope searches only around the changed
