@@ -23,23 +23,26 @@ const std::vector<int>& RuinHost::select(RuinHeuristic& heuristic, const Working
   if (heuristic.select(view, omega, random, raw_) != 0) ++stats.faultedCalls;
   ++stats.calls;
 
-  chosen_.assign(n + 1, 0);
+  // Marks of this call only, so that no call costs O(n).
+  if (static_cast<int>(chosen_.size()) != n + 1) chosen_.assign(n + 1, 0);
+  ++call_;
+  auto chosen = [&](int c) { return chosen_[c] == call_; };
   selection_.clear();
   for (int c : raw_) {
     if (static_cast<int>(selection_.size()) == omega) break;
-    if (c < 1 || c > n || chosen_[c]) {
+    if (c < 1 || c > n || chosen(c)) {
       ++stats.invalidIds;
       continue;
     }
-    chosen_[c] = 1;
+    chosen_[c] = call_;
     selection_.push_back(c);
   }
   if (static_cast<int>(selection_.size()) < omega) {
     ++stats.underfilled;
     while (static_cast<int>(selection_.size()) < omega) {
       int c = 1 + random.below(n);
-      while (chosen_[c]) c = c % n + 1;
-      chosen_[c] = 1;
+      while (chosen(c)) c = c % n + 1;
+      chosen_[c] = call_;
       selection_.push_back(c);
       ++stats.fallbackCustomers;
     }

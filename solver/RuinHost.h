@@ -31,7 +31,8 @@ class RuinHost {
  private:
   const NeighbourLists* neighbours_;
   std::vector<int> raw_, selection_;
-  std::vector<char> chosen_;
+  std::vector<long long> chosen_;  // the call that chose each customer
+  long long call_ = 0;
 };
 
 }  // namespace ails::solver
