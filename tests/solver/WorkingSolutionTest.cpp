@@ -60,12 +60,11 @@ TEST(WorkingSolutionJournal, RollBackRestoresAndEdgeDistanceMatchesTheFullOne) {
     const int changes = random.below(12);
     for (int k = 0; k < changes; ++k) randomChange(s, random);
     EXPECT_EQ(s.edgeDistanceToJournalStart(), s.edgeDistance(start)) << "trial " << trial;
-    const WorkingSolution changed = s;
     if (random.below(2)) {
       s.rollBack();
       expectSameSolution(s, start);
     } else {
-      expectSameSolution(s, changed);  // kept: the next journal starts from here
+      expectBookkeepingMatchesARebuild(s);  // kept: the next journal starts from here
     }
   }
 }
