@@ -25,8 +25,8 @@ std::string rulesHelp() {
 void addSearchOptions(CLI::App& command, SearchOptions& o) {
   command
       .add_option("--ruin", o.ruins,
-                  "Ruin heuristic, repeatable: a built-in (concentric, sequential; default: both, as AILS-II) "
-                  "or a .rh file, with parameter settings as FILE.rh:name=value,name=value")
+                  "Ruin heuristic, repeatable: a built-in (concentric, sequential; default: both; concentric-ails2 "
+                  "and sequential-ails2 are AILS-II's exact variants) or a .rh file, with parameter settings as FILE.rh:name=value,name=value")
       ->group("Search");
   command.add_option("--backend", o.backend, "How .rh heuristics run: auto (the JIT when built in), jit or interp")
       ->capture_default_str()
@@ -99,7 +99,8 @@ std::vector<std::unique_ptr<solver::RuinHeuristic>> makeRuins(const SearchOption
     auto ruin = solver::makeBuiltinRuin(name);
     if (!ruin)
       throw solver::InputError("--ruin " + name +
-                               ": unknown ruin heuristic (built-ins: concentric, sequential; or a FILE.rh)");
+                               ": unknown ruin heuristic (built-ins: " + solver::builtinRuinNames() +
+                               "; or a FILE.rh)");
     ruins.push_back(std::move(ruin));
   }
   if (ruins.empty()) throw solver::InputError("--ruin: at least one ruin heuristic is needed");

@@ -93,7 +93,8 @@ int runSolve(const SolveArgs& a) {
                             {"last_fault", r.lastFault}});
     const auto& m = result.moves;
     j["moves"] = {{"relocate", m.relocate},       {"swap", m.swap},          {"two_opt", m.twoOpt},
-                  {"two_opt_star", m.twoOptStar}, {"swap_star", m.swapStar}, {"or_opt", m.orOpt}};
+                  {"two_opt_star", m.twoOptStar}, {"swap_star", m.swapStar}, {"or_opt", m.orOpt},
+                  {"feasibility_phase", m.feasibilityPhase}};
     std::cout << j.dump() << '\n';
   } else if (a.out.empty()) {
     std::cout << solver::formatSolution(result.best, check.cost);

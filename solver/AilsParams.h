@@ -17,11 +17,18 @@ enum class MoveChoice {
   BestPerNode,  // the best over all its neighbours, repeated until none improves
 };
 
-// The weight of the capacity excess when a local search starts over capacity.
+// The weight of the capacity excess when a local search starts over capacity
+// under RepairRule::Descent (and for what the feasibility phase leaves).
 enum class RepairWeight {
   Graded,         // HGS-CVRP's moderate penalty, grown a hundredfold while excess remains
   Lexicographic,  // excess first, at any distance (AILS-II's feasibility phase reduces it first)
   Adaptive,       // graded, from a start that adapts to the share of feasible first descents (HGS-CVRP)
+};
+
+// How a solution that recreate left over capacity is made feasible.
+enum class RepairRule {
+  Ails2Phase,  // AILS-II's feasibility phase first (solver/search/FeasibilityPhase.h)
+  Descent,     // inside the local search's descent, on distance + weight x excess (RepairWeight)
 };
 
 // Where SWAP* is exact (every customer, every position) and where granular
@@ -59,6 +66,7 @@ struct AilsParams {
   SearchScope searchScope = SearchScope::ChangedRoutes;
   ScheduleClock scheduleClock = ScheduleClock::RunStart;
   MoveChoice moveChoice = MoveChoice::First;
+  RepairRule repair = RepairRule::Ails2Phase;
   RepairWeight repairWeight = RepairWeight::Graded;
   SwapStarRule swapStar = SwapStarRule::ExactShort;
   RecreateRule recreate = RecreateRule::Ails2;

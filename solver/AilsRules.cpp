@@ -37,6 +37,12 @@ const std::vector<RuleDescription>& ruleDescriptions() {
                "which improving move of a customer the local search applies: the first found, or the best over "
                "its neighbours (AILS-II applies the best per pair of routes)",
                &AilsParams::moveChoice),
+      enumRule("repair", {"ails2", "descent"},
+               "how a solution left over capacity by recreate is repaired: first by AILS-II's feasibility phase, "
+               "the move with the least distance per unit of excess removed over all moves between an overloaded "
+               "route and one with room (ails2), or inside the local search's descent on distance + weight x "
+               "excess (descent)",
+               &AilsParams::repair),
       enumRule("repair-weight", {"graded", "lexicographic", "adaptive"},
                "the weight of capacity excess when the local search starts over capacity: moderate and grown "
                "while excess remains (graded), above any distance at once (lexicographic), or graded from a start "

@@ -13,6 +13,7 @@ add_library(ails_solver STATIC
   SolutionIo.cpp
   StartingState.cpp
   WorkingSolution.cpp
+  search/FeasibilityPhase.cpp
   search/LocalSearch.cpp
   search/OrOpt.cpp
   search/Relocate.cpp

@@ -18,9 +18,11 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
       choice_(params.moveChoice),
       swapStarRule_(params.swapStar),
       orOpt_(params.orOpt == OrOptRule::On),
-      adaptiveWeight_(params.repairWeight == RepairWeight::Adaptive),
       context_(instance),
       swapStar_(instance, neighbours, varphi_, params.swapStar == SwapStarRule::Granular),
+      feasibilityFirst_(params.repair == RepairRule::Ails2Phase),
+      feasibility_(instance, neighbours, varphi_),
+      adaptiveWeight_(params.repairWeight == RepairWeight::Adaptive),
       nodeTested_(instance.numNodes(), 0),
       rank_(instance.numNodes(), 0),
       candidateMark_(instance.numNodes(), 0) {
@@ -71,6 +73,10 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
   bool hasEmpty = false;
   for (int r = 0; r < solution.numRoutes(); ++r) hasEmpty |= solution.routeSize(r) == 0;
   if (!hasEmpty) solution.addEmptyRoute();
+  if (feasibilityFirst_ && solution.excess() > 0) {
+    context_.bind(solution);
+    stats_.feasibilityPhase += feasibility_.run(context_, twoOptStar_);
+  }
   attach(solution);
   const bool startsOverCapacity = solution.excess() > 0;
   if (startsOverCapacity) context_.setExcessWeight(initialWeight_);

@@ -4,13 +4,14 @@
 // operator per file beside this one), each move evaluated in O(1), restricted to the varphi nearest
 // neighbours, first improvement in a random order.
 //
-// The feasibility phase and the local search run as one descent on distance
+// By default the feasibility phase and the local search run as one descent on distance
 // plus a weighted capacity excess. The weight starts moderate, so that excess
 // is removed where that is cheap, and grows a hundredfold whenever the descent stops
 // with excess left, up to a weight larger than any distance change one move
 // can make (a lexicographic objective). Only then is a new route opened: an
 // empty route is kept available so that a repair always exists. The result is
-// feasible and a local optimum for every move that keeps it feasible.
+// feasible and a local optimum for every move that keeps it feasible. Under
+// RepairRule::Ails2Phase, AILS-II's feasibility phase runs first instead.
 //
 // Timestamps (as in HGS-CVRP) skip the pairs whose routes have not changed
 // since the pair was last examined. Each pass starts from the customers of
@@ -24,6 +25,7 @@
 #include "solver/NeighbourLists.h"
 #include "solver/Random.h"
 #include "solver/WorkingSolution.h"
+#include "solver/search/FeasibilityPhase.h"
 #include "solver/search/MoveContext.h"
 #include "solver/search/SwapStar.h"
 #include "solver/search/TwoOptStar.h"
@@ -35,6 +37,7 @@ namespace ails::solver {
 
 struct LocalSearchStats {
   long long relocate = 0, swap = 0, twoOpt = 0, twoOptStar = 0, swapStar = 0, orOpt = 0;
+  long long feasibilityPhase = 0;  // moves of the feasibility phase (RepairRule::Ails2Phase)
 };
 
 class LocalSearch {
@@ -87,6 +90,8 @@ class LocalSearch {
   MoveContext context_;
   SwapStar swapStar_;
   TwoOptStar twoOptStar_;
+  bool feasibilityFirst_;
+  FeasibilityPhase feasibility_;
   void adaptWeight(bool firstDescentFeasible);
   double initialWeight_, lexicographicWeight_;  // equal under RepairWeight::Lexicographic
   bool adaptiveWeight_;

@@ -28,6 +28,13 @@ struct Gap {
   double length;
 };
 
+// What a move between two routes does: its distance change and the loads of
+// its two routes before and after.
+struct InterRouteChange {
+  double distance;
+  int load1, newLoad1, load2, newLoad2;
+};
+
 class MoveContext {
  public:
   explicit MoveContext(const Instance& instance) : instance_(&instance), capacity_(instance.capacity()) {}
@@ -46,6 +53,13 @@ class MoveContext {
   // The objective's change when two routes' loads change from (l1, l2) to (n1, n2).
   double penaltyChange(int l1, int n1, int l2, int n2) const {
     return penalty(n1) - penalty(l1) + penalty(n2) - penalty(l2);
+  }
+  // The objective's change of an inter-route move, or kNoMove when HGS-CVRP's
+  // bound shows it cannot improve: the penalties can fall by at most what the
+  // two routes pay now.
+  double price(const InterRouteChange& m) const {
+    if (m.distance >= penalty(m.load1) + penalty(m.load2)) return kNoMove;
+    return m.distance + penaltyChange(m.load1, m.newLoad1, m.load2, m.newLoad2);
   }
   int firstOf(int r) const { return s_->routeSize(r) ? s_->route(r).front() : 0; }
 

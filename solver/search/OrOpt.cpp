@@ -30,9 +30,8 @@ double orOptCost(const MoveContext& c, const Endpoint& U, int last, const Gap& g
       c.d(U.pred, next) - U.toPred - c.d(last, next) + c.d(g.after, first) + c.d(end, g.before) - g.length;
   if (U.route == g.route) return distance;
   const int lu = s.routeLoad(U.route), lv = s.routeLoad(g.route);
-  if (distance >= c.penalty(lu) + c.penalty(lv)) return kNoMove;
   const int q = s.loadThrough(last) - U.loadThrough + c.demand(u);
-  return distance + c.penaltyChange(lu, lu - q, lv, lv + q);
+  return c.price({distance, lu, lu - q, lv, lv + q});
 }
 
 void applyOrOpt(MoveContext& c, int u, int last, int after, int route, bool reversed) {

@@ -9,6 +9,8 @@
 
 namespace ails::solver {
 
+// The cut after u against gap g of another route.
+InterRouteChange twoOptStarChange(const MoveContext& context, const Endpoint& u, const Gap& g, bool reversed);
 double twoOptStarCost(const MoveContext& context, const Endpoint& u, const Gap& g, bool reversed);
 
 class TwoOptStar {

@@ -14,11 +14,12 @@ using Settings = std::vector<std::string>;
 TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   AilsParams params;
   EXPECT_EQ(ruleSettings(params),
-            (Settings{"ls-scope=routes", "schedule-clock=run", "move-choice=first", "repair-weight=graded",
+            (Settings{"ls-scope=routes", "schedule-clock=run", "move-choice=first", "repair=ails2", "repair-weight=graded",
                       "swap-star=exact-short", "recreate=ails2", "or-opt=off"}));
   const Settings changed{"ls-scope=nodes",
                          "schedule-clock=first-iteration",
                          "move-choice=best-per-node",
+                         "repair=descent",
                          "repair-weight=lexicographic",
                          "swap-star=off",
                          "recreate=sisr",
@@ -27,6 +28,7 @@ TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   EXPECT_EQ(params.searchScope, SearchScope::ChangedNodes);
   EXPECT_EQ(params.scheduleClock, ScheduleClock::FirstIteration);
   EXPECT_EQ(params.moveChoice, MoveChoice::BestPerNode);
+  EXPECT_EQ(params.repair, RepairRule::Descent);
   EXPECT_EQ(params.repairWeight, RepairWeight::Lexicographic);
   EXPECT_EQ(params.swapStar, SwapStarRule::Off);
   EXPECT_EQ(params.recreate, RecreateRule::Sisr);
@@ -47,8 +49,8 @@ TEST(AilsRules, RefusesUnknownNamesAndValuesNamingTheChoices) {
   EXPECT_EQ(message("ls-scope=everything"),
             "--rule ls-scope=everything: unknown value for ls-scope (choices: routes, nodes)");
   EXPECT_EQ(message("scope=nodes"),
-            "--rule scope=nodes: unknown rule scope (rules: ls-scope, schedule-clock, move-choice, repair-weight, "
-            "swap-star, recreate, or-opt)");
+            "--rule scope=nodes: unknown rule scope (rules: ls-scope, schedule-clock, move-choice, repair, "
+            "repair-weight, swap-star, recreate, or-opt)");
   EXPECT_EQ(message("ls-scope"), "--rule ls-scope: expected NAME=VALUE");
   EXPECT_EQ(params.searchScope, SearchScope::ChangedRoutes);  // nothing half-set
 }

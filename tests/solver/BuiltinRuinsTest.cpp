@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace ails::test {
 namespace {
 
@@ -40,6 +42,74 @@ TEST(BuiltinRuins, SequentialTakesStringsOfConsecutiveCustomers) {
     EXPECT_LE(breaks, omega / 2 + 1);
   }
   EXPECT_EQ(stats.underfilled, 0);
+}
+
+TEST(BuiltinRuins, CentredConcentricKeepsTheCentreAndTakesItsNearest) {
+  GreedyX101 f;
+  RuinHost host(f.neighbours);
+  RuinStats stats;
+  CentredConcentricRuin concentric;
+  ConcentricRuin removingCentre;
+  Random twin = f.random;
+  const auto selection = host.select(concentric, f.solution, 12, f.random, stats);
+  expectValidSelection(selection, 12);
+  std::vector<int> withCentre;
+  removingCentre.select(makeSolutionView(f.solution, f.neighbours), 12, twin, withCentre);
+  const int centre = withCentre[0];  // the same draw: both pick the same centre
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(selection[i], f.neighbours.of(centre)[i]);
+  EXPECT_EQ(std::count(selection.begin(), selection.end(), centre), 0);
+}
+
+// Against AILS-II's own procedure, from the same random draws: routes as
+// lists from which each taken customer is really removed, each string the
+// current successors of its start until omega or the start itself.
+std::vector<int> sequentialByRemoval(const solver::WorkingSolution& solution, int omega, Random& random) {
+  std::vector<std::vector<int>> routes;
+  for (int r = 0; r < solution.numRoutes(); ++r) routes.push_back(solution.route(r));
+  const int n = solution.instance().numCustomers();
+  std::vector<char> taken(n + 1, 0);
+  std::vector<int> out;
+  while (static_cast<int>(out.size()) < omega) {
+    int start = 1 + random.below(n);
+    while (taken[start]) start = 1 + random.below(n);
+    auto& route = routes[solution.routeOf(start)];
+    for (;;) {
+      const auto at = std::find(route.begin(), route.end(), start) - route.begin();
+      const int next = route[(at + 1) % route.size()];
+      taken[next] = 1;
+      out.push_back(next);
+      route.erase(std::find(route.begin(), route.end(), next));
+      if (next == start || static_cast<int>(out.size()) >= omega) break;
+    }
+  }
+  return out;
+}
+
+TEST(BuiltinRuins, JumpingSequentialIsAilsTwosRemovalWalk) {
+  GreedyX101 f;
+  JumpingSequentialRuin sequential;
+  for (int omega : {1, 5, 30, 60, 100}) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      Random random(seed), twin(seed);
+      std::vector<int> selection;
+      sequential.select(makeSolutionView(f.solution, f.neighbours), omega, random, selection);
+      EXPECT_EQ(selection, sequentialByRemoval(f.solution, omega, twin)) << "omega " << omega << " seed " << seed;
+      expectValidSelection(selection, omega);
+    }
+  }
+}
+
+// The longest string empties a route: with omega at least the longest route,
+// the first string never stops before it is back at its start.
+TEST(BuiltinRuins, JumpingSequentialEmptiesARouteWhenOmegaAllows) {
+  GreedyX101 f;
+  JumpingSequentialRuin sequential;
+  std::vector<int> selection;
+  sequential.select(makeSolutionView(f.solution, f.neighbours), f.instance.numCustomers(), f.random, selection);
+  const int route = f.solution.routeOf(selection[0]);
+  const int length = f.solution.routeSize(route);
+  ASSERT_GE(static_cast<int>(selection.size()), length);
+  for (int i = 0; i < length; ++i) EXPECT_EQ(f.solution.routeOf(selection[i]), route) << i;
 }
 
 }  // namespace

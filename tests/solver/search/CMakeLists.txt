@@ -1,4 +1,5 @@
 add_executable(solver_search_tests
+  FeasibilityPhaseTest.cpp
   LocalSearchTest.cpp
   MoveCheck.cpp
   OrOptTest.cpp

@@ -32,9 +32,11 @@ void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingS
       EXPECT_GE(twoOptCost(c, U, V), -1e-6);
       EXPECT_GE(twoOptStarCost(c, U, afterV, false), -1e-6);
       EXPECT_GE(twoOptStarCost(c, U, afterV, true), -1e-6);
+      if (!orOpt) continue;
       for (int length : {2, 3})
-        for (bool reversed : {false, true})
-          if (orOpt) EXPECT_GE(orOptCost(c, U, orOptLast(c, u, length), afterV, reversed), -1e-6);
+        for (bool reversed : {false, true}) {
+          EXPECT_GE(orOptCost(c, U, orOptLast(c, u, length), afterV, reversed), -1e-6);
+        }
     }
   for (int r1 = 0; r1 < s.numRoutes(); ++r1)
     for (int r2 = r1 + 1; r2 < s.numRoutes(); ++r2) {
@@ -48,11 +50,13 @@ void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingS
     }
 }
 
-// Every move choice, repair weight and Or-opt setting, in the route scope with SWAP* as it is by default.
+// Every move choice, repair weight (of the descent's repair) and Or-opt setting, in the route scope
+// with SWAP* as it is by default.
 class LocalSearchRules : public ::testing::TestWithParam<std::tuple<MoveChoice, RepairWeight, OrOptRule>> {};
 
 TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
   AilsParams params;
+  params.repair = RepairRule::Descent;  // the repair weights act only in the descent
   std::tie(params.moveChoice, params.repairWeight, params.orOpt) = GetParam();
   for (const MoveCase& c : moveCases()) {
     const Instance& inst = c.instance;
