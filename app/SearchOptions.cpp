@@ -26,7 +26,8 @@ void addSearchOptions(CLI::App& command, SearchOptions& o) {
   command
       .add_option("--ruin", o.ruins,
                   "Ruin heuristic, repeatable: a built-in (concentric, sequential; default: both; concentric-ails2 "
-                  "and sequential-ails2 are AILS-II's exact variants) or a .rh file, with parameter settings as FILE.rh:name=value,name=value")
+                  "and sequential-ails2 are AILS-II's exact variants) or a .rh file, with parameter settings as "
+                  "FILE.rh:name=value,name=value")
       ->group("Search");
   command.add_option("--backend", o.backend, "How .rh heuristics run: auto (the JIT when built in), jit or interp")
       ->capture_default_str()
@@ -98,8 +99,7 @@ std::vector<std::unique_ptr<solver::RuinHeuristic>> makeRuins(const SearchOption
     }
     auto ruin = solver::makeBuiltinRuin(name);
     if (!ruin)
-      throw solver::InputError("--ruin " + name +
-                               ": unknown ruin heuristic (built-ins: " + solver::builtinRuinNames() +
+      throw solver::InputError("--ruin " + name + ": unknown ruin heuristic (built-ins: " + solver::builtinRuinNames() +
                                "; or a FILE.rh)");
     ruins.push_back(std::move(ruin));
   }

@@ -92,8 +92,12 @@ int runSolve(const SolveArgs& a) {
                             {"faulted_calls", r.faults.faultedCalls},
                             {"last_fault", r.lastFault}});
     const auto& m = result.moves;
-    j["moves"] = {{"relocate", m.relocate},       {"swap", m.swap},          {"two_opt", m.twoOpt},
-                  {"two_opt_star", m.twoOptStar}, {"swap_star", m.swapStar}, {"or_opt", m.orOpt},
+    j["moves"] = {{"relocate", m.relocate},
+                  {"swap", m.swap},
+                  {"two_opt", m.twoOpt},
+                  {"two_opt_star", m.twoOptStar},
+                  {"swap_star", m.swapStar},
+                  {"or_opt", m.orOpt},
                   {"feasibility_phase", m.feasibilityPhase}};
     std::cout << j.dump() << '\n';
   } else if (a.out.empty()) {

@@ -67,15 +67,9 @@ void FeasibilityPhase::scanIntoEmptyRoute(const MoveContext& c, int u, int empty
 void FeasibilityPhase::apply(MoveContext& c, TwoOptStar& twoOptStar) {
   const int from = c.solution().routeOf(best_.u), to = best_.route;
   switch (best_.kind) {
-    case Kind::Relocate:
-      applyRelocate(c, best_.u, best_.v, best_.route);
-      break;
-    case Kind::Swap:
-      applySwap(c, best_.u, best_.v);
-      break;
-    case Kind::TwoOptStar:
-      twoOptStar.apply(c, best_.u, best_.v, best_.route, best_.reversed);
-      break;
+    case Kind::Relocate: applyRelocate(c, best_.u, best_.v, best_.route); break;
+    case Kind::Swap: applySwap(c, best_.u, best_.v); break;
+    case Kind::TwoOptStar: twoOptStar.apply(c, best_.u, best_.v, best_.route, best_.reversed); break;
   }
   for (std::size_t r = 0; r < kept_.size(); ++r)
     if (static_cast<int>(r) == from || static_cast<int>(r) == to || kept_[r].route == from || kept_[r].route == to)

@@ -56,7 +56,7 @@ class FeasibilityPhase {
   int varphi_;
   int capacity_;
   std::vector<char> depotNear_;  // per customer: the depot is closer than its varphi-th neighbour
-  Move best_;                   // the best move of the scan under way
+  Move best_;                    // the best move of the scan under way
   std::vector<Move> kept_;       // per route: its best move when it was last scanned
   std::vector<char> keptValid_;  // per route: kept_ is up to date
 };

@@ -14,8 +14,8 @@ using Settings = std::vector<std::string>;
 TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   AilsParams params;
   EXPECT_EQ(ruleSettings(params),
-            (Settings{"ls-scope=routes", "schedule-clock=run", "move-choice=first", "repair=ails2", "repair-weight=graded",
-                      "swap-star=exact-short", "recreate=ails2", "or-opt=off"}));
+            (Settings{"ls-scope=routes", "schedule-clock=run", "move-choice=first", "repair=ails2",
+                      "repair-weight=graded", "swap-star=exact-short", "recreate=ails2", "or-opt=off"}));
   const Settings changed{"ls-scope=nodes",
                          "schedule-clock=first-iteration",
                          "move-choice=best-per-node",
