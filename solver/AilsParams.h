@@ -7,8 +7,8 @@ namespace ails::solver {
 
 // Which customers a local search starts from after ruin and recreate.
 enum class SearchScope {
-  ChangedRoutes,  // every customer of a changed route and whoever has one among its varphi nearest
   ChangedNodes,   // only customers whose neighbours changed (AILS-II's flags, FILO's selective caching)
+  ChangedRoutes,  // every customer of a changed route and whoever has one among its varphi nearest
 };
 
 // Which of a customer's improving moves the local search applies.
@@ -63,7 +63,7 @@ struct AilsParams {
   double etaMin = 0.01;   // final acceptance-threshold weight
   double etaMax = 1.0;    // initial acceptance-threshold weight
   double epsilon = 0.01;  // a new best must improve by more than this
-  SearchScope searchScope = SearchScope::ChangedRoutes;
+  SearchScope searchScope = SearchScope::ChangedNodes;
   ScheduleClock scheduleClock = ScheduleClock::RunStart;
   MoveChoice moveChoice = MoveChoice::First;
   RepairRule repair = RepairRule::Ails2Phase;

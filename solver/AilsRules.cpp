@@ -24,10 +24,10 @@ std::string joined(const std::vector<std::string>& words) {
 
 const std::vector<RuleDescription>& ruleDescriptions() {
   static const std::vector<RuleDescription> all = {
-      enumRule("ls-scope", {"routes", "nodes"},
-               "where the local search starts after a ruin: every customer of a changed route and whoever has "
-               "one among its varphi nearest (routes), or only the customers whose neighbours changed (nodes, as "
-               "AILS-II)",
+      enumRule("ls-scope", {"nodes", "routes"},
+               "where the local search starts after a ruin: only the customers whose neighbours changed (nodes, "
+               "as AILS-II), or every customer of a changed route and whoever has one among its varphi nearest "
+               "(routes)",
                &AilsParams::searchScope),
       enumRule("schedule-clock", {"run", "first-iteration"},
                "where the clock of the d_r and eta schedules starts under a time limit: with the run, or at the "

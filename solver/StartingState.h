@@ -4,6 +4,7 @@
 // The tools that run a heuristic outside a search (ails-dsl run, the tests,
 // the benchmarks, the fuzzer) build one.
 
+#include "solver/AilsParams.h"
 #include "solver/Instance.h"
 #include "solver/NeighbourLists.h"
 #include "solver/RuinHeuristic.h"
@@ -21,6 +22,7 @@ struct StartingState {
   StartingState& operator=(const StartingState&) = delete;
 
   SolutionView view() const;
+  static AilsParams polishingRules();
 
   Instance instance;
   NeighbourLists neighbours;

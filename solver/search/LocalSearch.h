@@ -14,10 +14,10 @@
 // RepairRule::Ails2Phase, AILS-II's feasibility phase runs first instead.
 //
 // Timestamps (as in HGS-CVRP) skip the pairs whose routes have not changed
-// since the pair was last examined. Each pass starts from the customers of
-// changed routes and those that have one of them among their varphi nearest
-// (SearchScope::ChangedRoutes), or only from the customers whose neighbours
-// changed in the previous pass (ChangedNodes, as AILS-II's flags): after ruin
+// since the pair was last examined. Each pass starts only from the customers
+// whose neighbours changed in the previous pass (SearchScope::ChangedNodes, the
+// default, as AILS-II's flags), or from the customers of changed routes and
+// those that have one of them among their varphi nearest (ChangedRoutes): after ruin
 // and recreate only the touched part of the solution is searched, and nothing
 // in a run costs O(n) but the route scope's random order.
 

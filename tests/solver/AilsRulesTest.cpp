@@ -14,9 +14,9 @@ using Settings = std::vector<std::string>;
 TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   AilsParams params;
   EXPECT_EQ(ruleSettings(params),
-            (Settings{"ls-scope=routes", "schedule-clock=run", "move-choice=first", "repair=ails2",
+            (Settings{"ls-scope=nodes", "schedule-clock=run", "move-choice=first", "repair=ails2",
                       "repair-weight=graded", "swap-star=exact-short", "recreate=ails2", "or-opt=off"}));
-  const Settings changed{"ls-scope=nodes",
+  const Settings changed{"ls-scope=routes",
                          "schedule-clock=first-iteration",
                          "move-choice=best-per-node",
                          "repair=descent",
@@ -25,7 +25,7 @@ TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
                          "recreate=sisr",
                          "or-opt=on"};
   for (const std::string& setting : changed) setRule(params, setting);
-  EXPECT_EQ(params.searchScope, SearchScope::ChangedNodes);
+  EXPECT_EQ(params.searchScope, SearchScope::ChangedRoutes);
   EXPECT_EQ(params.scheduleClock, ScheduleClock::FirstIteration);
   EXPECT_EQ(params.moveChoice, MoveChoice::BestPerNode);
   EXPECT_EQ(params.repair, RepairRule::Descent);
@@ -47,12 +47,12 @@ TEST(AilsRules, RefusesUnknownNamesAndValuesNamingTheChoices) {
     return std::string("accepted");
   };
   EXPECT_EQ(message("ls-scope=everything"),
-            "--rule ls-scope=everything: unknown value for ls-scope (choices: routes, nodes)");
+            "--rule ls-scope=everything: unknown value for ls-scope (choices: nodes, routes)");
   EXPECT_EQ(message("scope=nodes"),
             "--rule scope=nodes: unknown rule scope (rules: ls-scope, schedule-clock, move-choice, repair, "
             "repair-weight, swap-star, recreate, or-opt)");
   EXPECT_EQ(message("ls-scope"), "--rule ls-scope: expected NAME=VALUE");
-  EXPECT_EQ(params.searchScope, SearchScope::ChangedRoutes);  // nothing half-set
+  EXPECT_EQ(params.searchScope, SearchScope::ChangedNodes);  // nothing half-set
 }
 
 }  // namespace

@@ -56,7 +56,8 @@ class LocalSearchRules : public ::testing::TestWithParam<std::tuple<MoveChoice, 
 
 TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
   AilsParams params;
-  params.repair = RepairRule::Descent;  // the repair weights act only in the descent
+  params.repair = RepairRule::Descent;              // the repair weights act only in the descent
+  params.searchScope = SearchScope::ChangedRoutes;  // the scope whose passes reach a full local optimum
   std::tie(params.moveChoice, params.repairWeight, params.orOpt) = GetParam();
   for (const MoveCase& c : moveCases()) {
     const Instance& inst = c.instance;
