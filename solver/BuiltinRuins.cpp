@@ -4,67 +4,67 @@
 
 namespace ails::solver {
 
-int ConcentricRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
-  const int centre = 1 + random.below(view.numCustomers);
-  selected.push_back(centre);
+namespace {
+
+// Appends the centre's nearest customers until `selected` holds omega.
+void takeNearest(const SolutionView& view, int centre, int omega, std::vector<int>& selected) {
   const int* ring = view.neighbours->of(centre);
   const int k = view.neighbours->k();
   for (int i = 0; i < k && static_cast<int>(selected.size()) < omega; ++i) selected.push_back(ring[i]);
-  return 0;
 }
 
-int SequentialRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
-  taken_.assign(view.numCustomers + 1, 0);
+// Strings along routes until omega customers are taken, each after a random
+// untaken start, wrapping over the depot. A string ends at its start, at omega,
+// or (unless `jumpOverTaken`) at a taken customer, where a string that took
+// nothing is its start alone.
+void takeStrings(const SolutionView& view, int omega, bool jumpOverTaken, Random& random, std::vector<char>& taken,
+                 std::vector<int>& selected) {
+  taken.assign(view.numCustomers + 1, 0);
   omega = std::min(omega, view.numCustomers);
   while (static_cast<int>(selected.size()) < omega) {
     int start = 1 + random.below(view.numCustomers);
-    while (taken_[start]) start = 1 + random.below(view.numCustomers);
-    // Walk forward from start, wrapping over the depot, until the string meets
-    // start again, a taken customer, or omega is reached.
+    while (taken[start]) start = 1 + random.below(view.numCustomers);
     const int route = view.routeOf[start];
     const std::size_t before = selected.size();
     int node = start;
     do {
       node = view.succ[node];
       if (node == 0) node = view.routeFirst[route];
-      if (taken_[node]) break;
-      taken_[node] = 1;
+      if (taken[node]) {
+        if (jumpOverTaken) continue;
+        break;
+      }
+      taken[node] = 1;
       selected.push_back(node);
     } while (node != start && static_cast<int>(selected.size()) < omega);
-    if (selected.size() == before) {  // the successor was taken: the string is start alone
-      taken_[start] = 1;
+    if (selected.size() == before) {
+      taken[start] = 1;
       selected.push_back(start);
     }
   }
+}
+
+}  // namespace
+
+int ConcentricRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
+  const int centre = 1 + random.below(view.numCustomers);
+  selected.push_back(centre);
+  takeNearest(view, centre, omega, selected);
+  return 0;
+}
+
+int SequentialRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
+  takeStrings(view, omega, /*jumpOverTaken=*/false, random, taken_, selected);
   return 0;
 }
 
 int CentredConcentricRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
-  const int centre = 1 + random.below(view.numCustomers);
-  const int* ring = view.neighbours->of(centre);
-  const int k = view.neighbours->k();
-  for (int i = 0; i < k && static_cast<int>(selected.size()) < omega; ++i) selected.push_back(ring[i]);
+  takeNearest(view, 1 + random.below(view.numCustomers), omega, selected);
   return 0;
 }
 
 int JumpingSequentialRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
-  taken_.assign(view.numCustomers + 1, 0);
-  omega = std::min(omega, view.numCustomers);
-  while (static_cast<int>(selected.size()) < omega) {
-    int start = 1 + random.below(view.numCustomers);
-    while (taken_[start]) start = 1 + random.below(view.numCustomers);
-    // Walk forward from start, wrapping over the depot and over taken
-    // customers; reaching start again takes start itself.
-    const int route = view.routeOf[start];
-    int node = start;
-    do {
-      node = view.succ[node];
-      if (node == 0) node = view.routeFirst[route];
-      if (taken_[node]) continue;
-      taken_[node] = 1;
-      selected.push_back(node);
-    } while (node != start && static_cast<int>(selected.size()) < omega);
-  }
+  takeStrings(view, omega, /*jumpOverTaken=*/true, random, taken_, selected);
   return 0;
 }
 
