@@ -68,13 +68,30 @@ int JumpingSequentialRuin::select(const SolutionView& view, int omega, Random& r
   return 0;
 }
 
-const char* builtinRuinNames() { return "concentric, sequential, concentric-ails2, sequential-ails2"; }
+namespace {
+struct BuiltinRuin {
+  const char* name;
+  std::unique_ptr<RuinHeuristic> (*make)();
+};
+template <typename Ruin>
+std::unique_ptr<RuinHeuristic> makeRuin() {
+  return std::make_unique<Ruin>();
+}
+constexpr BuiltinRuin kBuiltinRuins[] = {{"concentric", makeRuin<ConcentricRuin>},
+                                         {"sequential", makeRuin<SequentialRuin>},
+                                         {"concentric-ails2", makeRuin<CentredConcentricRuin>},
+                                         {"sequential-ails2", makeRuin<JumpingSequentialRuin>}};
+}  // namespace
+
+std::string builtinRuinNames() {
+  std::string names;
+  for (const BuiltinRuin& ruin : kBuiltinRuins) names += (names.empty() ? "" : ", ") + std::string(ruin.name);
+  return names;
+}
 
 std::unique_ptr<RuinHeuristic> makeBuiltinRuin(const std::string& name) {
-  if (name == "concentric") return std::make_unique<ConcentricRuin>();
-  if (name == "sequential") return std::make_unique<SequentialRuin>();
-  if (name == "concentric-ails2") return std::make_unique<CentredConcentricRuin>();
-  if (name == "sequential-ails2") return std::make_unique<JumpingSequentialRuin>();
+  for (const BuiltinRuin& ruin : kBuiltinRuins)
+    if (name == ruin.name) return ruin.make();
   return nullptr;
 }
 

@@ -46,7 +46,7 @@ class JumpingSequentialRuin : public RuinHeuristic {
 };
 
 // The names makeBuiltinRuin knows, for messages.
-const char* builtinRuinNames();
+std::string builtinRuinNames();
 
 // nullptr when `name` is not a built-in.
 std::unique_ptr<RuinHeuristic> makeBuiltinRuin(const std::string& name);

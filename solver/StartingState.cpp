@@ -8,6 +8,19 @@
 #include <algorithm>
 
 namespace ails::solver {
+namespace {
+
+// The rules the states were first made with, fixed so that a state (and the
+// golden files and probe signatures built on it) stays put when the solver's
+// defaults change.
+AilsParams polishingRules() {
+  AilsParams params;
+  params.searchScope = SearchScope::ChangedRoutes;
+  params.repair = RepairRule::Descent;
+  return params;
+}
+
+}  // namespace
 
 StartingState::StartingState(Instance inst, std::uint64_t seed, bool polish)
     : instance(std::move(inst)),
@@ -16,16 +29,6 @@ StartingState::StartingState(Instance inst, std::uint64_t seed, bool polish)
   Random random(seed);
   buildGreedySolution(solution, neighbours, random);
   if (polish) LocalSearch(instance, neighbours, polishingRules()).run(solution, random);
-}
-
-// The rules the states were first made with, fixed so that a state (and the
-// golden files and probe signatures built on it) stays put when the solver's
-// defaults change.
-AilsParams StartingState::polishingRules() {
-  AilsParams params;
-  params.searchScope = SearchScope::ChangedRoutes;
-  params.repair = RepairRule::Descent;
-  return params;
 }
 
 SolutionView StartingState::view() const { return makeSolutionView(solution, neighbours); }

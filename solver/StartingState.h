@@ -4,7 +4,6 @@
 // The tools that run a heuristic outside a search (ails-dsl run, the tests,
 // the benchmarks, the fuzzer) build one.
 
-#include "solver/AilsParams.h"
 #include "solver/Instance.h"
 #include "solver/NeighbourLists.h"
 #include "solver/RuinHeuristic.h"
@@ -22,7 +21,6 @@ struct StartingState {
   StartingState& operator=(const StartingState&) = delete;
 
   SolutionView view() const;
-  static AilsParams polishingRules();
 
   Instance instance;
   NeighbourLists neighbours;

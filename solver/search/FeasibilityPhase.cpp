@@ -4,13 +4,11 @@
 #include "solver/search/Swap.h"
 
 #include <algorithm>
-#include <limits>
 
 namespace ails::solver {
 namespace {
-constexpr double kNoScore = std::numeric_limits<double>::infinity();
+constexpr double kNone = std::numeric_limits<double>::infinity();  // the score of no move
 }  // namespace
-
 FeasibilityPhase::FeasibilityPhase(const Instance& instance, const NeighbourLists& neighbours, int varphi)
     : neighbours_(&neighbours),
       varphi_(std::min(varphi, neighbours.k())),
@@ -82,13 +80,13 @@ FeasibilityPhase::Move FeasibilityPhase::bestKept(const MoveContext& c, bool& re
   const WorkingSolution& s = c.solution();
   kept_.resize(s.numRoutes());
   keptValid_.resize(s.numRoutes(), 0);
-  Move chosen{kNoScore};
+  Move chosen;
   reused = false;
   for (int r = 0; r < s.numRoutes(); ++r) {
     if (s.routeLoad(r) <= capacity_) continue;
     reused |= keptValid_[r];
     if (!keptValid_[r]) {
-      best_ = {kNoScore};
+      best_ = {};
       for (int u : s.route(r)) scanFrom(c, u);
       kept_[r] = best_;
       keptValid_[r] = 1;
@@ -104,11 +102,11 @@ bool FeasibilityPhase::step(MoveContext& c, TwoOptStar& twoOptStar, bool fresh) 
   if (fresh) keptValid_.assign(s.numRoutes(), 0);
   bool reused = false;
   best_ = bestKept(c, reused);
-  if (best_.score == kNoScore && reused) {  // a kept "no move" may be out of date: look at everything again
+  if (best_.score == kNone && reused) {  // a kept "no move" may be out of date: look at everything again
     keptValid_.assign(s.numRoutes(), 0);
     best_ = bestKept(c, reused);
   }
-  if (best_.score == kNoScore) {
+  if (best_.score == kNone) {
     int empty = -1;
     for (int r = 0; r < s.numRoutes() && empty < 0; ++r)
       if (s.routeSize(r) == 0) empty = r;
@@ -119,7 +117,7 @@ bool FeasibilityPhase::step(MoveContext& c, TwoOptStar& twoOptStar, bool fresh) 
     keptValid_.assign(s.numRoutes(), 0);  // every route may now move into the new one
     kept_.resize(s.numRoutes());
   }
-  if (best_.score == kNoScore) return false;
+  if (best_.score == kNone) return false;
   apply(c, twoOptStar);
   return true;
 }

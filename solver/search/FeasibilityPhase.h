@@ -21,6 +21,7 @@
 #include "solver/search/MoveContext.h"
 #include "solver/search/TwoOptStar.h"
 
+#include <limits>
 #include <vector>
 
 namespace ails::solver {
@@ -39,7 +40,7 @@ class FeasibilityPhase {
  private:
   enum class Kind { Relocate, Swap, TwoOptStar };
   struct Move {
-    double score;
+    double score = std::numeric_limits<double>::infinity();  // infinity: no move
     int gain = 0;
     Kind kind = Kind::Relocate;
     int u = 0, v = 0, route = 0;  // v: the neighbour, or 0 for the start of `route`

@@ -4,14 +4,15 @@
 // operator per file beside this one), each move evaluated in O(1), restricted to the varphi nearest
 // neighbours, first improvement in a random order.
 //
-// By default the feasibility phase and the local search run as one descent on distance
-// plus a weighted capacity excess. The weight starts moderate, so that excess
+// A solution over capacity is first repaired by AILS-II's feasibility phase
+// (RepairRule::Ails2Phase, the default; search/FeasibilityPhase.h). Under
+// RepairRule::Descent the repair and the search are one descent on distance
+// plus a weighted capacity excess instead. The weight starts moderate, so that excess
 // is removed where that is cheap, and grows a hundredfold whenever the descent stops
 // with excess left, up to a weight larger than any distance change one move
 // can make (a lexicographic objective). Only then is a new route opened: an
 // empty route is kept available so that a repair always exists. The result is
-// feasible and a local optimum for every move that keeps it feasible. Under
-// RepairRule::Ails2Phase, AILS-II's feasibility phase runs first instead.
+// feasible and a local optimum for every move that keeps it feasible.
 //
 // Timestamps (as in HGS-CVRP) skip the pairs whose routes have not changed
 // since the pair was last examined. Each pass starts only from the customers

@@ -99,8 +99,8 @@ TEST(BuiltinRuins, JumpingSequentialIsAilsTwosRemovalWalk) {
   }
 }
 
-// The longest string empties a route: with omega at least the longest route,
-// the first string never stops before it is back at its start.
+// With omega = n the first string never stops before it is back at its start:
+// it empties its whole route.
 TEST(BuiltinRuins, JumpingSequentialEmptiesARouteWhenOmegaAllows) {
   GreedyX101 f;
   JumpingSequentialRuin sequential;
