@@ -31,12 +31,13 @@ enum class RepairRule {
   Descent,     // inside the local search's descent, on distance + weight x excess (RepairWeight)
 };
 
-// Where SWAP* is exact (every customer, every position) and where granular
-// (neighbour pairs, positions next to neighbours).
+// Which pairs SWAP* tries, and where it is exact (every customer, every
+// position) or granular (neighbour pairs, positions next to neighbours).
 enum class SwapStarRule {
-  ExactShort,  // exact where L1 L2 <= varphi (L1 + L2), granular on longer routes
-  Granular,    // granular everywhere
-  Off,         // no SWAP* (AILS-II's inter-route moves are relocate, SWAP* and 2-opt* per node)
+  ExactShort,  // every pair of two routes; exact where L1 L2 <= varphi (L1 + L2), granular on longer routes
+  Granular,    // every neighbour pair of two routes, granular everywhere
+  Nodes,       // AILS-II's: a customer changed since the last SWAP* phase with each of its varphi nearest
+  Off,         // no SWAP*
 };
 
 // Whether strings of two and three customers move too (solver/search/OrOpt.h).

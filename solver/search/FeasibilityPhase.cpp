@@ -18,14 +18,18 @@ FeasibilityPhase::FeasibilityPhase(const Instance& instance, const NeighbourList
     depotNear_[u] = varphi_ == 0 || instance.dist(0, u) <= instance.dist(u, neighbours.of(u)[varphi_ - 1]);
 }
 
-void FeasibilityPhase::consider(const InterRouteChange& m, Kind kind, int u, int v, int route, bool reversed) {
-  const int gain = excess(m.load1) + excess(m.load2) - excess(m.newLoad1) - excess(m.newLoad2);
-  if (gain <= 0) return;
-  const double score = (m.distance < 0 ? m.distance : m.distance + 1) / gain;
+int FeasibilityPhase::gain(const LoadChange& l) const {
+  return excess(l.load1) + excess(l.load2) - excess(l.newLoad1) - excess(l.newLoad2);
+}
+
+void FeasibilityPhase::consider(double distance, int gain, Kind kind, int u, int v, int route, bool reversed) {
+  const double score = (distance < 0 ? distance : distance + 1) / gain;
   if (score > best_.score || (score == best_.score && gain <= best_.gain)) return;
   best_ = {score, gain, kind, u, v, route, reversed};
 }
 
+// Loads first: a move that removes no excess is not considered, so its
+// distances (the cache misses of a scan) are never read.
 void FeasibilityPhase::scanFrom(const MoveContext& c, int u) {
   const WorkingSolution& s = c.solution();
   const Endpoint U = c.endpoint(u);
@@ -34,30 +38,52 @@ void FeasibilityPhase::scanFrom(const MoveContext& c, int u) {
     const int v = ring[k];
     const int rv = s.routeOf(v);
     if (rv == U.route || s.routeLoad(rv) > capacity_) continue;
+    const int relocateGain = gain(relocateLoads(c, u, U.route, rv));
+    const int swapGain = gain(swapLoads(c, u, U.route, v, rv));
+    const int throughV = s.loadThrough(v), throughPred = throughV - c.demand(v);
+    int cutGain[2][2];  // [cut after v, cut before v][reversed]
+    bool any = relocateGain > 0 || swapGain > 0;
+    for (int reversed = 0; reversed < 2; ++reversed) {
+      cutGain[0][reversed] = gain(twoOptStarLoads(c, U, rv, throughV, reversed));
+      cutGain[1][reversed] = gain(twoOptStarLoads(c, U, rv, throughPred, reversed));
+      any |= cutGain[0][reversed] > 0 || cutGain[1][reversed] > 0;
+    }
+    if (!any) continue;
     const Gap after = c.gapAfter(v), before = c.gapAfter(s.pred(v), rv);
-    consider(relocateChange(c, U, after), Kind::Relocate, u, v, rv, false);
-    consider(relocateChange(c, U, before), Kind::Relocate, u, before.after, rv, false);
-    consider(swapChange(c, U, c.endpoint(v)), Kind::Swap, u, v, rv, false);
-    for (bool reversed : {false, true}) {
-      consider(twoOptStarChange(c, U, after, reversed), Kind::TwoOptStar, u, v, rv, reversed);
-      consider(twoOptStarChange(c, U, before, reversed), Kind::TwoOptStar, u, before.after, rv, reversed);
+    if (relocateGain > 0) {
+      consider(relocateDistance(c, U, after), relocateGain, Kind::Relocate, u, v, rv, false);
+      consider(relocateDistance(c, U, before), relocateGain, Kind::Relocate, u, before.after, rv, false);
+    }
+    if (swapGain > 0) consider(swapDistance(c, U, c.endpoint(v)), swapGain, Kind::Swap, u, v, rv, false);
+    for (int reversed = 0; reversed < 2; ++reversed) {
+      if (cutGain[0][reversed] > 0)
+        consider(twoOptStarDistance(c, U, after, reversed), cutGain[0][reversed], Kind::TwoOptStar, u, v, rv, reversed);
+      if (cutGain[1][reversed] > 0)
+        consider(twoOptStarDistance(c, U, before, reversed), cutGain[1][reversed], Kind::TwoOptStar, u, before.after,
+                 rv, reversed);
     }
   }
   if (!depotNear_[u]) return;
   for (int r = 0; r < s.numRoutes(); ++r) {
     if (r == U.route || s.routeLoad(r) > capacity_) continue;
-    const Gap start = c.routeStart(r);
-    consider(relocateChange(c, U, start), Kind::Relocate, u, 0, r, false);
-    for (bool reversed : {false, true})
-      consider(twoOptStarChange(c, U, start, reversed), Kind::TwoOptStar, u, 0, r, reversed);
+    considerRouteStart(c, U, r, true);
   }
 }
 
+// u, or the tail after u (2-opt*; reversed too when `bothWays`), to the start of route r.
+void FeasibilityPhase::considerRouteStart(const MoveContext& c, const Endpoint& U, int r, bool bothWays) {
+  const int relocateGain = gain(relocateLoads(c, U.node, U.route, r));
+  const int cutGain[2] = {gain(twoOptStarLoads(c, U, r, 0, false)), gain(twoOptStarLoads(c, U, r, 0, true))};
+  if (relocateGain <= 0 && cutGain[0] <= 0 && (!bothWays || cutGain[1] <= 0)) return;
+  const Gap start = c.routeStart(r);
+  if (relocateGain > 0) consider(relocateDistance(c, U, start), relocateGain, Kind::Relocate, U.node, 0, r, false);
+  for (int reversed = 0; reversed < (bothWays ? 2 : 1); ++reversed)
+    if (cutGain[reversed] > 0)
+      consider(twoOptStarDistance(c, U, start, reversed), cutGain[reversed], Kind::TwoOptStar, U.node, 0, r, reversed);
+}
+
 void FeasibilityPhase::scanIntoEmptyRoute(const MoveContext& c, int u, int empty) {
-  const Endpoint U = c.endpoint(u);
-  const Gap start = c.routeStart(empty);
-  consider(relocateChange(c, U, start), Kind::Relocate, u, 0, empty, false);
-  consider(twoOptStarChange(c, U, start, false), Kind::TwoOptStar, u, 0, empty, false);
+  considerRouteStart(c, c.endpoint(u), empty, false);
 }
 
 // Applies best_ and forgets the kept moves of the two routes it changes and of

@@ -46,8 +46,10 @@ class FeasibilityPhase {
     int u = 0, v = 0, route = 0;  // v: the neighbour, or 0 for the start of `route`
     bool reversed = false;
   };
-  void consider(const InterRouteChange& change, Kind kind, int u, int v, int route, bool reversed);
+  int gain(const LoadChange& loads) const;  // the excess a move removes
+  void consider(double distance, int gain, Kind kind, int u, int v, int route, bool reversed);
   void scanFrom(const MoveContext& context, int u);
+  void considerRouteStart(const MoveContext& context, const Endpoint& u, int route, bool bothWays);
   void scanIntoEmptyRoute(const MoveContext& context, int u, int empty);
   Move bestKept(const MoveContext& context, bool& reused);
   void apply(MoveContext& context, TwoOptStar& twoOptStar);

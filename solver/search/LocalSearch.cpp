@@ -25,7 +25,8 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
       adaptiveWeight_(params.repairWeight == RepairWeight::Adaptive),
       nodeTested_(instance.numNodes(), 0),
       rank_(instance.numNodes(), 0),
-      candidateMark_(instance.numNodes(), 0) {
+      candidateMark_(instance.numNodes(), 0),
+      isSwapStarSeed_(instance.numNodes(), 0) {
   // Reverse granular neighbourhoods, in compressed rows.
   reverseStart_.assign(instance.numNodes() + 1, 0);
   for (int u = 1; u < instance.numNodes(); ++u)
@@ -94,9 +95,11 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
   // solution is still over capacity after both (as AILS-II's feasibility
   // phase does), since opening one reshapes much of the solution.
   std::int64_t passStart = base_;
+  clearSwapStarSeeds();
   for (;;) {
     collectCandidates(passStart, random);
     passStart = clock_;
+    if (swapStarRule_ == SwapStarRule::Nodes) addSwapStarSeeds(candidates_);
     bool improved = false;
     for (int u : candidates_) improved |= improveNode(u);
     if (improved || (swapStarRule_ != SwapStarRule::Off && swapStarPhase())) continue;
@@ -284,19 +287,42 @@ bool LocalSearch::openRouteForExcess() {
   return true;
 }
 
+void LocalSearch::addSwapStarSeeds(const std::vector<int>& customers) {
+  for (int u : customers) {
+    if (isSwapStarSeed_[u]) continue;
+    isSwapStarSeed_[u] = 1;
+    swapStarSeeds_.push_back(u);
+  }
+}
+
+void LocalSearch::clearSwapStarSeeds() {
+  for (int u : swapStarSeeds_) isSwapStarSeed_[u] = 0;
+  swapStarSeeds_.clear();
+}
+
 // Tries the routes changed since the previous phase against the routes they
-// are linked to by a neighbour; true if some move improved.
+// are linked to by a neighbour; true if some move improved. Under
+// SwapStarRule::Nodes, the routes holding a seed against those linked to a
+// seed, with pairs from the seeds only.
 bool LocalSearch::swapStarPhase() {
   swapStar_.beginPhase();
   const std::int64_t since = lastSwapStarPhase_;
   lastSwapStarPhase_ = clock_;
+  const bool fromSeeds = swapStarRule_ == SwapStarRule::Nodes;
+  if (fromSeeds) {
+    routeHasSeed_.assign(s().numRoutes(), 0);
+    for (int u : swapStarSeeds_)
+      if (s().contains(u)) routeHasSeed_[s().routeOf(u)] = 1;
+  }
+  auto changed = [&](int r) { return fromSeeds ? routeHasSeed_[r] != 0 : routeStamp_[r] > since; };
   bool improved = false;
   if (routeMark_.size() < static_cast<std::size_t>(s().numRoutes())) routeMark_.resize(s().numRoutes(), 0);
   for (int r1 = 0; r1 < s().numRoutes(); ++r1) {
-    if (routeStamp_[r1] <= since) continue;
+    if (!changed(r1)) continue;
     linkedRoutes_.clear();
     ++routeEpoch_;
     for (int u : s().route(r1)) {
+      if (fromSeeds && !isSwapStarSeed_[u]) continue;
       const int* ring = neighbours_->of(u);
       for (int k = 0; k < varphi_; ++k) {
         const int r2 = s().routeOf(ring[k]);
@@ -306,9 +332,9 @@ bool LocalSearch::swapStarPhase() {
       }
     }
     for (int r2 : linkedRoutes_) {
-      if (r2 < r1 && routeStamp_[r2] > since) continue;  // done from r2's side
+      if (r2 < r1 && changed(r2)) continue;  // done from r2's side
       if (!swapStar_.sectorsOverlap(context_, r1, r2)) continue;
-      if (swapStar_.improve(context_, r1, r2) < 0) {
+      if (swapStar_.improve(context_, r1, r2, fromSeeds ? &isSwapStarSeed_ : nullptr) < 0) {
         ++stats_.swapStar;
         stamp(r1);
         stamp(r2);
@@ -316,6 +342,7 @@ bool LocalSearch::swapStarPhase() {
       }
     }
   }
+  if (fromSeeds) clearSwapStarSeeds();
   return improved;
 }
 

@@ -107,6 +107,12 @@ class LocalSearch {
   std::int64_t candidateEpoch_ = 0;
   std::vector<int> reverseStart_, reverse_;  // who has v among its varphi nearest
   std::vector<int> linkedRoutes_;
+  // Under SwapStarRule::Nodes: the customers changed since the last SWAP* phase
+  // (the node passes' candidates), and per route whether it holds one.
+  std::vector<int> swapStarSeeds_;
+  std::vector<char> isSwapStarSeed_, routeHasSeed_;
+  void addSwapStarSeeds(const std::vector<int>& customers);
+  void clearSwapStarSeeds();
   std::vector<std::int64_t> routeMark_;
   std::int64_t routeEpoch_ = 0;
   LocalSearchStats stats_;

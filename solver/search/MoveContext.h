@@ -28,11 +28,15 @@ struct Gap {
   double length;
 };
 
-// What a move between two routes does: its distance change and the loads of
-// its two routes before and after.
+// The loads of a move's two routes, before and after it.
+struct LoadChange {
+  int load1, newLoad1, load2, newLoad2;
+};
+
+// What a move between two routes does: its distance change and its loads.
 struct InterRouteChange {
   double distance;
-  int load1, newLoad1, load2, newLoad2;
+  LoadChange loads;
 };
 
 class MoveContext {
@@ -58,8 +62,9 @@ class MoveContext {
   // bound shows it cannot improve: the penalties can fall by at most what the
   // two routes pay now.
   double price(const InterRouteChange& m) const {
-    if (m.distance >= penalty(m.load1) + penalty(m.load2)) return kNoMove;
-    return m.distance + penaltyChange(m.load1, m.newLoad1, m.load2, m.newLoad2);
+    const LoadChange& l = m.loads;
+    if (m.distance >= penalty(l.load1) + penalty(l.load2)) return kNoMove;
+    return m.distance + penaltyChange(l.load1, l.newLoad1, l.load2, l.newLoad2);
   }
   int firstOf(int r) const { return s_->routeSize(r) ? s_->route(r).front() : 0; }
 

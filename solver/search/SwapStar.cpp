@@ -57,11 +57,13 @@ bool SwapStar::sectorsOverlap(const MoveContext& c, int r1, int r2) {
 
 // Short routes: every customer moves (exact SWAP*). Long routes: the customers
 // with a neighbour in the other route and those that are a neighbour of a
-// customer of the other.
-void SwapStar::collectMovers(const MoveContext& c, int r1, int r2, bool exact) {
+// customer of the other. With seeds: the seeds with a neighbour in the other
+// route, and those neighbours.
+void SwapStar::collectMovers(const MoveContext& c, int r1, int r2, bool exact, const std::vector<char>* seeds) {
   const WorkingSolution& s = c.solution();
   movers1_.clear();
   movers2_.clear();
+  seedPairs_.clear();
   ++moverEpoch_;
   auto addMover = [&](std::vector<int>& movers, int w) {
     if (moverMark_[w] == moverEpoch_) return;
@@ -73,7 +75,8 @@ void SwapStar::collectMovers(const MoveContext& c, int r1, int r2, bool exact) {
     auto& own = side ? movers2_ : movers1_;
     auto& other = side ? movers1_ : movers2_;
     for (int w : s.route(from)) {
-      if (exact) {
+      if (seeds && !(*seeds)[w]) continue;
+      if (exact && !seeds) {
         own.push_back(w);
         continue;
       }
@@ -82,6 +85,7 @@ void SwapStar::collectMovers(const MoveContext& c, int r1, int r2, bool exact) {
         if (s.routeOf(ring[k]) == to) {
           addMover(own, w);
           addMover(other, ring[k]);
+          if (seeds) seedPairs_.push_back(side ? std::pair{ring[k], w} : std::pair{w, ring[k]});
         }
     }
   }
@@ -131,12 +135,12 @@ SwapStar::Insertion SwapStar::bestInsertionWithout(const MoveContext& c, int u, 
   return best;
 }
 
-double SwapStar::improve(MoveContext& c, int r1, int r2) {
+double SwapStar::improve(MoveContext& c, int r1, int r2, const std::vector<char>* seeds) {
   if (r1 == r2) return 0.0;
   WorkingSolution& s = c.solution();
   const int n1 = s.routeSize(r1), n2 = s.routeSize(r2);
   const bool exact = !alwaysGranular_ && n1 * n2 <= varphi_ * (n1 + n2);
-  collectMovers(c, r1, r2, exact);
+  collectMovers(c, r1, r2, exact, seeds);
   if (movers1_.empty() && movers2_.empty()) return 0.0;
   preprocessInsertions(c, movers1_, r2, exact);
   preprocessInsertions(c, movers2_, r1, exact);
@@ -158,12 +162,14 @@ double SwapStar::improve(MoveContext& c, int r1, int r2) {
     const double delta = partial + iu.cost + iv.cost;
     if (delta < bestDelta) bestDelta = delta, bestU = u, bestV = v, insU = iu, insV = iv;
   };
-  if (exact) {
+  if (seeds) {
+    for (const auto& [u, v] : seedPairs_) tryPair(u, v);
+  } else if (exact) {
     for (int u : movers1_)
       for (int v : movers2_) tryPair(u, v);
   }
   // Granular: pairs linked by the neighbourhood (either way round).
-  for (int side = 0; side < 2 && !exact; ++side)
+  for (int side = 0; side < 2 && !exact && !seeds; ++side)
     for (int w : side ? movers2_ : movers1_) {
       const int* ring = neighbours_->of(w);
       for (int k = 0; k < varphi_; ++k) {

@@ -8,7 +8,9 @@
 // other route take part, inserted only next to those neighbours, and u and v
 // must be such neighbours themselves (as AILS-II's SWAP* restricts to the k
 // nearest). The pairs of routes worth trying are those whose polar sectors
-// around the depot overlap.
+// around the depot overlap. Given seeds (SwapStarRule::Nodes), only the pairs
+// of a seed and one of its varphi nearest in the other route are tried, as
+// AILS-II tries SWAP* from its modified nodes.
 
 #include "solver/NeighbourLists.h"
 #include "solver/search/MoveContext.h"
@@ -31,8 +33,9 @@ class SwapStar {
   bool sectorsOverlap(const MoveContext& context, int r1, int r2);
 
   // Applies the best SWAP* (or relocation) between two routes if it improves
-  // and returns the change it predicted (0 when no move improves).
-  double improve(MoveContext& context, int r1, int r2);
+  // and returns the change it predicted (0 when no move improves). `seeds`
+  // (per node, nonzero for a seed) restricts the pairs to those of a seed.
+  double improve(MoveContext& context, int r1, int r2, const std::vector<char>* seeds = nullptr);
 
  private:
   struct Insertion {
@@ -42,7 +45,7 @@ class SwapStar {
   using BestThree = std::array<Insertion, 3>;
 
   const std::pair<int, int>& sector(const MoveContext& context, int r);
-  void collectMovers(const MoveContext& context, int r1, int r2, bool exact);
+  void collectMovers(const MoveContext& context, int r1, int r2, bool exact, const std::vector<char>* seeds);
   void preprocessInsertions(const MoveContext& context, const std::vector<int>& movers, int to, bool everywhere);
   Insertion bestInsertionWithout(const MoveContext& context, int u, int removed) const;
 
@@ -55,6 +58,7 @@ class SwapStar {
   std::vector<std::int64_t> sectorPhase_;    // per route: the phase its sector was computed in
   std::int64_t phase_ = 0;
   std::vector<int> movers1_, movers2_;
+  std::vector<std::pair<int, int>> seedPairs_;  // (customer of r1, customer of r2), under seeds
   std::vector<std::int64_t> moverMark_;
   std::int64_t moverEpoch_ = 0;
   std::vector<BestThree> bestInsertion_;  // per customer, into the other route of the pair

@@ -2,22 +2,6 @@
 
 namespace ails::solver {
 
-InterRouteChange twoOptStarChange(const MoveContext& c, const Endpoint& U, const Gap& g, bool reversed) {
-  const int u = U.node, x = U.succ, v = g.after, y = g.before;
-  const double distance =
-      reversed ? c.d(u, v) + c.d(x, y) - U.toSucc - g.length : c.d(u, y) + c.d(v, x) - U.toSucc - g.length;
-  const int l1 = c.solution().routeLoad(U.route), l2 = c.solution().routeLoad(g.route);
-  const int cu = U.loadThrough, cv = g.loadThrough;
-  const int n1 = reversed ? cu + cv : cu + l2 - cv;
-  const int n2 = reversed ? l1 - cu + l2 - cv : cv + l1 - cu;
-  return {distance, l1, n1, l2, n2};
-}
-
-double twoOptStarCost(const MoveContext& c, const Endpoint& U, const Gap& g, bool reversed) {
-  if (U.route == g.route) return kNoMove;
-  return c.price(twoOptStarChange(c, U, g, reversed));
-}
-
 void TwoOptStar::apply(MoveContext& c, int u, int v, int rv, bool reversed) {
   WorkingSolution& s = c.solution();
   const int ru = s.routeOf(u);

@@ -86,8 +86,11 @@ INSTANTIATE_TEST_SUITE_P(AllChoices, LocalSearchRules,
                                             ::testing::Values(OrOptRule::Off, OrOptRule::On)));
 
 // After a ruin and recreate, the node scope searches only around the changed
-// customers: the result is feasible and its bookkeeping intact.
-TEST(LocalSearch, NodeScopeRepairsAndImprovesAroundTheChangedCustomers) {
+// customers (with SWAP* over whole route pairs, or from those customers only):
+// the result is feasible and its bookkeeping intact.
+class NodeScope : public ::testing::TestWithParam<SwapStarRule> {};
+
+TEST_P(NodeScope, RepairsAndImprovesAroundTheChangedCustomers) {
   for (const MoveCase& c : moveCases()) {
     const Instance& inst = c.instance;
     NeighbourLists nb(inst, 40);
@@ -97,6 +100,7 @@ TEST(LocalSearch, NodeScopeRepairsAndImprovesAroundTheChangedCustomers) {
     s.markAllTouched();
     AilsParams params;
     params.searchScope = SearchScope::ChangedNodes;
+    params.swapStar = GetParam();
     LocalSearch ls(inst, nb, params);
     ls.run(s, random);
     for (int trial = 0; trial < 30; ++trial) {
@@ -113,8 +117,11 @@ TEST(LocalSearch, NodeScopeRepairsAndImprovesAroundTheChangedCustomers) {
       EXPECT_TRUE(checkSolution(inst, s.toSolution(), s.cost()).feasible);
       expectBookkeepingMatchesARebuild(s);
     }
+    EXPECT_GT(ls.stats().swapStar, 0) << c.name;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(SwapStarPairs, NodeScope, ::testing::Values(SwapStarRule::ExactShort, SwapStarRule::Nodes));
 
 }  // namespace
 }  // namespace ails::test
