@@ -34,9 +34,10 @@ enum class RepairRule {
 // Which pairs SWAP* tries, and where it is exact (every customer, every
 // position) or granular (neighbour pairs, positions next to neighbours).
 enum class SwapStarRule {
+  Nodes,       // AILS-II's: a customer changed since the last SWAP* phase with each of its varphi nearest,
+               // or ExactShort's pairs where two routes have fewer pairs than that
   ExactShort,  // every pair of two routes; exact where L1 L2 <= varphi (L1 + L2), granular on longer routes
   Granular,    // every neighbour pair of two routes, granular everywhere
-  Nodes,       // AILS-II's: a customer changed since the last SWAP* phase with each of its varphi nearest
   Off,         // no SWAP*
 };
 
@@ -69,7 +70,7 @@ struct AilsParams {
   MoveChoice moveChoice = MoveChoice::First;
   RepairRule repair = RepairRule::Ails2Phase;
   RepairWeight repairWeight = RepairWeight::Graded;
-  SwapStarRule swapStar = SwapStarRule::ExactShort;
+  SwapStarRule swapStar = SwapStarRule::Nodes;
   RecreateRule recreate = RecreateRule::Ails2;
   OrOptRule orOpt = OrOptRule::Off;
 };

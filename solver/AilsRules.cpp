@@ -48,10 +48,10 @@ const std::vector<RuleDescription>& ruleDescriptions() {
                "while excess remains (graded), above any distance at once (lexicographic), or graded from a start "
                "adapted every 100 repairs towards 15-25 % feasible first descents (adaptive, HGS-CVRP)",
                &AilsParams::repairWeight),
-      enumRule("swap-star", {"exact-short", "granular", "nodes", "off"},
-               "SWAP* between two routes: every pair, exact on short routes and granular on long ones; every "
-               "neighbour pair, granular everywhere; only pairs of a customer changed since the last SWAP* phase "
-               "and one of its nearest (AILS-II); or not at all",
+      enumRule("swap-star", {"nodes", "exact-short", "granular", "off"},
+               "SWAP* between two routes: the pairs of a customer changed since the last SWAP* phase and one of "
+               "its nearest (AILS-II), or all pairs where two routes have fewer; every pair, exact on short "
+               "routes and granular on long ones; every neighbour pair, granular everywhere; or not at all",
                &AilsParams::swapStar),
       enumRule("recreate", {"ails2", "sisr"},
                "how ruined customers go back: AILS-II's random order and distance or cost insertion, or SISR's "

@@ -17,6 +17,7 @@ AilsParams polishingRules() {
   AilsParams params;
   params.searchScope = SearchScope::ChangedRoutes;
   params.repair = RepairRule::Descent;
+  params.swapStar = SwapStarRule::ExactShort;
   return params;
 }
 

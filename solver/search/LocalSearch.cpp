@@ -303,18 +303,25 @@ void LocalSearch::clearSwapStarSeeds() {
 // Tries the routes changed since the previous phase against the routes they
 // are linked to by a neighbour; true if some move improved. Under
 // SwapStarRule::Nodes, the routes holding a seed against those linked to a
-// seed, with pairs from the seeds only.
+// seed, with pairs from the seeds only, unless the two routes are so short
+// that all their pairs are no more than the seeds' neighbour pairs.
 bool LocalSearch::swapStarPhase() {
   swapStar_.beginPhase();
   const std::int64_t since = lastSwapStarPhase_;
   lastSwapStarPhase_ = clock_;
   const bool fromSeeds = swapStarRule_ == SwapStarRule::Nodes;
   if (fromSeeds) {
-    routeHasSeed_.assign(s().numRoutes(), 0);
+    routeSeeds_.assign(s().numRoutes(), 0);
     for (int u : swapStarSeeds_)
-      if (s().contains(u)) routeHasSeed_[s().routeOf(u)] = 1;
+      if (s().contains(u)) ++routeSeeds_[s().routeOf(u)];
   }
-  auto changed = [&](int r) { return fromSeeds ? routeHasSeed_[r] != 0 : routeStamp_[r] > since; };
+  auto changed = [&](int r) { return fromSeeds ? routeSeeds_[r] > 0 : routeStamp_[r] > since; };
+  auto seedsFor = [&](int r1, int r2) -> const std::vector<char>* {
+    if (!fromSeeds) return nullptr;
+    const long long allPairs = static_cast<long long>(s().routeSize(r1)) * s().routeSize(r2);
+    const long long seedPairs = static_cast<long long>(routeSeeds_[r1] + routeSeeds_[r2]) * varphi_;
+    return allPairs <= seedPairs ? nullptr : &isSwapStarSeed_;
+  };
   bool improved = false;
   if (routeMark_.size() < static_cast<std::size_t>(s().numRoutes())) routeMark_.resize(s().numRoutes(), 0);
   for (int r1 = 0; r1 < s().numRoutes(); ++r1) {
@@ -334,7 +341,7 @@ bool LocalSearch::swapStarPhase() {
     for (int r2 : linkedRoutes_) {
       if (r2 < r1 && changed(r2)) continue;  // done from r2's side
       if (!swapStar_.sectorsOverlap(context_, r1, r2)) continue;
-      if (swapStar_.improve(context_, r1, r2, fromSeeds ? &isSwapStarSeed_ : nullptr) < 0) {
+      if (swapStar_.improve(context_, r1, r2, seedsFor(r1, r2)) < 0) {
         ++stats_.swapStar;
         stamp(r1);
         stamp(r2);

@@ -108,9 +108,10 @@ class LocalSearch {
   std::vector<int> reverseStart_, reverse_;  // who has v among its varphi nearest
   std::vector<int> linkedRoutes_;
   // Under SwapStarRule::Nodes: the customers changed since the last SWAP* phase
-  // (the node passes' candidates), and per route whether it holds one.
+  // (the node passes' candidates), and per route how many it holds.
   std::vector<int> swapStarSeeds_;
-  std::vector<char> isSwapStarSeed_, routeHasSeed_;
+  std::vector<char> isSwapStarSeed_;
+  std::vector<int> routeSeeds_;
   void addSwapStarSeeds(const std::vector<int>& customers);
   void clearSwapStarSeeds();
   std::vector<std::int64_t> routeMark_;

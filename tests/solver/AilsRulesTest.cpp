@@ -15,7 +15,7 @@ TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   AilsParams params;
   EXPECT_EQ(ruleSettings(params),
             (Settings{"ls-scope=nodes", "schedule-clock=run", "move-choice=first", "repair=ails2",
-                      "repair-weight=graded", "swap-star=exact-short", "recreate=ails2", "or-opt=off"}));
+                      "repair-weight=graded", "swap-star=nodes", "recreate=ails2", "or-opt=off"}));
   const Settings changed{"ls-scope=routes",
                          "schedule-clock=first-iteration",
                          "move-choice=best-per-node",

@@ -51,13 +51,14 @@ void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingS
 }
 
 // Every move choice, repair weight (of the descent's repair) and Or-opt setting, in the route scope
-// with SWAP* as it is by default.
+// with SWAP* over every pair of two routes (the scope and pairs whose passes reach a full local optimum).
 class LocalSearchRules : public ::testing::TestWithParam<std::tuple<MoveChoice, RepairWeight, OrOptRule>> {};
 
 TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
   AilsParams params;
-  params.repair = RepairRule::Descent;              // the repair weights act only in the descent
-  params.searchScope = SearchScope::ChangedRoutes;  // the scope whose passes reach a full local optimum
+  params.repair = RepairRule::Descent;  // the repair weights act only in the descent
+  params.searchScope = SearchScope::ChangedRoutes;
+  params.swapStar = SwapStarRule::ExactShort;
   std::tie(params.moveChoice, params.repairWeight, params.orOpt) = GetParam();
   for (const MoveCase& c : moveCases()) {
     const Instance& inst = c.instance;
