@@ -12,6 +12,7 @@ WorkingSolution::WorkingSolution(const Instance& instance)
       pred_(instance.numNodes(), 0),
       succ_(instance.numNodes(), 0),
       loadThrough_(instance.numNodes(), 0),
+      costThrough_(instance.numNodes(), 0.0),
       isChanged_(instance.numNodes(), 0),
       startPred_(instance.numNodes(), 0),
       startSucc_(instance.numNodes(), 0) {}
@@ -38,13 +39,16 @@ int WorkingSolution::unroutedCount() const {
   return count;
 }
 
-void WorkingSolution::refreshRoute(int r) {
+void WorkingSolution::refreshRoute(int r, int from) {
   const auto& nodes = routes_[r];
   const Instance& inst = *instance_;
   const int size = static_cast<int>(nodes.size());
-  int load = 0, previous = 0;
-  double cost = 0;
-  for (int p = 0; p < size; ++p) {
+  // The node before `from` gets a new successor, so the walk starts there.
+  const int start = std::max(0, std::min(from, size) - 1);
+  int previous = start ? nodes[start - 1] : 0;
+  int load = start ? loadThrough_[previous] : 0;
+  double cost = start ? costThrough_[previous] : 0.0;
+  for (int p = start; p < size; ++p) {
     const int u = nodes[p];
     const int next = p + 1 < size ? nodes[p + 1] : 0;
     if (pred_[u] != previous || succ_[u] != next) markChanged(u);
@@ -55,6 +59,7 @@ void WorkingSolution::refreshRoute(int r) {
     load += inst.demand(u);
     loadThrough_[u] = load;
     cost += inst.dist(previous, u);
+    costThrough_[u] = cost;
     previous = u;
   }
   cost += inst.dist(previous, 0);
@@ -71,11 +76,12 @@ void WorkingSolution::remove(int u) {
   save(r);
   markChanged(u);
   auto& nodes = routes_[r];
-  nodes.erase(nodes.begin() + position_[u]);
+  const int position = position_[u];
+  nodes.erase(nodes.begin() + position);
   routeOf_[u] = -1;
   position_[u] = -1;
   pred_[u] = succ_[u] = 0;
-  refreshRoute(r);
+  refreshRoute(r, position);
 }
 
 void WorkingSolution::insertAt(int u, int r, int position) {
@@ -83,7 +89,7 @@ void WorkingSolution::insertAt(int u, int r, int position) {
   save(r);
   auto& nodes = routes_[r];
   nodes.insert(nodes.begin() + position, u);
-  refreshRoute(r);
+  refreshRoute(r, position);
 }
 
 int WorkingSolution::addEmptyRoute() {

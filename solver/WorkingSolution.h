@@ -57,7 +57,9 @@ class WorkingSolution {
     save(r);
     return routes_[r];
   }
-  void refreshRoute(int r);  // after editing mutableRoute(r)
+  // After editing mutableRoute(r) from position `from` on (the nodes before it
+  // unchanged): O(route length - from), so a move pays for the part it changed.
+  void refreshRoute(int r, int from = 0);
 
   const std::vector<char>& touched() const { return touched_; }
   // Every route touched and every customer changed: a solution searched from scratch.
@@ -92,6 +94,7 @@ class WorkingSolution {
   std::vector<double> routeCost_;
   std::vector<char> touched_;
   std::vector<int> routeOf_, position_, pred_, succ_, loadThrough_;
+  std::vector<double> costThrough_;  // distance from the depot along the route through u
 
   void markChanged(int u);
   std::vector<int> changed_;

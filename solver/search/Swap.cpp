@@ -1,5 +1,7 @@
 #include "solver/search/Swap.h"
 
+#include <algorithm>
+
 namespace ails::solver {
 
 void applySwap(MoveContext& c, int u, int v) {
@@ -8,8 +10,12 @@ void applySwap(MoveContext& c, int u, int v) {
   const int pu = s.position(u), pv = s.position(v);
   s.mutableRoute(ru)[pu] = v;
   s.mutableRoute(rv)[pv] = u;
-  s.refreshRoute(ru);
-  if (rv != ru) s.refreshRoute(rv);
+  if (rv == ru) {
+    s.refreshRoute(ru, std::min(pu, pv));
+  } else {
+    s.refreshRoute(ru, pu);
+    s.refreshRoute(rv, pv);
+  }
 }
 
 }  // namespace ails::solver

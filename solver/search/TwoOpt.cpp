@@ -11,7 +11,7 @@ void applyTwoOpt(MoveContext& c, int u, int v) {
   const int to = std::max(s.position(u), s.position(v));
   auto& nodes = s.mutableRoute(r);
   std::reverse(nodes.begin() + from, nodes.begin() + to + 1);
-  s.refreshRoute(r);
+  s.refreshRoute(r, from);
 }
 
 }  // namespace ails::solver

@@ -24,8 +24,8 @@ void TwoOptStar::apply(MoveContext& c, int u, int v, int rv, bool reversed) {
     second.assign(tail1_.rbegin(), tail1_.rend());
     second.insert(second.end(), tail2_.begin(), tail2_.end());
   }
-  s.refreshRoute(ru);
-  s.refreshRoute(rv);
+  s.refreshRoute(ru, cut1);
+  s.refreshRoute(rv, reversed ? 0 : cut2);  // reversed: the route starts with u's reversed tail
 }
 
 }  // namespace ails::solver

@@ -15,12 +15,13 @@ namespace {
 
 using namespace solver;
 
-// One random change: a removal and reinsertion, a reversal, a new route or a
-// compaction. Returns the customer removed and reinserted, if any.
+// One random change: a removal and reinsertion, a reversal, a reversal of a
+// route's tail refreshed from where it starts, a new route or a compaction.
+// Returns the customer removed and reinserted, if any.
 int randomChange(WorkingSolution& s, Random& random) {
   const int n = s.instance().numCustomers();
   const int u = 1 + random.below(n);
-  switch (random.below(4)) {
+  switch (random.below(5)) {
     case 0: {
       s.remove(u);
       const int r = random.below(s.numRoutes());
@@ -37,6 +38,14 @@ int randomChange(WorkingSolution& s, Random& random) {
       s.remove(u);
       s.insertAt(u, s.addEmptyRoute(), 0);
       return u;
+    }
+    case 3: {
+      const int r = s.routeOf(u);
+      auto& nodes = s.mutableRoute(r);
+      const int from = random.below(static_cast<int>(nodes.size()) + 1);
+      std::reverse(nodes.begin() + from, nodes.end());
+      s.refreshRoute(r, from);
+      return 0;
     }
     default: s.removeEmptyRoutes(); return 0;
   }
@@ -78,11 +87,17 @@ TEST(WorkingSolutionJournal, ChangedNodesAreTheMovedAndThoseWithNewNeighbours) {
     const WorkingSolution before = s;
     s.clearChangedNodes();
     std::set<int> expected;
-    if (const int moved = randomChange(s, random)) expected.insert(moved);
+    if (const int moved = randomChange(s, random)) {
+      // The moved customer and its old neighbours, whose links changed when it
+      // left even if it went back to the same place.
+      for (int w : {moved, before.pred(moved), before.succ(moved)})
+        if (w) expected.insert(w);
+    }
     for (int u = 1; u <= inst.numCustomers(); ++u)
       if (s.pred(u) != before.pred(u) || s.succ(u) != before.succ(u)) expected.insert(u);
     const std::set<int> reported(s.changedNodes().begin(), s.changedNodes().end());
     EXPECT_EQ(reported, expected) << "trial " << trial;
+    expectBookkeepingMatchesARebuild(s);
   }
 }
 
