@@ -44,6 +44,11 @@ enum class SwapStarRule {
 // Whether strings of two and three customers move too (solver/search/OrOpt.h).
 enum class OrOptRule { Off, On };
 
+// Whether a customer near the depot (closer than its varphi-th neighbour, where
+// AILS-II's lists hold the depot) also tries the start of every route in the
+// local search (the feasibility phase always does).
+enum class DepotMovesRule { Off, On };
+
 // How ruined customers go back (solver/Recreate.h).
 enum class RecreateRule {
   Ails2,  // random order; nearest neighbour or cheapest of varphi, drawn per iteration; capacity ignored
@@ -73,6 +78,7 @@ struct AilsParams {
   SwapStarRule swapStar = SwapStarRule::Nodes;
   RecreateRule recreate = RecreateRule::Ails2;
   OrOptRule orOpt = OrOptRule::Off;
+  DepotMovesRule depotMoves = DepotMovesRule::Off;
 };
 
 }  // namespace ails::solver

@@ -61,6 +61,10 @@ const std::vector<RuleDescription>& ruleDescriptions() {
                "whether the local search also moves strings of two and three consecutive customers, in order or "
                "reversed, into the same or another route",
                &AilsParams::orOpt),
+      enumRule("depot-moves", {"off", "on"},
+               "whether a customer with the depot among its nearest (as AILS-II's lists hold it) also tries "
+               "relocation and 2-opt* to the start of every route in the local search",
+               &AilsParams::depotMoves),
   };
   return all;
 }

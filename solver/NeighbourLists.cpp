@@ -42,4 +42,11 @@ void NeighbourLists::searchKdTree(const Instance& instance) {
   }
 }
 
+std::vector<char> depotAmongNearest(const Instance& instance, const NeighbourLists& neighbours, int varphi) {
+  std::vector<char> near(instance.numNodes(), 0);
+  for (int u = 1; u < instance.numNodes(); ++u)
+    near[u] = varphi == 0 || instance.dist(0, u) <= instance.dist(u, neighbours.of(u)[varphi - 1]);
+  return near;
+}
+
 }  // namespace ails::solver

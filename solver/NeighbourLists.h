@@ -35,4 +35,8 @@ class NeighbourLists {
   std::vector<int> flat_;
 };
 
+// Per node: whether the depot is at most as far as its varphi-th nearest
+// customer, i.e. whether AILS-II's lists (which hold the depot) would list it.
+std::vector<char> depotAmongNearest(const Instance& instance, const NeighbourLists& neighbours, int varphi);
+
 }  // namespace ails::solver

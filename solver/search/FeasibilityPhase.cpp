@@ -13,10 +13,7 @@ FeasibilityPhase::FeasibilityPhase(const Instance& instance, const NeighbourList
     : neighbours_(&neighbours),
       varphi_(std::min(varphi, neighbours.k())),
       capacity_(instance.capacity()),
-      depotNear_(instance.numNodes(), 0) {
-  for (int u = 1; u < instance.numNodes(); ++u)
-    depotNear_[u] = varphi_ == 0 || instance.dist(0, u) <= instance.dist(u, neighbours.of(u)[varphi_ - 1]);
-}
+      depotNear_(depotAmongNearest(instance, neighbours, varphi_)) {}
 
 int FeasibilityPhase::gain(const LoadChange& l) const {
   return excess(l.load1) + excess(l.load2) - excess(l.newLoad1) - excess(l.newLoad2);

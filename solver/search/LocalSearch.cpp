@@ -18,6 +18,8 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
       choice_(params.moveChoice),
       swapStarRule_(params.swapStar),
       orOpt_(params.orOpt == OrOptRule::On),
+      depotNear_(params.depotMoves == DepotMovesRule::On ? depotAmongNearest(instance, neighbours, varphi_)
+                                                         : std::vector<char>{}),
       context_(instance),
       swapStar_(instance, neighbours, varphi_, params.swapStar == SwapStarRule::Granular),
       feasibilityFirst_(params.repair == RepairRule::Ails2Phase),
@@ -256,6 +258,27 @@ bool LocalSearch::improveNode(int u) {
       apply(u, best);
       improved = again = true;
     }
+  }
+  if (!depotNear_.empty() && depotNear_[u]) improved |= improveToRouteStarts(u, lastTested);
+  return improved;
+}
+
+// DepotMovesRule::On: u (or the tail after it, by 2-opt*) to the start of each
+// other route, the best of the three moves at each start applied if it
+// improves, skipping routes unchanged since u was tested.
+bool LocalSearch::improveToRouteStarts(int u, std::int64_t lastTested) {
+  bool improved = false;
+  for (int r = 0; r < s().numRoutes(); ++r) {
+    const Endpoint U = context_.endpoint(u);
+    if (r == U.route || (routeStamp_[U.route] <= lastTested && routeStamp_[r] <= lastTested)) continue;
+    const Gap start = context_.routeStart(r);
+    NodeMove move{relocateCost(context_, U, start), MoveKind::Relocate, 0, r, false};
+    for (bool reversed : {false, true})
+      if (const double delta = twoOptStarCost(context_, U, start, reversed); delta < move.delta)
+        move = {delta, MoveKind::TwoOptStar, 0, r, reversed};
+    if (move.delta >= -kImprovement) continue;
+    apply(u, move);
+    improved = true;
   }
   return improved;
 }

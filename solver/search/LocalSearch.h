@@ -78,6 +78,7 @@ class LocalSearch {
   void stamp(int r) { routeStamp_[r] = ++clock_; }
   void collectCandidates(std::int64_t since, Random& random);
   bool improveNode(int u);
+  bool improveToRouteStarts(int u, std::int64_t lastTested);
   bool openRouteForExcess();
   bool swapStarPhase();
 
@@ -88,6 +89,7 @@ class LocalSearch {
   MoveChoice choice_;
   SwapStarRule swapStarRule_;
   bool orOpt_;
+  std::vector<char> depotNear_;  // under DepotMovesRule::On: depotAmongNearest; else empty
   MoveContext context_;
   SwapStar swapStar_;
   TwoOptStar twoOptStar_;

@@ -15,7 +15,7 @@ TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   AilsParams params;
   EXPECT_EQ(ruleSettings(params),
             (Settings{"ls-scope=nodes", "schedule-clock=run", "move-choice=first", "repair=ails2",
-                      "repair-weight=graded", "swap-star=nodes", "recreate=ails2", "or-opt=off"}));
+                      "repair-weight=graded", "swap-star=nodes", "recreate=ails2", "or-opt=off", "depot-moves=off"}));
   const Settings changed{"ls-scope=routes",
                          "schedule-clock=first-iteration",
                          "move-choice=best-per-node",
@@ -23,7 +23,8 @@ TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
                          "repair-weight=lexicographic",
                          "swap-star=off",
                          "recreate=sisr",
-                         "or-opt=on"};
+                         "or-opt=on",
+                         "depot-moves=on"};
   for (const std::string& setting : changed) setRule(params, setting);
   EXPECT_EQ(params.searchScope, SearchScope::ChangedRoutes);
   EXPECT_EQ(params.scheduleClock, ScheduleClock::FirstIteration);
@@ -33,6 +34,7 @@ TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   EXPECT_EQ(params.swapStar, SwapStarRule::Off);
   EXPECT_EQ(params.recreate, RecreateRule::Sisr);
   EXPECT_EQ(params.orOpt, OrOptRule::On);
+  EXPECT_EQ(params.depotMoves, DepotMovesRule::On);
   EXPECT_EQ(ruleSettings(params), changed);
 }
 
@@ -50,7 +52,7 @@ TEST(AilsRules, RefusesUnknownNamesAndValuesNamingTheChoices) {
             "--rule ls-scope=everything: unknown value for ls-scope (choices: nodes, routes)");
   EXPECT_EQ(message("scope=nodes"),
             "--rule scope=nodes: unknown rule scope (rules: ls-scope, schedule-clock, move-choice, repair, "
-            "repair-weight, swap-star, recreate, or-opt)");
+            "repair-weight, swap-star, recreate, or-opt, depot-moves)");
   EXPECT_EQ(message("ls-scope"), "--rule ls-scope: expected NAME=VALUE");
   EXPECT_EQ(params.searchScope, SearchScope::ChangedNodes);  // nothing half-set
 }

@@ -86,6 +86,48 @@ INSTANTIATE_TEST_SUITE_P(AllChoices, LocalSearchRules,
                                                               RepairWeight::Adaptive),
                                             ::testing::Values(OrOptRule::Off, OrOptRule::On)));
 
+// With depot moves, a customer near the depot ends with no improving move to
+// the start of any route either.
+TEST(LocalSearch, DepotMovesLeaveNoImprovingMoveToARouteStart) {
+  AilsParams params;
+  params.searchScope = SearchScope::ChangedRoutes;
+  params.swapStar = SwapStarRule::ExactShort;
+  params.depotMoves = DepotMovesRule::On;
+  int nearDepot = 0;
+  for (const MoveCase& c : moveCases()) {
+    const Instance& inst = c.instance;
+    NeighbourLists nb(inst, 40);
+    const std::vector<char> near = depotAmongNearest(inst, nb, params.varphi);
+    Random random(5);
+    for (int trial = 0; trial < 5; ++trial) {
+      WorkingSolution s(inst);
+      s.assign(randomSolution(inst, 1 + random.below(4), random));
+      s.markAllTouched();
+      LocalSearch ls(inst, nb, params);
+      ls.run(s, random);
+      EXPECT_EQ(s.excess(), 0) << c.name;
+      expectBookkeepingMatchesARebuild(s);
+      expectLocalOptimum(inst, nb, s, false);
+      LocalSearch check(inst, nb);
+      check.attach(s);
+      const MoveContext& m = check.context();
+      for (int u = 1; u <= inst.numCustomers(); ++u) {
+        if (!near[u]) continue;
+        ++nearDepot;
+        for (int r = 0; r < s.numRoutes(); ++r) {
+          if (r == s.routeOf(u)) continue;
+          const Endpoint U = m.endpoint(u);
+          const Gap start = m.routeStart(r);
+          EXPECT_GE(relocateCost(m, U, start), -1e-6) << c.name;
+          EXPECT_GE(twoOptStarCost(m, U, start, false), -1e-6) << c.name;
+          EXPECT_GE(twoOptStarCost(m, U, start, true), -1e-6) << c.name;
+        }
+      }
+    }
+  }
+  EXPECT_GT(nearDepot, 0);
+}
+
 // After a ruin and recreate, the node scope searches only around the changed
 // customers (with SWAP* over whole route pairs, or from those customers only):
 // the result is feasible and its bookkeeping intact.
