@@ -264,13 +264,15 @@ bool LocalSearch::improveNode(int u) {
 }
 
 // DepotMovesRule::On: u (or the tail after it, by 2-opt*) to the start of each
-// other route, the best of the three moves at each start applied if it
-// improves, skipping routes unchanged since u was tested.
+// other non-empty route (the empty one is kept for openRouteForExcess), the
+// best of the three moves at each start applied if it improves, skipping
+// routes unchanged since u was tested.
 bool LocalSearch::improveToRouteStarts(int u, std::int64_t lastTested) {
   bool improved = false;
   for (int r = 0; r < s().numRoutes(); ++r) {
     const Endpoint U = context_.endpoint(u);
-    if (r == U.route || (routeStamp_[U.route] <= lastTested && routeStamp_[r] <= lastTested)) continue;
+    if (r == U.route || s().routeSize(r) == 0) continue;
+    if (routeStamp_[U.route] <= lastTested && routeStamp_[r] <= lastTested) continue;
     const Gap start = context_.routeStart(r);
     NodeMove move{relocateCost(context_, U, start), MoveKind::Relocate, 0, r, false};
     for (bool reversed : {false, true})

@@ -18,10 +18,24 @@ namespace {
 
 using namespace solver;
 
-void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingSolution& s, bool orOpt) {
+// Under depot moves, also no improving move of a customer near the depot to any route start.
+void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingSolution& s, const AilsParams& params) {
+  const bool orOpt = params.orOpt == OrOptRule::On;
   LocalSearch ls(inst, nb);
   ls.attach(s);
   const MoveContext& c = ls.context();
+  if (params.depotMoves == DepotMovesRule::On) {
+    const std::vector<char> near = depotAmongNearest(inst, nb, params.varphi);
+    for (int u = 1; u <= inst.numCustomers(); ++u)
+      for (int r = 0; r < s.numRoutes() && near[u]; ++r) {
+        if (r == s.routeOf(u)) continue;
+        const Endpoint U = c.endpoint(u);
+        const Gap start = c.routeStart(r);
+        EXPECT_GE(relocateCost(c, U, start), -1e-6);
+        EXPECT_GE(twoOptStarCost(c, U, start, false), -1e-6);
+        EXPECT_GE(twoOptStarCost(c, U, start, true), -1e-6);
+      }
+  }
   for (int u = 1; u <= inst.numCustomers(); ++u)
     for (int k = 0; k < nb.k(); ++k) {
       const int v = nb.of(u)[k];
@@ -50,16 +64,18 @@ void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingS
     }
 }
 
-// Every move choice, repair weight (of the descent's repair) and Or-opt setting, in the route scope
-// with SWAP* over every pair of two routes (the scope and pairs whose passes reach a full local optimum).
-class LocalSearchRules : public ::testing::TestWithParam<std::tuple<MoveChoice, RepairWeight, OrOptRule>> {};
+// Every move choice, repair weight (of the descent's repair), Or-opt and depot-moves setting, in the
+// route scope with SWAP* over every pair of two routes (the scope and pairs whose passes reach a full
+// local optimum).
+class LocalSearchRules
+    : public ::testing::TestWithParam<std::tuple<MoveChoice, RepairWeight, OrOptRule, DepotMovesRule>> {};
 
 TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
   AilsParams params;
   params.repair = RepairRule::Descent;  // the repair weights act only in the descent
   params.searchScope = SearchScope::ChangedRoutes;
   params.swapStar = SwapStarRule::ExactShort;
-  std::tie(params.moveChoice, params.repairWeight, params.orOpt) = GetParam();
+  std::tie(params.moveChoice, params.repairWeight, params.orOpt, params.depotMoves) = GetParam();
   for (const MoveCase& c : moveCases()) {
     const Instance& inst = c.instance;
     NeighbourLists nb(inst, 40);
@@ -75,7 +91,7 @@ TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
       EXPECT_EQ(s.excess(), 0) << c.name;
       EXPECT_TRUE(checkSolution(inst, s.toSolution(), s.cost()).feasible);
       expectBookkeepingMatchesARebuild(s);
-      expectLocalOptimum(inst, nb, s, params.orOpt == OrOptRule::On);
+      expectLocalOptimum(inst, nb, s, params);
     }
   }
 }
@@ -84,49 +100,8 @@ INSTANTIATE_TEST_SUITE_P(AllChoices, LocalSearchRules,
                          ::testing::Combine(::testing::Values(MoveChoice::First, MoveChoice::BestPerNode),
                                             ::testing::Values(RepairWeight::Graded, RepairWeight::Lexicographic,
                                                               RepairWeight::Adaptive),
-                                            ::testing::Values(OrOptRule::Off, OrOptRule::On)));
-
-// With depot moves, a customer near the depot ends with no improving move to
-// the start of any route either.
-TEST(LocalSearch, DepotMovesLeaveNoImprovingMoveToARouteStart) {
-  AilsParams params;
-  params.searchScope = SearchScope::ChangedRoutes;
-  params.swapStar = SwapStarRule::ExactShort;
-  params.depotMoves = DepotMovesRule::On;
-  int nearDepot = 0;
-  for (const MoveCase& c : moveCases()) {
-    const Instance& inst = c.instance;
-    NeighbourLists nb(inst, 40);
-    const std::vector<char> near = depotAmongNearest(inst, nb, params.varphi);
-    Random random(5);
-    for (int trial = 0; trial < 5; ++trial) {
-      WorkingSolution s(inst);
-      s.assign(randomSolution(inst, 1 + random.below(4), random));
-      s.markAllTouched();
-      LocalSearch ls(inst, nb, params);
-      ls.run(s, random);
-      EXPECT_EQ(s.excess(), 0) << c.name;
-      expectBookkeepingMatchesARebuild(s);
-      expectLocalOptimum(inst, nb, s, false);
-      LocalSearch check(inst, nb);
-      check.attach(s);
-      const MoveContext& m = check.context();
-      for (int u = 1; u <= inst.numCustomers(); ++u) {
-        if (!near[u]) continue;
-        ++nearDepot;
-        for (int r = 0; r < s.numRoutes(); ++r) {
-          if (r == s.routeOf(u)) continue;
-          const Endpoint U = m.endpoint(u);
-          const Gap start = m.routeStart(r);
-          EXPECT_GE(relocateCost(m, U, start), -1e-6) << c.name;
-          EXPECT_GE(twoOptStarCost(m, U, start, false), -1e-6) << c.name;
-          EXPECT_GE(twoOptStarCost(m, U, start, true), -1e-6) << c.name;
-        }
-      }
-    }
-  }
-  EXPECT_GT(nearDepot, 0);
-}
+                                            ::testing::Values(OrOptRule::Off, OrOptRule::On),
+                                            ::testing::Values(DepotMovesRule::Off, DepotMovesRule::On)));
 
 // After a ruin and recreate, the node scope searches only around the changed
 // customers (with SWAP* over whole route pairs, or from those customers only):
