@@ -43,6 +43,7 @@ void NeighbourLists::searchKdTree(const Instance& instance) {
 }
 
 std::vector<char> depotAmongNearest(const Instance& instance, const NeighbourLists& neighbours, int varphi) {
+  varphi = std::min(varphi, neighbours.k());  // small instances have shorter lists
   std::vector<char> near(instance.numNodes(), 0);
   for (int u = 1; u < instance.numNodes(); ++u)
     near[u] = varphi == 0 || instance.dist(0, u) <= instance.dist(u, neighbours.of(u)[varphi - 1]);

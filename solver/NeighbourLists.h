@@ -36,7 +36,8 @@ class NeighbourLists {
 };
 
 // Per node: whether the depot is at most as far as its varphi-th nearest
-// customer, i.e. whether AILS-II's lists (which hold the depot) would list it.
+// customer (varphi capped at the lists' length), i.e. whether AILS-II's lists
+// (which hold the depot) would list it.
 std::vector<char> depotAmongNearest(const Instance& instance, const NeighbourLists& neighbours, int varphi);
 
 }  // namespace ails::solver
