@@ -167,6 +167,8 @@ int runArmBench(const BenchSelection& selection, const ArmBenchOptions& options)
   for (const ArmSpec& arm : arms)
     if (arm.kind == ArmSpec::Kind::Ails2 && !fs::exists(fs::path(arm.ails2Dir) / "run.sh"))
       throw solver::InputError("--arm " + arm.name + ": " + arm.ails2Dir + "/run.sh not found");
+    else if (!arm.executable.empty() && !fs::is_regular_file(arm.executable))
+      throw solver::InputError("--arm " + arm.name + ": " + arm.executable + " is not a file");
   const std::string ails = fs::read_symlink("/proc/self/exe").string();
   const std::string csv = options.csv.empty() ? options.resume : options.csv;
 

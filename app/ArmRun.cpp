@@ -32,7 +32,8 @@ ChildCommand withFiles(const ArmTask& task, std::vector<std::string> argv, doubl
 }
 
 std::vector<std::string> solveCommand(const ArmTask& task, std::vector<std::string> stopping) {
-  std::vector<std::string> argv{task.ails, "solve", task.instance->path};
+  const std::string& ails = task.arm->executable.empty() ? task.ails : task.arm->executable;
+  std::vector<std::string> argv{ails, "solve", task.instance->path};
   argv.insert(argv.end(), stopping.begin(), stopping.end());
   for (const std::string& word : {std::string("--seed"), std::to_string(task.seed), std::string("--out"),
                                   filePath(task, ".sol"), std::string("--json"), std::string("--quiet")})

@@ -47,7 +47,8 @@ std::vector<std::string> splitWords(const std::string& text) {
 ArmSpec parseArmSpec(const std::string& text) {
   const std::string usage = "--arm " + text + ": ";
   const auto equals = text.find('=');
-  if (equals == std::string::npos) throw solver::InputError(usage + "expected NAME=ails2:DIR or NAME=solve[:ARGS]");
+  if (equals == std::string::npos)
+    throw solver::InputError(usage + "expected NAME=ails2:DIR, NAME=solve[:ARGS] or NAME=build:PATH[:ARGS]");
   ArmSpec arm;
   arm.name = text.substr(0, equals);
   arm.spec = text.substr(equals + 1);
@@ -59,16 +60,24 @@ ArmSpec parseArmSpec(const std::string& text) {
     arm.kind = ArmSpec::Kind::Ails2;
     arm.ails2Dir = rest;
     if (arm.ails2Dir.empty()) throw solver::InputError(usage + "ails2 needs the folder of run.sh: ails2:DIR");
-  } else if (kind == "solve") {
+  } else if (kind == "solve" || kind == "build") {
     arm.kind = ArmSpec::Kind::Solve;
-    arm.solveArgs = splitWords(rest);
+    std::string args = rest;
+    if (kind == "build") {
+      const auto end = rest.find(':');
+      arm.executable = rest.substr(0, end);
+      args = end == std::string::npos ? "" : rest.substr(end + 1);
+      if (arm.executable.empty())
+        throw solver::InputError(usage + "build needs the path of an ails binary: build:PATH");
+    }
+    arm.solveArgs = splitWords(args);
     for (const std::string& word : arm.solveArgs)
       for (const char* flag : kHarnessFlags)
         if (word.substr(0, word.find('=')) == flag)
           throw solver::InputError(usage + flag +
                                    " is set by the harness for every arm (time budget, seed, solution file)");
   } else {
-    throw solver::InputError(usage + "unknown kind '" + kind + "' (ails2:DIR or solve[:ARGS])");
+    throw solver::InputError(usage + "unknown kind '" + kind + "' (ails2:DIR, solve[:ARGS] or build:PATH[:ARGS])");
   }
   return arm;
 }

@@ -75,8 +75,9 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
 
   auto& side = a.side;
   CLI::Option* arm = cmd->add_option("--arm", side.arms,
-                                     "NAME=ails2:DIR (AILS-II through DIR/run.sh) or NAME=solve[:\"ARGS\"] (ails solve "
-                                     "with ARGS added), repeatable; the first arm is the reference")
+                                     "NAME=ails2:DIR (AILS-II through DIR/run.sh), NAME=solve[:\"ARGS\"] (ails solve "
+                                     "with ARGS added) or NAME=build:PATH[:\"ARGS\"] (PATH solve, another build "
+                                     "of ails), repeatable; the first arm is the reference")
                          ->group("Side by side");
   CLI::Option* resume =
       cmd->add_option("--resume", side.resume, "Skip the runs already in this CSV, and go on writing it")

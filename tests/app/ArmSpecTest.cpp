@@ -27,6 +27,17 @@ TEST(BenchArmSpec, ReadsSolveArmsWithAndWithoutArguments) {
   EXPECT_EQ(en.solveArgs, (Words{"--ruin", "heuristics/en.rh:step=10", "--gamma", "20"}));
 }
 
+TEST(BenchArmSpec, ReadsABuildArmWithItsBinary) {
+  const ArmSpec old = parseArmSpec("old=build:/tmp/ails-f82ada3");
+  EXPECT_EQ(old.kind, ArmSpec::Kind::Solve);
+  EXPECT_EQ(old.executable, "/tmp/ails-f82ada3");
+  EXPECT_TRUE(old.solveArgs.empty());
+  const ArmSpec ruled = parseArmSpec("old=build:../old/ails:--rule swap-star=off --gamma 20");
+  EXPECT_EQ(ruled.executable, "../old/ails");
+  EXPECT_EQ(ruled.solveArgs, (Words{"--rule", "swap-star=off", "--gamma", "20"}));
+  EXPECT_TRUE(parseArmSpec("ours=solve").executable.empty());
+}
+
 TEST(BenchArmSpec, SplitsWordsLikeAShell) {
   EXPECT_EQ(splitWords("  a 'b c'  \"d e\"f ''"), (Words{"a", "b c", "d ef", ""}));
   EXPECT_EQ(splitWords(""), Words{});
@@ -34,13 +45,14 @@ TEST(BenchArmSpec, SplitsWordsLikeAShell) {
 }
 
 TEST(BenchArmSpec, RejectsMalformedArms) {
-  for (const char* bad : {"solve", "=solve", "a,b=solve", "x=java:dir", "x=ails2", "x=ails2:"})
+  for (const char* bad : {"solve", "=solve", "a,b=solve", "x=java:dir", "x=ails2", "x=ails2:", "x=build",
+                          "x=build:", "x=build::--gamma 20"})
     EXPECT_THROW(parseArmSpec(bad), solver::InputError) << bad;
 }
 
 TEST(BenchArmSpec, RejectsFlagsTheHarnessSets) {
   for (const char* bad : {"x=solve:--seed 3", "x=solve:--time=5", "x=solve:--ruin concentric --out a.sol",
-                          "x=solve:--iterations 10", "x=solve:--json"})
+                          "x=solve:--iterations 10", "x=solve:--json", "x=build:ails:--seed 3"})
     EXPECT_THROW(parseArmSpec(bad), solver::InputError) << bad;
 }
 

@@ -1,8 +1,9 @@
-# Two `solve` arms side by side on X-n101-k25 (1.01 s a run, seeds 1 and 2), then --resume
+# Two arms side by side on X-n101-k25 (1.01 s a run, seeds 1 and 2), `solve` and `build` (the
+# same binary named by its path, as another commit's build would be), then --resume
 # (nothing left to run), --from-csv (the same report) and a resume under another budget (refused).
 set(csv ${WORK}/side.csv)
 file(REMOVE ${csv})
-set(arms --arm both=solve "--arm" "conc=solve:--ruin concentric")
+set(arms --arm both=solve "--arm" "conc=build:${AILS}:--ruin concentric")
 execute_process(COMMAND ${AILS} bench --instance X-n101-k25 --instances-dir ${DIR} --factor 0.01 --seeds 1,2 ${arms}
                         --csv ${csv}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -49,4 +50,11 @@ execute_process(COMMAND ${AILS} bench --instance X-n101-k25 --instances-dir ${DI
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "was run with a budget of 1.01 s, this comparison gives it 2.02 s")
   message(FATAL_ERROR "resume under another budget exited ${rc}: ${err}")
+endif()
+
+execute_process(COMMAND ${AILS} bench --instance X-n101-k25 --instances-dir ${DIR} --factor 0.01 --seeds 1
+                        --arm both=solve --arm old=build:${WORK}/no-such-ails
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--arm old: .*no-such-ails is not a file")
+  message(FATAL_ERROR "a missing build exited ${rc}: ${err}")
 endif()
