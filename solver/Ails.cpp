@@ -25,7 +25,7 @@ SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {
   // and is undone unless its local optimum is accepted.
   WorkingSolution solution(instance_);
 
-  buildGreedySolution(solution, neighbours_, random_);
+  buildGreedySolution(solution, neighbours_, random_, params_.construction);
   localSearch.run(solution, random_);
 
   SearchResult result;

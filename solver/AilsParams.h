@@ -49,10 +49,24 @@ enum class OrOptRule { Off, On };
 // local search (the feasibility phase always does).
 enum class DepotMovesRule { Off, On };
 
+// Whether each move between two routes in the local search (node moves and
+// SWAP*) is followed by a descent inside both routes, as AILS-II's IntraLocalSearch.
+enum class IntraRouteRule {
+  Pooled,           // intra-route moves only in the node passes, with the others
+  AfterInterRoute,  // also a best-improvement descent within both routes after each inter-route move
+};
+
 // How ruined customers go back (solver/Recreate.h).
 enum class RecreateRule {
   Ails2,  // random order; nearest neighbour or cheapest of varphi, drawn per iteration; capacity ignored
   Sisr,   // SISR's orders and blinks, a position with room preferred
+};
+
+// How the first solution is built, after ceil(sum q / Q) routes seeded by random customers, the others in random order.
+enum class ConstructionRule {
+  Room,   // the cheapest position next to a routed neighbour on a route with room; else any route with room; else a new
+          // one
+  Ails2,  // the cheapest position on any route, capacity ignored; the local search's repair makes it feasible
 };
 
 // Where the clock of the decay schedules (omega's d_r, the acceptance eta) starts under a time limit.
@@ -79,6 +93,8 @@ struct AilsParams {
   RecreateRule recreate = RecreateRule::Ails2;
   OrOptRule orOpt = OrOptRule::Off;
   DepotMovesRule depotMoves = DepotMovesRule::Off;
+  ConstructionRule construction = ConstructionRule::Room;
+  IntraRouteRule intraRoute = IntraRouteRule::Pooled;
 };
 
 }  // namespace ails::solver

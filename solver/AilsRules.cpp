@@ -65,6 +65,16 @@ const std::vector<RuleDescription>& ruleDescriptions() {
                "whether a customer with the depot among its nearest (as AILS-II's lists hold it) also tries "
                "relocation and 2-opt* to the start of every route in the local search",
                &AilsParams::depotMoves),
+      enumRule("construction", {"room", "ails2"},
+               "how the first solution is built after the minimum number of routes is seeded: each customer at "
+               "its cheapest position on a route with room, nearest routed neighbours first (room), or at its "
+               "cheapest position on any route, capacity ignored, then repaired by the local search (ails2)",
+               &AilsParams::construction),
+      enumRule("intra-route", {"pooled", "after-inter"},
+               "where the moves inside a route are tried: in the node passes with the others (pooled), or also "
+               "in a best-improvement descent within both routes after each move between them (after-inter, "
+               "AILS-II's IntraLocalSearch)",
+               &AilsParams::intraRoute),
   };
   return all;
 }

@@ -6,9 +6,6 @@
 #include <algorithm>
 
 namespace ails::solver {
-namespace {
-constexpr double kNone = std::numeric_limits<double>::infinity();  // the score of no move
-}  // namespace
 FeasibilityPhase::FeasibilityPhase(const Instance& instance, const NeighbourLists& neighbours, int varphi)
     : neighbours_(&neighbours),
       varphi_(std::min(varphi, neighbours.k())),

@@ -39,8 +39,9 @@ class FeasibilityPhase {
 
  private:
   enum class Kind { Relocate, Swap, TwoOptStar };
+  static constexpr double kNone = std::numeric_limits<double>::infinity();  // the score of no move
   struct Move {
-    double score = std::numeric_limits<double>::infinity();  // infinity: no move
+    double score = kNone;
     int gain = 0;
     Kind kind = Kind::Relocate;
     int u = 0, v = 0, route = 0;  // v: the neighbour, or 0 for the start of `route`

@@ -18,6 +18,7 @@ LocalSearch::LocalSearch(const Instance& instance, const NeighbourLists& neighbo
       choice_(params.moveChoice),
       swapStarRule_(params.swapStar),
       orOpt_(params.orOpt == OrOptRule::On),
+      intraAfterInter_(params.intraRoute == IntraRouteRule::AfterInterRoute),
       depotNear_(params.depotMoves == DepotMovesRule::On ? depotAmongNearest(instance, neighbours, varphi_)
                                                          : std::vector<char>{}),
       context_(instance),
@@ -227,6 +228,29 @@ void LocalSearch::apply(int u, const NodeMove& m) {
   }
   stamp(ru);
   stamp(m.route);
+  if (intraAfterInter_ && ru != m.route) {
+    descendWithinRoute(ru);
+    descendWithinRoute(m.route);
+  }
+}
+
+// IntraRouteRule::AfterInterRoute, AILS-II's IntraLocalSearch: the best move
+// inside route r (relocate, swap, 2-opt, Or-opt when on, of a customer with
+// one of its varphi nearest on the route) applied until none improves.
+void LocalSearch::descendWithinRoute(int r) {
+  for (;;) {
+    NodeMove best;
+    int mover = 0;
+    for (int u : s().route(r)) {
+      const Endpoint U = context_.endpoint(u);
+      const int* ring = neighbours_->of(u);
+      for (int k = 0; k < varphi_; ++k)
+        if (s().routeOf(ring[k]) == r)
+          if (const NodeMove move = pairMove(U, ring[k], false); move.delta < best.delta) best = move, mover = u;
+    }
+    if (best.delta >= -kImprovement) return;
+    apply(mover, best);
+  }
 }
 
 // First improvement: each neighbour's first improving move is applied at
@@ -269,8 +293,8 @@ bool LocalSearch::improveNode(int u) {
 // routes unchanged since u was tested.
 bool LocalSearch::improveToRouteStarts(int u, std::int64_t lastTested) {
   bool improved = false;
+  Endpoint U = context_.endpoint(u);
   for (int r = 0; r < s().numRoutes(); ++r) {
-    const Endpoint U = context_.endpoint(u);
     if (r == U.route || s().routeSize(r) == 0) continue;
     if (routeStamp_[U.route] <= lastTested && routeStamp_[r] <= lastTested) continue;
     const Gap start = context_.routeStart(r);
@@ -281,6 +305,7 @@ bool LocalSearch::improveToRouteStarts(int u, std::int64_t lastTested) {
     if (move.delta >= -kImprovement) continue;
     apply(u, move);
     improved = true;
+    U = context_.endpoint(u);
   }
   return improved;
 }
@@ -347,30 +372,31 @@ bool LocalSearch::swapStarPhase() {
     const long long seedPairs = static_cast<long long>(routeSeeds_[r1] + routeSeeds_[r2]) * varphi_;
     return allPairs <= seedPairs ? nullptr : &isSwapStarSeed_;
   };
-  bool improved = false;
-  if (routeMark_.size() < static_cast<std::size_t>(s().numRoutes())) routeMark_.resize(s().numRoutes(), 0);
+  // The route pairs a changed route's customers (or seeds) link by a
+  // neighbour, each once whichever side linked it.
+  routePairs_.clear();
   for (int r1 = 0; r1 < s().numRoutes(); ++r1) {
     if (!changed(r1)) continue;
-    linkedRoutes_.clear();
-    ++routeEpoch_;
     for (int u : s().route(r1)) {
       if (fromSeeds && !isSwapStarSeed_[u]) continue;
       const int* ring = neighbours_->of(u);
-      for (int k = 0; k < varphi_; ++k) {
-        const int r2 = s().routeOf(ring[k]);
-        if (r2 == r1 || routeMark_[r2] == routeEpoch_) continue;
-        routeMark_[r2] = routeEpoch_;
-        linkedRoutes_.push_back(r2);
-      }
+      for (int k = 0; k < varphi_; ++k)
+        if (const int r2 = s().routeOf(ring[k]); r2 != r1) routePairs_.emplace_back(std::min(r1, r2), std::max(r1, r2));
     }
-    for (int r2 : linkedRoutes_) {
-      if (r2 < r1 && changed(r2)) continue;  // done from r2's side
-      if (!swapStar_.sectorsOverlap(context_, r1, r2)) continue;
-      if (swapStar_.improve(context_, r1, r2, seedsFor(r1, r2)) < 0) {
-        ++stats_.swapStar;
-        stamp(r1);
-        stamp(r2);
-        improved = true;
+  }
+  std::sort(routePairs_.begin(), routePairs_.end());
+  routePairs_.erase(std::unique(routePairs_.begin(), routePairs_.end()), routePairs_.end());
+  bool improved = false;
+  for (const auto& [r1, r2] : routePairs_) {
+    if (!swapStar_.sectorsOverlap(context_, r1, r2)) continue;
+    if (swapStar_.improve(context_, r1, r2, seedsFor(r1, r2)) < 0) {
+      ++stats_.swapStar;
+      stamp(r1);
+      stamp(r2);
+      improved = true;
+      if (intraAfterInter_) {
+        descendWithinRoute(r1);
+        descendWithinRoute(r2);
       }
     }
   }

@@ -32,6 +32,7 @@
 #include "solver/search/TwoOptStar.h"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace ails::solver {
@@ -72,6 +73,7 @@ class LocalSearch {
   };
   NodeMove pairMove(const Endpoint& u, int v, bool firstOnly) const;
   void apply(int u, const NodeMove& move);
+  void descendWithinRoute(int r);
 
   WorkingSolution& s() { return context_.solution(); }
   const WorkingSolution& s() const { return context_.solution(); }
@@ -89,6 +91,7 @@ class LocalSearch {
   MoveChoice choice_;
   SwapStarRule swapStarRule_;
   bool orOpt_;
+  bool intraAfterInter_;         // IntraRouteRule::AfterInterRoute
   std::vector<char> depotNear_;  // under DepotMovesRule::On: depotAmongNearest; else empty
   MoveContext context_;
   SwapStar swapStar_;
@@ -107,8 +110,8 @@ class LocalSearch {
   std::vector<int> candidates_;
   std::vector<std::int64_t> candidateMark_;
   std::int64_t candidateEpoch_ = 0;
-  std::vector<int> reverseStart_, reverse_;  // who has v among its varphi nearest
-  std::vector<int> linkedRoutes_;
+  std::vector<int> reverseStart_, reverse_;      // who has v among its varphi nearest
+  std::vector<std::pair<int, int>> routePairs_;  // SWAP*'s route pairs, first < second
   // Under SwapStarRule::Nodes: the customers changed since the last SWAP* phase
   // (the node passes' candidates), and per route how many it holds.
   std::vector<int> swapStarSeeds_;
@@ -116,8 +119,6 @@ class LocalSearch {
   std::vector<int> routeSeeds_;
   void addSwapStarSeeds(const std::vector<int>& customers);
   void clearSwapStarSeeds();
-  std::vector<std::int64_t> routeMark_;
-  std::int64_t routeEpoch_ = 0;
   LocalSearchStats stats_;
 };
 

@@ -13,9 +13,9 @@ using Settings = std::vector<std::string>;
 
 TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   AilsParams params;
-  EXPECT_EQ(ruleSettings(params),
-            (Settings{"ls-scope=nodes", "schedule-clock=run", "move-choice=first", "repair=ails2",
-                      "repair-weight=graded", "swap-star=nodes", "recreate=ails2", "or-opt=off", "depot-moves=off"}));
+  EXPECT_EQ(ruleSettings(params), (Settings{"ls-scope=nodes", "schedule-clock=run", "move-choice=first", "repair=ails2",
+                                            "repair-weight=graded", "swap-star=nodes", "recreate=ails2", "or-opt=off",
+                                            "depot-moves=off", "construction=room", "intra-route=pooled"}));
   const Settings changed{"ls-scope=routes",
                          "schedule-clock=first-iteration",
                          "move-choice=best-per-node",
@@ -24,7 +24,9 @@ TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
                          "swap-star=off",
                          "recreate=sisr",
                          "or-opt=on",
-                         "depot-moves=on"};
+                         "depot-moves=on",
+                         "construction=ails2",
+                         "intra-route=after-inter"};
   for (const std::string& setting : changed) setRule(params, setting);
   EXPECT_EQ(params.searchScope, SearchScope::ChangedRoutes);
   EXPECT_EQ(params.scheduleClock, ScheduleClock::FirstIteration);
@@ -35,6 +37,8 @@ TEST(AilsRules, SetsEachRuleByNameAndReportsItBack) {
   EXPECT_EQ(params.recreate, RecreateRule::Sisr);
   EXPECT_EQ(params.orOpt, OrOptRule::On);
   EXPECT_EQ(params.depotMoves, DepotMovesRule::On);
+  EXPECT_EQ(params.construction, ConstructionRule::Ails2);
+  EXPECT_EQ(params.intraRoute, IntraRouteRule::AfterInterRoute);
   EXPECT_EQ(ruleSettings(params), changed);
 }
 
@@ -52,7 +56,7 @@ TEST(AilsRules, RefusesUnknownNamesAndValuesNamingTheChoices) {
             "--rule ls-scope=everything: unknown value for ls-scope (choices: nodes, routes)");
   EXPECT_EQ(message("scope=nodes"),
             "--rule scope=nodes: unknown rule scope (rules: ls-scope, schedule-clock, move-choice, repair, "
-            "repair-weight, swap-star, recreate, or-opt, depot-moves)");
+            "repair-weight, swap-star, recreate, or-opt, depot-moves, construction, intra-route)");
   EXPECT_EQ(message("ls-scope"), "--rule ls-scope: expected NAME=VALUE");
   EXPECT_EQ(params.searchScope, SearchScope::ChangedNodes);  // nothing half-set
 }

@@ -1,6 +1,7 @@
 #include "solver/Construction.h"
 #include "solver/CvrplibReader.h"
 #include "solver/SolutionChecker.h"
+#include "solver/search/LocalSearch.h"
 #include "tests/solver/TestData.h"
 
 #include <gtest/gtest.h>
@@ -73,6 +74,28 @@ TEST(Construction, OpensARouteBeyondTheMinimumOnlyForACustomerThatFitsNowhere) {
     }
   }
   EXPECT_GT(extraRoutes, 0) << "X-n101-k25 is tight enough that the greedy needs more than the minimum";
+}
+
+// AILS-II's construction keeps the minimum route count whatever the loads, so on the tight X-n101-k25 it ends over
+// capacity, and the local search's repair (the feasibility phase, and with repair=descent the penalised descent)
+// makes it feasible.
+TEST(Construction, Ails2IgnoresCapacityAndTheLocalSearchRepairsIt) {
+  const Instance& x = x101();
+  NeighbourLists nb(x, 100);
+  for (RepairRule repair : {RepairRule::Ails2Phase, RepairRule::Descent})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      Random random(seed);
+      WorkingSolution s(x);
+      buildGreedySolution(s, nb, random, ConstructionRule::Ails2);
+      EXPECT_EQ(s.numRoutes(), x.minRoutes());
+      EXPECT_EQ(s.unroutedCount(), 0);
+      EXPECT_GT(s.excess(), 0) << "seed " << seed;
+      AilsParams params;
+      params.repair = repair;
+      LocalSearch(x, nb, params).run(s, random);
+      EXPECT_EQ(s.excess(), 0) << "seed " << seed;
+      EXPECT_TRUE(checkSolution(x, s.toSolution(), s.cost()).feasible) << "seed " << seed;
+    }
 }
 
 }  // namespace

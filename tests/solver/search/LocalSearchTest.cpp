@@ -64,18 +64,19 @@ void expectLocalOptimum(const Instance& inst, const NeighbourLists& nb, WorkingS
     }
 }
 
-// Every move choice, repair weight (of the descent's repair), Or-opt and depot-moves setting, in the
+// Every move choice, repair weight (of the descent's repair), Or-opt, depot-moves and intra-route setting, in the
 // route scope with SWAP* over every pair of two routes (the scope and pairs whose passes reach a full
 // local optimum).
 class LocalSearchRules
-    : public ::testing::TestWithParam<std::tuple<MoveChoice, RepairWeight, OrOptRule, DepotMovesRule>> {};
+    : public ::testing::TestWithParam<std::tuple<MoveChoice, RepairWeight, OrOptRule, DepotMovesRule, IntraRouteRule>> {
+};
 
 TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
   AilsParams params;
   params.repair = RepairRule::Descent;  // the repair weights act only in the descent
   params.searchScope = SearchScope::ChangedRoutes;
   params.swapStar = SwapStarRule::ExactShort;
-  std::tie(params.moveChoice, params.repairWeight, params.orOpt, params.depotMoves) = GetParam();
+  std::tie(params.moveChoice, params.repairWeight, params.orOpt, params.depotMoves, params.intraRoute) = GetParam();
   for (const MoveCase& c : moveCases()) {
     const Instance& inst = c.instance;
     NeighbourLists nb(inst, 40);
@@ -96,12 +97,13 @@ TEST_P(LocalSearchRules, ReachesAFeasibleLocalOptimumOfEveryMove) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllChoices, LocalSearchRules,
-                         ::testing::Combine(::testing::Values(MoveChoice::First, MoveChoice::BestPerNode),
-                                            ::testing::Values(RepairWeight::Graded, RepairWeight::Lexicographic,
-                                                              RepairWeight::Adaptive),
-                                            ::testing::Values(OrOptRule::Off, OrOptRule::On),
-                                            ::testing::Values(DepotMovesRule::Off, DepotMovesRule::On)));
+INSTANTIATE_TEST_SUITE_P(
+    AllChoices, LocalSearchRules,
+    ::testing::Combine(::testing::Values(MoveChoice::First, MoveChoice::BestPerNode),
+                       ::testing::Values(RepairWeight::Graded, RepairWeight::Lexicographic, RepairWeight::Adaptive),
+                       ::testing::Values(OrOptRule::Off, OrOptRule::On),
+                       ::testing::Values(DepotMovesRule::Off, DepotMovesRule::On),
+                       ::testing::Values(IntraRouteRule::Pooled, IntraRouteRule::AfterInterRoute)));
 
 // After a ruin and recreate, the node scope searches only around the changed
 // customers (with SWAP* over whole route pairs, or from those customers only):
