@@ -64,8 +64,7 @@ enum class RecreateRule {
 
 // How the first solution is built, after ceil(sum q / Q) routes seeded by random customers, the others in random order.
 enum class ConstructionRule {
-  Room,   // the cheapest position next to a routed neighbour on a route with room; else any route with room; else a new
-          // one
+  Room,   // the cheapest position on a route with room, next to a routed neighbour first; else a new route
   Ails2,  // the cheapest position on any route, capacity ignored; the local search's repair makes it feasible
 };
 
