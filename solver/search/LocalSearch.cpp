@@ -374,14 +374,21 @@ bool LocalSearch::swapStarPhase() {
   };
   // The route pairs a changed route's customers (or seeds) link by a
   // neighbour, each once whichever side linked it.
+  // Each changed route lists its partners once (marked with its own number +
+  // 1), so only pairs linked from both sides are sorted out as duplicates.
   routePairs_.clear();
+  pairMark_.assign(s().numRoutes(), 0);
   for (int r1 = 0; r1 < s().numRoutes(); ++r1) {
     if (!changed(r1)) continue;
     for (int u : s().route(r1)) {
       if (fromSeeds && !isSwapStarSeed_[u]) continue;
       const int* ring = neighbours_->of(u);
-      for (int k = 0; k < varphi_; ++k)
-        if (const int r2 = s().routeOf(ring[k]); r2 != r1) routePairs_.emplace_back(std::min(r1, r2), std::max(r1, r2));
+      for (int k = 0; k < varphi_; ++k) {
+        const int r2 = s().routeOf(ring[k]);
+        if (r2 == r1 || pairMark_[r2] == r1 + 1) continue;
+        pairMark_[r2] = r1 + 1;
+        routePairs_.emplace_back(std::min(r1, r2), std::max(r1, r2));
+      }
     }
   }
   std::sort(routePairs_.begin(), routePairs_.end());

@@ -112,6 +112,7 @@ class LocalSearch {
   std::int64_t candidateEpoch_ = 0;
   std::vector<int> reverseStart_, reverse_;      // who has v among its varphi nearest
   std::vector<std::pair<int, int>> routePairs_;  // SWAP*'s route pairs, first < second
+  std::vector<int> pairMark_;                    // per route: 1 + the changed route that last listed it
   // Under SwapStarRule::Nodes: the customers changed since the last SWAP* phase
   // (the node passes' candidates), and per route how many it holds.
   std::vector<int> swapStarSeeds_;

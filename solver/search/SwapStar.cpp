@@ -16,7 +16,8 @@ SwapStar::SwapStar(const Instance& instance, const NeighbourLists& neighbours, i
       alwaysGranular_(alwaysGranular),
       polarAngle_(instance.numNodes(), 0),
       moverMark_(instance.numNodes(), 0),
-      bestInsertion_(instance.numNodes()) {
+      bestInsertion_(instance.numNodes()),
+      removalGain_(instance.numNodes(), 0.0) {
   if (!instance.hasCoordinates()) return;
   for (int i = 1; i < instance.numNodes(); ++i) {
     const double a = std::atan2(instance.y(i) - instance.y(0), instance.x(i) - instance.x(0));
@@ -91,32 +92,62 @@ void SwapStar::collectMovers(const MoveContext& c, int r1, int r2, bool exact, c
   }
 }
 
+// Keeps the three cheapest insertions, cheapest first.
+void SwapStar::keepInsertion(BestThree& best, double cost, int after) {
+  if (cost >= best[2].cost) return;
+  best[2] = {cost, after};
+  if (best[2].cost < best[1].cost) std::swap(best[1], best[2]);
+  if (best[1].cost < best[0].cost) std::swap(best[0], best[1]);
+}
+
 void SwapStar::preprocessInsertions(const MoveContext& c, const std::vector<int>& movers, int to, bool everywhere) {
+  if (everywhere) {
+    preprocessEverywhere(c, movers, to);
+    return;
+  }
   const WorkingSolution& s = c.solution();
   for (int u : movers) {
     BestThree& best = bestInsertion_[u];
     best.fill({kInfinity, -1});
     auto offer = [&](int after) {
       for (const Insertion& b : best)
-        if (b.after == after) return;
+        if (b.after == after) return;  // w and the successor of another neighbour can name one gap twice
       const int before = after ? s.succ(after) : c.firstOf(to);
-      const double cost = c.d(after, u) + c.d(u, before) - c.d(after, before);
-      if (cost >= best[2].cost) return;
-      best[2] = {cost, after};
-      if (best[2].cost < best[1].cost) std::swap(best[1], best[2]);
-      if (best[1].cost < best[0].cost) std::swap(best[0], best[1]);
+      keepInsertion(best, c.d(after, u) + c.d(u, before) - c.d(after, before), after);
     };
-    if (everywhere) {
-      offer(0);
-      for (int w : s.route(to)) offer(w);
-      continue;
-    }
     const int* ring = neighbours_->of(u);
     for (int k = 0; k < varphi_; ++k) {
       const int w = ring[k];
       if (s.routeOf(w) != to) continue;
       offer(w);
       offer(s.pred(w));
+    }
+  }
+}
+
+// Every gap (a, b) of `to`, each once. The gaps' own lengths are read once for
+// all movers, and d(u, b) of one gap is d(a, u) of the next (distances are
+// symmetric), so a mover costs one distance per gap: these reads are the
+// cache misses that dominate SWAP* on long routes.
+void SwapStar::preprocessEverywhere(const MoveContext& c, const std::vector<int>& movers, int to) {
+  const std::vector<int>& nodes = c.solution().route(to);
+  const int gaps = static_cast<int>(nodes.size()) + 1;
+  gapLength_.resize(gaps);
+  for (int i = 0, a = 0; i < gaps; ++i) {
+    const int b = i + 1 < gaps ? nodes[i] : 0;
+    gapLength_[i] = c.d(a, b);
+    a = b;
+  }
+  for (int u : movers) {
+    BestThree& best = bestInsertion_[u];
+    best.fill({kInfinity, -1});
+    double toA = c.d(0, u);
+    for (int i = 0, a = 0; i < gaps; ++i) {
+      const int b = i + 1 < gaps ? nodes[i] : 0;
+      const double toB = c.d(u, b);
+      keepInsertion(best, toA + toB - gapLength_[i], a);
+      a = b;
+      toA = toB;
     }
   }
 }
@@ -146,7 +177,10 @@ double SwapStar::improve(MoveContext& c, int r1, int r2, const std::vector<char>
   preprocessInsertions(c, movers2_, r1, exact);
   const int l1 = s.routeLoad(r1), l2 = s.routeLoad(r2);
   const double basePenalty = c.penalty(l1) + c.penalty(l2);
-  auto removalGain = [&](int w) { return c.d(s.pred(w), s.succ(w)) - c.d(s.pred(w), w) - c.d(w, s.succ(w)); };
+  // Each mover's removal gain once: the exact SWAP* pairs every mover with every other.
+  for (const auto* movers : {&movers1_, &movers2_})
+    for (int w : *movers) removalGain_[w] = c.d(s.pred(w), s.succ(w)) - c.d(s.pred(w), w) - c.d(w, s.succ(w));
+  auto removalGain = [&](int w) { return removalGain_[w]; };
 
   double bestDelta = -kImprovement;
   int bestU = 0, bestV = 0;

@@ -47,6 +47,8 @@ class SwapStar {
   const std::pair<int, int>& sector(const MoveContext& context, int r);
   void collectMovers(const MoveContext& context, int r1, int r2, bool exact, const std::vector<char>* seeds);
   void preprocessInsertions(const MoveContext& context, const std::vector<int>& movers, int to, bool everywhere);
+  void preprocessEverywhere(const MoveContext& context, const std::vector<int>& movers, int to);
+  static void keepInsertion(BestThree& best, double cost, int after);
   Insertion bestInsertionWithout(const MoveContext& context, int u, int removed) const;
 
   const Instance* instance_;
@@ -62,6 +64,8 @@ class SwapStar {
   std::vector<std::int64_t> moverMark_;
   std::int64_t moverEpoch_ = 0;
   std::vector<BestThree> bestInsertion_;  // per customer, into the other route of the pair
+  std::vector<double> removalGain_;       // per mover of the pair: distance saved by taking it out
+  std::vector<double> gapLength_;         // per gap of the route being inserted into
 };
 
 }  // namespace ails::solver
