@@ -36,6 +36,7 @@ enum class RepairRule {
 enum class SwapStarRule {
   Nodes,       // AILS-II's: a customer changed since the last SWAP* phase with each of its varphi nearest,
                // or ExactShort's pairs where two routes have fewer pairs than that
+  Seeds,       // only a changed customer with each of its varphi nearest, however short the routes
   ExactShort,  // every pair of two routes; exact where L1 L2 <= varphi (L1 + L2), granular on longer routes
   Granular,    // every neighbour pair of two routes, granular everywhere
   Off,         // no SWAP*

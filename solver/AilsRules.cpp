@@ -48,9 +48,10 @@ const std::vector<RuleDescription>& ruleDescriptions() {
                "while excess remains (graded), above any distance at once (lexicographic), or graded from a start "
                "adapted every 100 repairs towards 15-25 % feasible first descents (adaptive, HGS-CVRP)",
                &AilsParams::repairWeight),
-      enumRule("swap-star", {"nodes", "exact-short", "granular", "off"},
+      enumRule("swap-star", {"nodes", "seeds", "exact-short", "granular", "off"},
                "SWAP* between two routes: the pairs of a customer changed since the last SWAP* phase and one of "
-               "its nearest (AILS-II), or all pairs where two routes have fewer; every pair, exact on short "
+               "its nearest (AILS-II), or all pairs where two routes have fewer; only the former (seeds); every pair, "
+               "exact on short "
                "routes and granular on long ones; every neighbour pair, granular everywhere; or not at all",
                &AilsParams::swapStar),
       enumRule("recreate", {"ails2", "sisr"},

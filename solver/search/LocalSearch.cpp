@@ -102,7 +102,7 @@ void LocalSearch::run(WorkingSolution& solution, Random& random) {
   for (;;) {
     collectCandidates(passStart, random);
     passStart = clock_;
-    if (swapStarRule_ == SwapStarRule::Nodes) addSwapStarSeeds(candidates_);
+    if (swapStarFromSeeds()) addSwapStarSeeds(candidates_);
     bool improved = false;
     for (int u : candidates_) improved |= improveNode(u);
     if (improved || (swapStarRule_ != SwapStarRule::Off && swapStarPhase())) continue;
@@ -359,7 +359,7 @@ bool LocalSearch::swapStarPhase() {
   swapStar_.beginPhase();
   const std::int64_t since = lastSwapStarPhase_;
   lastSwapStarPhase_ = clock_;
-  const bool fromSeeds = swapStarRule_ == SwapStarRule::Nodes;
+  const bool fromSeeds = swapStarFromSeeds();
   if (fromSeeds) {
     routeSeeds_.assign(s().numRoutes(), 0);
     for (int u : swapStarSeeds_)
@@ -368,6 +368,7 @@ bool LocalSearch::swapStarPhase() {
   auto changed = [&](int r) { return fromSeeds ? routeSeeds_[r] > 0 : routeStamp_[r] > since; };
   auto seedsFor = [&](int r1, int r2) -> const std::vector<char>* {
     if (!fromSeeds) return nullptr;
+    if (swapStarRule_ == SwapStarRule::Seeds) return &isSwapStarSeed_;
     const long long allPairs = static_cast<long long>(s().routeSize(r1)) * s().routeSize(r2);
     const long long seedPairs = static_cast<long long>(routeSeeds_[r1] + routeSeeds_[r2]) * varphi_;
     return allPairs <= seedPairs ? nullptr : &isSwapStarSeed_;

@@ -83,6 +83,9 @@ class LocalSearch {
   bool improveToRouteStarts(int u, std::int64_t lastTested);
   bool openRouteForExcess();
   bool swapStarPhase();
+  bool swapStarFromSeeds() const {
+    return swapStarRule_ == SwapStarRule::Nodes || swapStarRule_ == SwapStarRule::Seeds;
+  }
 
   const Instance* instance_;
   const NeighbourLists* neighbours_;

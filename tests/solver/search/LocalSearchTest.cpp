@@ -141,7 +141,8 @@ TEST_P(NodeScope, RepairsAndImprovesAroundTheChangedCustomers) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SwapStarPairs, NodeScope, ::testing::Values(SwapStarRule::ExactShort, SwapStarRule::Nodes));
+INSTANTIATE_TEST_SUITE_P(SwapStarPairs, NodeScope,
+                         ::testing::Values(SwapStarRule::ExactShort, SwapStarRule::Nodes, SwapStarRule::Seeds));
 
 }  // namespace
 }  // namespace ails::test
