@@ -50,9 +50,9 @@ const std::vector<RuleDescription>& ruleDescriptions() {
                &AilsParams::repairWeight),
       enumRule("swap-star", {"nodes", "seeds", "exact-short", "granular", "off"},
                "SWAP* between two routes: the pairs of a customer changed since the last SWAP* phase and one of "
-               "its nearest (AILS-II), or all pairs where two routes have fewer; only the former (seeds); every pair, "
-               "exact on short "
-               "routes and granular on long ones; every neighbour pair, granular everywhere; or not at all",
+               "its nearest (AILS-II), or all pairs where two routes have fewer; only the former (seeds); every "
+               "pair, exact on short routes and granular on long ones; every neighbour pair, granular everywhere; or "
+               "not at all",
                &AilsParams::swapStar),
       enumRule("recreate", {"ails2", "sisr"},
                "how ruined customers go back: AILS-II's random order and distance or cost insertion, or SISR's "

@@ -374,9 +374,9 @@ bool LocalSearch::swapStarPhase() {
     return allPairs <= seedPairs ? nullptr : &isSwapStarSeed_;
   };
   // The route pairs a changed route's customers (or seeds) link by a
-  // neighbour, each once whichever side linked it.
-  // Each changed route lists its partners once (marked with its own number +
-  // 1), so only pairs linked from both sides are sorted out as duplicates.
+  // neighbour, each once whichever side linked it. Each changed route lists
+  // its partners once (marked with its own number + 1), so the sort only has
+  // to drop the pairs linked from both sides.
   routePairs_.clear();
   pairMark_.assign(s().numRoutes(), 0);
   for (int r1 = 0; r1 < s().numRoutes(); ++r1) {

@@ -64,7 +64,7 @@ class SwapStar {
   std::vector<std::int64_t> moverMark_;
   std::int64_t moverEpoch_ = 0;
   std::vector<BestThree> bestInsertion_;  // per customer, into the other route of the pair
-  std::vector<double> removalGain_;       // per mover of the pair: distance saved by taking it out
+  std::vector<double> removalGain_;       // per mover of the pair: the distance change of taking it out
   std::vector<double> gapLength_;         // per gap of the route being inserted into
 };
 
