@@ -116,7 +116,7 @@ class LocalSearch {
   std::vector<int> reverseStart_, reverse_;      // who has v among its varphi nearest
   std::vector<std::pair<int, int>> routePairs_;  // SWAP*'s route pairs, first < second
   std::vector<int> pairMark_;                    // per route: 1 + the changed route that last listed it
-  // Under SwapStarRule::Nodes: the customers changed since the last SWAP* phase
+  // Under SwapStarRule::Nodes and Seeds: the customers changed since the last SWAP* phase
   // (the node passes' candidates), and per route how many it holds.
   std::vector<int> swapStarSeeds_;
   std::vector<char> isSwapStarSeed_;

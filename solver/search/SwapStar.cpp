@@ -180,7 +180,6 @@ double SwapStar::improve(MoveContext& c, int r1, int r2, const std::vector<char>
   // Each mover's removal gain once: the exact SWAP* pairs every mover with every other.
   for (const auto* movers : {&movers1_, &movers2_})
     for (int w : *movers) removalGain_[w] = c.d(s.pred(w), s.succ(w)) - c.d(s.pred(w), w) - c.d(w, s.succ(w));
-  auto removalGain = [&](int w) { return removalGain_[w]; };
 
   double bestDelta = -kImprovement;
   int bestU = 0, bestV = 0;
@@ -188,7 +187,7 @@ double SwapStar::improve(MoveContext& c, int r1, int r2, const std::vector<char>
   auto tryPair = [&](int u, int v) {
     const int qu = c.demand(u), qv = c.demand(v);
     const double pen = c.penalty(l1 - qu + qv) + c.penalty(l2 - qv + qu) - basePenalty;
-    const double partial = pen + removalGain(u) + removalGain(v);
+    const double partial = pen + removalGain_[u] + removalGain_[v];
     // Insertions cost at least zero where the triangle inequality holds; EXPLICIT and rounded
     // instances can break it, so this prunes a few improving pairs there (never a wrong delta).
     if (partial >= bestDelta) return;
@@ -223,7 +222,7 @@ double SwapStar::improve(MoveContext& c, int r1, int r2, const std::vector<char>
       const int q = c.demand(w);
       const Insertion& ins = bestInsertion_[w][0];
       if (ins.after < 0) continue;
-      const double delta = removalGain(w) + ins.cost + c.penalty(lf - q) + c.penalty(lt + q) - basePenalty;
+      const double delta = removalGain_[w] + ins.cost + c.penalty(lf - q) + c.penalty(lt + q) - basePenalty;
       if (delta < bestDelta) {
         bestDelta = delta;
         bestU = side ? 0 : w, bestV = side ? w : 0;

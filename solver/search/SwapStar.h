@@ -8,7 +8,7 @@
 // other route take part, inserted only next to those neighbours, and u and v
 // must be such neighbours themselves (as AILS-II's SWAP* restricts to the k
 // nearest). The pairs of routes worth trying are those whose polar sectors
-// around the depot overlap. Given seeds (SwapStarRule::Nodes), only the pairs
+// around the depot overlap. Given seeds (SwapStarRule::Nodes, Seeds), only the pairs
 // of a seed and one of its varphi nearest in the other route are tried, as
 // AILS-II tries SWAP* from its modified nodes.
 
