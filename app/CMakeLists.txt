@@ -19,6 +19,7 @@ target_link_libraries(ails_bench_harness PUBLIC ails_solver ails_stats PRIVATE n
 
 # The command lines: `ails` (solve, check-solution, bench, evolve) and `ails-dsl`.
 add_executable(ails
+  ArchivedInstances.cpp
   BenchCommand.cpp
   BenchReport.cpp
   CheckSolutionCommand.cpp

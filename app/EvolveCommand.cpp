@@ -1,5 +1,6 @@
 #include "app/EvolveCommand.h"
 
+#include "app/ArchivedInstances.h"
 #include "app/BestKnown.h"
 #include "app/EvolveReport.h"
 #include "app/InstancePaths.h"
@@ -83,23 +84,58 @@ std::string describeMpiRun(const evolve::mpi::CoordinatorStats& s) {
 }
 #endif
 
-// Resolves names, budgets and seed heuristics into the configuration the archive stores.
-evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
-  evolve::EvolveConfig c = a.config;
-  const std::string dir = a.instancesDir.empty() ? defaultInstancesDir() : a.instancesDir;
-  std::vector<std::string> names = a.instanceNames;
+std::string instancesDirOf(const EvolveArgs& a) {
+  return a.instancesDir.empty() ? defaultInstancesDir() : a.instancesDir;
+}
+
+// The named instances of `dir` with their best-known costs.
+std::vector<evolve::TrainingInstance> trainingInstances(std::vector<std::string> names, const std::string& dir) {
   if (names.empty()) names = findProtocol("TRAIN10")->instances;
+  std::vector<evolve::TrainingInstance> instances;
   for (const auto& name : names) {
     const std::string path = fs::absolute(findInstance(dir, name)).string();
     const std::string stem = fs::path(path).stem().string();
     const auto bks = lookUpBestKnown(path, stem);
     if (!bks) throw solver::InputError("instance " + stem + ": no best-known cost (bks.csv or .sol beside it)");
-    c.instances.push_back({stem, path, *bks});
+    instances.push_back({stem, path, *bks});
   }
+  return instances;
+}
+
+void setBudget(evolve::EvolveConfig& c, const EvolveArgs& a) {
   if (a.seconds > 0)
     c.budget = {0, a.seconds, c.budget.fuel};
   else
-    c.budget.iterations = a.iterations;
+    c.budget = {a.iterations, 0, c.budget.fuel};
+}
+
+// A replay takes the recorded answers; it may evaluate them otherwise (another
+// budget, other seeds or instances, another early stopping), but what shapes
+// the run and the requests stays as recorded.
+void applyReplayOverrides(evolve::EvolveConfig& c, const EvolveArgs& a, const CLI::App& cmd) {
+  for (const char* fixed : {"--population", "--generations", "--offspring-per-operator", "--operators",
+                            "--parents-shown", "--parent-selection", "--diversity-slots", "--seed-heuristic", "--seed",
+                            "--llm-url", "--llm-model", "--llm-temperature", "--llm-max-tokens", "--llm-grammar",
+                            "--repair-turns", "--prescreen-votes", "--prescreen-audit"})
+    if (cmd.count(fixed) > 0)
+      throw solver::InputError(std::string("--replay keeps the recorded run's ") + fixed +
+                               "; only the evaluation can change (--instance, --seeds, --iterations, --time, --fuel, "
+                               "--backend and the early-stop options)");
+  if (cmd.count("--instance") > 0) c.instances = trainingInstances(a.instanceNames, instancesDirOf(a));
+  if (cmd.count("--seeds") > 0) c.seeds = a.config.seeds;
+  if (cmd.count("--iterations") > 0 || cmd.count("--time") > 0) setBudget(c, a);
+  if (cmd.count("--fuel") > 0) c.budget.fuel = a.config.budget.fuel;
+  if (cmd.count("--backend") > 0)
+    c.backend = a.backend == "jit" ? loader::defaultBackend() : loader::Backend::Interpreter;
+  if (cmd.count("--no-early-stop") > 0) c.earlyStop = false;
+  if (cmd.count("--early-stop-floor") > 0) c.earlyStopFloor = a.config.earlyStopFloor;
+}
+
+// Resolves names, budgets and seed heuristics into the configuration the archive stores.
+evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
+  evolve::EvolveConfig c = a.config;
+  c.instances = trainingInstances(a.instanceNames, instancesDirOf(a));
+  setBudget(c, a);
   c.earlyStop = !a.noEarlyStop;
   if (a.seedHeuristics.empty()) {
     for (const auto& s : evolve::builtinSeeds()) {
@@ -141,7 +177,8 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
                 "ignored, except a larger --generations)");
   cmd->add_option("--replay", c.replayFrom,
                   "Repeat the run recorded in this archive with its configuration, taking the LLM's answers from it "
-                  "(no LLM needed); writes a new --archive");
+                  "(no LLM needed); writes a new --archive. --instance, --seeds, --iterations, --time, --fuel, "
+                  "--backend and the early-stop options given with it change how the answers are evaluated");
   cmd->add_option("--population", c.populationSize, "Population size")
       ->capture_default_str()
       ->check(CLI::Range(2, 1000));
@@ -256,7 +293,7 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   return {cmd, report, exportBest};
 }
 
-int runEvolve(EvolveArgs& a) {
+int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
 #ifndef AILS_HAVE_MPI
   // Every rank would run its own evolution into the same archive.
   for (const char* size : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
@@ -265,27 +302,31 @@ int runEvolve(EvolveArgs& a) {
 #endif
   std::optional<evolve::Archive> archive;
   evolve::EvolveConfig config;
+  const std::string instancesDir = instancesDirOf(a);
   if (a.resume) {
     archive.emplace(evolve::Archive::open(a.archive));
     config = evolve::configFromJson(archive->config());
+    resolveInstances(config, instancesDir);
     // More generations extend a run; everything else stays as recorded.
     if (a.generationsGiven && a.config.generations != config.generations) {
       if (a.config.generations < config.generations)
         throw solver::InputError("--resume: the run has " + std::to_string(config.generations) +
                                  " generations; --generations can only extend it");
       config.generations = a.config.generations;
-      archive->replaceConfig(evolve::toJson(config));
+      archive->replaceConfig(evolve::toJson(forArchive(config, instancesDir)));
     }
   } else if (!a.config.replayFrom.empty()) {
     const evolve::Archive recorded = evolve::Archive::open(a.config.replayFrom);
     config = evolve::configFromJson(recorded.config());
+    applyReplayOverrides(config, a, cmd);
+    resolveInstances(config, instancesDir);
     config.replayFrom = a.config.replayFrom;
-    archive.emplace(evolve::Archive::create(a.archive, evolve::toJson(config)));
+    archive.emplace(evolve::Archive::create(a.archive, evolve::toJson(forArchive(config, instancesDir))));
   } else {
     config = buildConfig(a);
     if (config.prescreenVotes > 0 && config.llm.baseUrl.empty())
       throw solver::InputError("--prescreen-votes needs an LLM (--llm-url)");
-    archive.emplace(evolve::Archive::create(a.archive, evolve::toJson(config)));
+    archive.emplace(evolve::Archive::create(a.archive, evolve::toJson(forArchive(config, instancesDir))));
   }
   std::unique_ptr<evolve::Generator> generator;
   std::unique_ptr<evolve::LlmGenerator> llm;

@@ -40,7 +40,8 @@ struct EvolveCommands {
 };
 
 EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& args);
-int runEvolve(EvolveArgs& args);
+// `cmd` is the parsed `evolve` command: which options were given.
+int runEvolve(EvolveArgs& args, const CLI::App& cmd);
 int runEvolveReport(const EvolveArgs& args);
 int runEvolveExport(const EvolveArgs& args);
 

@@ -49,8 +49,9 @@ expect_ok(${DSL} check ${exported})
 list(GET exported 0 first)
 expect_ok(${AILS} solve ${DIR}/X-n101-k25.vrp --iterations 50 --ruin ${first} -q --json)
 
-# A finished run resumes to nothing new.
-expect_ok(${AILS} evolve --archive ${ARCHIVE} --resume --quiet)
+# A finished run resumes to nothing new (the archive names its instances
+# relative to the instances folder, which is given again).
+expect_ok(${AILS} evolve --archive ${ARCHIVE} --resume --instances-dir ${DIR} --quiet)
 if(NOT out MATCHES "8 candidates: ")
   message(FATAL_ERROR "resume changed the run: ${out}")
 endif()
@@ -72,7 +73,7 @@ set(REPLAY ${WORK}/cli-replay.sqlite)
 file(REMOVE ${REPLAY} ${REPLAY}-wal ${REPLAY}-shm)
 expect_ok(${AILS} evolve report ${ARCHIVE})
 set(original "${out}")
-expect_ok(${AILS} evolve --replay ${ARCHIVE} --archive ${REPLAY} --quiet)
+expect_ok(${AILS} evolve --replay ${ARCHIVE} --archive ${REPLAY} --instances-dir ${DIR} --quiet)
 expect_ok(${AILS} evolve report ${REPLAY})
 string(REGEX REPLACE "archive: [^\n]*\n" "" original "${original}")
 string(REGEX REPLACE "archive: [^\n]*\n" "" replayed "${out}")
@@ -83,9 +84,36 @@ if(NOT original STREQUAL replayed)
 endif()
 
 # --resume with more generations extends a finished run; fewer is refused.
-expect_ok(${AILS} evolve --archive ${REPLAY} --resume --generations 2 --quiet)
+expect_ok(${AILS} evolve --archive ${REPLAY} --resume --instances-dir ${DIR} --generations 2 --quiet)
 expect_ok(${AILS} evolve report ${REPLAY})
 if(NOT out MATCHES "\n\\| 2 \\| [1-4] \\|")
   message(FATAL_ERROR "the extended run has no generation 2: ${out}")
 endif()
-expect_error("can only extend it" ${AILS} evolve --archive ${REPLAY} --resume --generations 1)
+expect_error("can only extend it" ${AILS} evolve --archive ${REPLAY} --resume --instances-dir ${DIR} --generations 1)
+
+# The archive names its instances relative to --instances-dir, so that a copy
+# of the instances elsewhere (here: another folder) replays it.
+execute_process(COMMAND sqlite3 ${ARCHIVE} "select value from meta where key = 'config'" OUTPUT_VARIABLE stored)
+if(NOT stored MATCHES "\"path\": \"X-n101-k25.vrp\"")
+  message(FATAL_ERROR "the archive names its instance by a path of this machine: ${stored}")
+endif()
+file(REMOVE_RECURSE ${WORK}/moved-instances)
+file(COPY ${DIR}/X-n101-k25.vrp ${DIR}/bks.csv DESTINATION ${WORK}/moved-instances)
+
+# A replay may evaluate the recorded answers otherwise, and only that.
+set(OVERRIDE ${WORK}/cli-replay-override.sqlite)
+file(REMOVE ${OVERRIDE} ${OVERRIDE}-wal ${OVERRIDE}-shm)
+expect_ok(${AILS} evolve --replay ${ARCHIVE} --archive ${OVERRIDE} --instances-dir ${WORK}/moved-instances --seeds 5
+          --iterations 30 --no-early-stop --quiet)
+execute_process(COMMAND sqlite3 ${OVERRIDE} "select value from meta where key = 'config'" OUTPUT_VARIABLE stored)
+foreach(part "\"seeds\": \\[\n *5\n *\\]" "\"iterations\": 30," "\"early_stop\": false" "\"population_size\": 4")
+  if(NOT stored MATCHES "${part}")
+    message(FATAL_ERROR "the replay's configuration lacks '${part}': ${stored}")
+  endif()
+endforeach()
+execute_process(COMMAND sqlite3 ${OVERRIDE} "select count(*) from evaluations where seed != 5" OUTPUT_VARIABLE other)
+if(NOT other EQUAL 0)
+  message(FATAL_ERROR "the replay ran seeds it was not given")
+endif()
+file(REMOVE ${OVERRIDE} ${OVERRIDE}-wal ${OVERRIDE}-shm)
+expect_error("keeps the recorded run's --population" ${AILS} evolve --replay ${ARCHIVE} --archive ${OVERRIDE} --population 6)

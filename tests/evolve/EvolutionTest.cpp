@@ -191,7 +191,9 @@ TEST(Evolution, ResumesAfterKill9WithNothingLost) {
   const auto candidatesBefore = Archive::open(path).candidates();
   ASSERT_FALSE(Archive::open(path).population(2));
 
-  ASSERT_EQ(waitFor(spawn({AILS_BINARY, "evolve", "--resume", "--archive", path, "--quiet"})), 0);
+  ASSERT_EQ(waitFor(spawn({AILS_BINARY, "evolve", "--resume", "--archive", path, "--instances-dir", AILS_INSTANCES_DIR,
+                           "--quiet"})),
+            0);
   const Archive resumed = Archive::open(path);
   EXPECT_EQ(fingerprint(resumed), fingerprint(Archive::open(referencePath)));
   expectKeptAsTheyWere(before, resumed.allEvaluations(), Archive::open(referencePath).allEvaluations());

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 
@@ -27,7 +28,7 @@ std::string chatReply(const std::string& content, int promptTokens, int completi
       .dump();
 }
 
-LoopbackServer::LoopbackServer() {
+LoopbackServer::LoopbackServer(int port) {
   listener_ = ::socket(AF_INET, SOCK_STREAM, 0);
   if (listener_ < 0) throw std::runtime_error("socket");
   const int yes = 1;
@@ -35,9 +36,9 @@ LoopbackServer::LoopbackServer() {
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = 0;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
   if (::bind(listener_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(listener_, 16) != 0)
-    throw std::runtime_error("bind/listen on 127.0.0.1");
+    throw std::runtime_error("bind/listen on 127.0.0.1:" + std::to_string(port));
   socklen_t length = sizeof address;
   ::getsockname(listener_, reinterpret_cast<sockaddr*>(&address), &length);
   port_ = ntohs(address.sin_port);
@@ -109,16 +110,20 @@ void LoopbackServer::handle(int client) {
   }
   if (headEnd == std::string::npos) return;
   CannedResponse response{500, R"({"error":"no scripted response left"})", {}, 0};
+  const std::string body = data.substr(headEnd + 4, wanted);
+  std::function<CannedResponse(const std::string&)> responder;
   {
     std::lock_guard lock(mutex_);
-    received_.push_back(data.substr(headEnd + 4, wanted));
+    received_.push_back(body);
     if (!script_.empty()) {
       response = script_.front();
       script_.pop_front();
-    } else if (responder_) {
-      response = responder_(received_.back());
+    } else {
+      responder = responder_;
     }
   }
+  // Outside the lock: a responder may take minutes (a file answered by hand).
+  if (responder) response = responder(body);
   if (response.delayMs > 0) std::this_thread::sleep_for(std::chrono::milliseconds(response.delayMs));
   std::string reply = "HTTP/1.1 " + std::to_string(response.status) + " Scripted\r\nContent-Type: application/json\r\n";
   for (const auto& h : response.headers) reply += h + "\r\n";

@@ -1,6 +1,6 @@
 #pragma once
-// A real HTTP/1.1 server on 127.0.0.1 (an ephemeral port) for the LLM client
-// tests: it answers each request with the next scripted response (status,
+// A real HTTP/1.1 server on 127.0.0.1 (an ephemeral port unless given) for
+// the LLM client tests and the file-backed server: it answers each request with the next scripted response (status,
 // headers, body, delay) and records what it received. A thread per
 // connection, "Connection: close"; it stops when destroyed.
 
@@ -26,7 +26,7 @@ std::string chatReply(const std::string& content, int promptTokens = 10, int com
 
 class LoopbackServer {
  public:
-  LoopbackServer();
+  explicit LoopbackServer(int port = 0);  // 0: an ephemeral port
   ~LoopbackServer();
 
   void enqueue(CannedResponse response);

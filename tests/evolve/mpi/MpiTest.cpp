@@ -97,7 +97,9 @@ TEST(Mpi, WithoutRecoveryAKilledEvaluatorEndsTheJobAndResumeLosesNothing) {
   ASSERT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "mpirun went on without the killed rank";
   ASSERT_FALSE(Archive::open(path).population(2)) << "the run ended before the kill";
   const auto before = Archive::open(path).allEvaluations();
-  ASSERT_EQ(waitFor(spawn({AILS_BINARY, "evolve", "--resume", "--archive", path, "--quiet"})), 0);
+  ASSERT_EQ(waitFor(spawn({AILS_BINARY, "evolve", "--resume", "--archive", path, "--instances-dir", AILS_INSTANCES_DIR,
+                           "--quiet"})),
+            0);
   const Archive resumed = Archive::open(path);
   EXPECT_EQ(fingerprint(resumed), fingerprint(Archive::open(reference())));
   expectKeptAsTheyWere(before, resumed.allEvaluations(), Archive::open(reference()).allEvaluations());
