@@ -21,6 +21,7 @@ target_link_libraries(ails_bench_harness PUBLIC ails_solver ails_stats PRIVATE n
 add_executable(ails
   ArchivedInstances.cpp
   BenchCommand.cpp
+  EarlyStopReport.cpp
   BenchReport.cpp
   CheckSolutionCommand.cpp
   EvolveCommand.cpp

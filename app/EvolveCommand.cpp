@@ -2,6 +2,7 @@
 
 #include "app/ArchivedInstances.h"
 #include "app/BestKnown.h"
+#include "app/EarlyStopReport.h"
 #include "app/EvolveReport.h"
 #include "app/InstancePaths.h"
 #include "app/ProgressLine.h"
@@ -128,6 +129,9 @@ void applyReplayOverrides(evolve::EvolveConfig& c, const EvolveArgs& a, const CL
   if (cmd.count("--backend") > 0)
     c.backend = a.backend == "jit" ? loader::defaultBackend() : loader::Backend::Interpreter;
   if (cmd.count("--no-early-stop") > 0) c.earlyStop = false;
+  if (cmd.count("--early-stop-rule") > 0) c.earlyStopRule = *evolve::earlyStopRuleNamed(a.earlyStopRule);
+  if (cmd.count("--early-stop-min-runs") > 0) c.earlyStopMinRuns = a.config.earlyStopMinRuns;
+  if (cmd.count("--early-stop-z") > 0) c.earlyStopZ = a.config.earlyStopZ;
   if (cmd.count("--early-stop-floor") > 0) c.earlyStopFloor = a.config.earlyStopFloor;
 }
 
@@ -137,6 +141,7 @@ evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
   c.instances = trainingInstances(a.instanceNames, instancesDirOf(a));
   setBudget(c, a);
   c.earlyStop = !a.noEarlyStop;
+  c.earlyStopRule = *evolve::earlyStopRuleNamed(a.earlyStopRule);
   if (a.seedHeuristics.empty()) {
     for (const auto& s : evolve::builtinSeeds()) {
       c.seedNames.push_back(s.name);
@@ -224,9 +229,21 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       ->capture_default_str()
       ->check(CLI::IsMember({"jit", "interp"}));
   cmd->add_flag("--no-early-stop", a.noEarlyStop, "Evaluate every candidate on every run");
+  cmd->add_option("--early-stop-rule", a.earlyStopRule,
+                  "paired-test: stop a candidate once it is worse than the population's worst member on the same runs "
+                  "by more than --early-stop-z standard errors of the differences; paper: the paper's random stop")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"paired-test", "paper"}));
+  cmd->add_option("--early-stop-min-runs", c.earlyStopMinRuns, "paired-test: runs before the first check")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
+  cmd->add_option("--early-stop-z", c.earlyStopZ,
+                  "paired-test: standard errors by which the mean difference must exceed 0 to stop")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--early-stop-floor", c.earlyStopFloor,
-                  "The paper's p: runs worse on average than the worst member's stop the evaluation with probability "
-                  "in [p, p + 0.1]")
+                  "paper: runs worse on average than the worst member's stop the evaluation with probability in [p, p "
+                  "+ 0.1]; this is p")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--seed-heuristic", a.seedHeuristics,
@@ -286,6 +303,8 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       cmd->add_subcommand("report", "Per-generation fitness, operator rates, tokens, CPU time, pre-screen precision");
   report->add_option("archive", a.target, "The run's archive")->required();
   report->add_option("--svg", a.svg, "Write the convergence plot (fitness vs samples) here");
+  report->add_flag("--early-stop-sweep", a.earlyStopSweep,
+                   "For a run evaluated in full: the false-stop rate and saving of a grid of early-stop rules");
   CLI::App* exportBest = cmd->add_subcommand("export", "Write the best evaluated heuristics as .rh files");
   exportBest->add_option("archive", a.target, "The run's archive")->required();
   exportBest->add_option("--top,-k", a.top, "How many")->capture_default_str()->check(CLI::Range(1, 10000));
@@ -377,7 +396,7 @@ int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
 
 int runEvolveReport(const EvolveArgs& a) {
   const evolve::Archive archive = evolve::Archive::open(a.target);
-  std::cout << evolutionReport(archive);
+  std::cout << evolutionReport(archive) << earlyStopSection(archive, a.earlyStopSweep);
   if (!a.svg.empty()) {
     writeEvolutionSvg(archive, a.svg);
     std::cout << "convergence plot: " << a.svg << '\n';

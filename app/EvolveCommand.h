@@ -24,11 +24,13 @@ struct EvolveArgs {
   int jobs = 0;
   double mpiTimeout = 60;
   bool noEarlyStop = false;
+  std::string earlyStopRule = "paired-test";
   std::string backend = "jit";
   bool quiet = false;
   // report / export
   std::string target;
   std::string svg;
+  bool earlyStopSweep = false;
   int top = 3;
   std::string outDir = ".";
 };

@@ -15,6 +15,7 @@ add_library(ails_evolve STATIC
   Archive.cpp
   AstTools.cpp
   CandidateJudge.cpp
+  StopRuleSimulation.cpp
   CandidateRecord.cpp
   Evaluator.cpp
   EvolveConfig.cpp

@@ -1,7 +1,9 @@
 #include "evolve/CandidateJudge.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace ails::evolve {
 
@@ -34,7 +36,7 @@ double CandidateJudge::unusedCpuSeconds() const {
 
 void CandidateJudge::decide(int job) {
   const EvolveConfig& config = context_.config;
-  const int jobs = static_cast<int>(context_.training.jobs().size());
+  const int jobs = context_.jobs;
   const int seeds = static_cast<int>(config.seeds.size());
   const EvaluationRecord& run = runs_.at(job);
   const JobResult& r = run.result;
@@ -63,36 +65,64 @@ void CandidateJudge::decide(int job) {
       return;
     }
   }
-  // The paper's early stopping: once the runs so far are worse on average
-  // than the worst member's same runs, the evaluation ends with probability
-  // min(p + 0.1, max(p, excess)), the excess in gap points. The first check
-  // comes after the first instance's seeds, so that one unlucky run does
-  // not decide.
-  const auto& worstRuns = context_.worstRuns;
-  if (context_.worst && config.earlyStop && done < jobs && done >= seeds &&
-      done <= static_cast<int>(worstRuns.size())) {
-    double worstSum = 0;
-    for (int k = 0; k < done; ++k) worstSum += worstRuns[k].result.gap;
-    const double excess = (sum_ - worstSum) / done;
-    if (excess > 0) {
-      const double p = std::min(config.earlyStopFloor + 0.1, std::max(config.earlyStopFloor, excess));
-      if (stopDraws_.uniform() < p) {
-        candidate_.status = CandidateStatus::EarlyStopped;
-        char text[200];
-        std::snprintf(text, sizeof text,
-                      "stopped after %d of %d runs: mean gap %.3f%%, worst member #%lld had %.3f%% on them", done, jobs,
-                      sum_ / done, context_.worst->id, worstSum / done);
-        candidate_.diagnostics = text;
-        settled_ = true;
-        return;
-      }
-    }
+  std::string why;
+  if (context_.worst && config.earlyStop && done < jobs && done <= static_cast<int>(context_.worstRuns.size()) &&
+      stopsEarly(done, why)) {
+    candidate_.status = CandidateStatus::EarlyStopped;
+    candidate_.diagnostics = why;
+    settled_ = true;
+    return;
   }
   if (done == jobs) {
     candidate_.fitness = sum_ / static_cast<double>(jobs);
     candidate_.status = CandidateStatus::Evaluated;
     settled_ = true;
   }
+}
+
+bool CandidateJudge::stopsEarly(int done, std::string& why) {
+  const EvolveConfig& config = context_.config;
+  const auto& worstRuns = context_.worstRuns;
+  double worstSum = 0;
+  for (int k = 0; k < done; ++k) worstSum += worstRuns[k].result.gap;
+  char text[260];
+  if (config.earlyStopRule == EarlyStopRule::Paper) {
+    const double excess = (sum_ - worstSum) / done;
+    // The first check comes after the first instance's seeds, so that one unlucky run does not decide.
+    if (done < static_cast<int>(config.seeds.size()) || excess <= 0) return false;
+    const double p = std::min(config.earlyStopFloor + 0.1, std::max(config.earlyStopFloor, excess));
+    if (stopDraws_.uniform() >= p) return false;
+    std::snprintf(text, sizeof text,
+                  "stopped after %d of %d runs: mean gap %.3f%%, worst member #%lld had %.3f%% on them", done,
+                  context_.jobs, sum_ / done, context_.worst->id, worstSum / done);
+  } else {
+    // Decided at instance boundaries, on the differences of the instances' mean gaps (runs of
+    // one instance are alike, so they are one observation). The remaining instances are
+    // predicted from the ones seen: their sum has mean (M - m) e and variance
+    // (M - m) s^2 (1 + (M - m) / m), the estimate's own uncertainty included.
+    const int seeds = static_cast<int>(config.seeds.size());
+    const int instances = context_.jobs / seeds, seen = done / seeds;
+    if (done % seeds != 0 || seen < 2 || done < config.earlyStopMinRuns) return false;
+    std::vector<double> differences(seen, 0.0);
+    for (int k = 0; k < done; ++k) differences[k / seeds] += (runs_.at(k).result.gap - worstRuns[k].result.gap) / seeds;
+    double sum = 0;
+    for (double e : differences) sum += e;
+    const double mean = sum / seen;
+    double squares = 0;
+    for (double e : differences) squares += (e - mean) * (e - mean);
+    const int left = instances - seen;
+    const double spread = std::sqrt(squares / (seen - 1) * left * (1.0 + static_cast<double>(left) / seen));
+    const double predicted = (sum + left * mean) / instances;  // final mean difference
+    const double optimistic = predicted - config.earlyStopZ * spread / instances;
+    if (optimistic <= 0) return false;
+    std::snprintf(text, sizeof text,
+                  "stopped after %d of %d runs: mean gap %.3f%%, worst member #%lld had %.3f%% on them; predicted "
+                  "final mean %.3f points worse, at least %.3f (z = %.1f)",
+                  done, context_.jobs, sum_ / done, context_.worst->id, worstSum / done, predicted, optimistic,
+                  config.earlyStopZ);
+  }
+  why = text;
+  return true;
 }
 
 }  // namespace ails::evolve

@@ -6,6 +6,15 @@
 // made ahead of the verdict wait until the runs before them are in, so the
 // verdict and the runs it used are the same on one thread, many threads or
 // many ranks.
+//
+// Early stopping compares the runs so far with the population's worst
+// member's same runs (same instances, same seeds), under one of two rules:
+//  - paired-test (the default): after at least `earlyStopMinRuns` runs, stop
+//    when the mean paired difference exceeds `earlyStopZ` standard errors of
+//    the differences: a one-sided test that the candidate is worse on these
+//    runs, so that a stop is beyond the runs' noise;
+//  - paper: after the first instance's seeds, once the mean is worse, stop
+//    with probability min(p + 0.1, max(p, excess)), the excess in gap points.
 
 #include "evolve/Archive.h"
 #include "evolve/EvolveConfig.h"
@@ -24,7 +33,7 @@ std::string trajectoryKey(const std::vector<const JobResult*>& runs);
 
 struct JudgeContext {
   const EvolveConfig& config;
-  const TrainingSet& training;
+  int jobs;                                        // runs of a full evaluation
   const CandidateRecord* worst;                    // the population's worst member, if any
   const std::vector<EvaluationRecord>& worstRuns;  // its runs, in job order
   const Trajectories& earlier;
@@ -47,6 +56,8 @@ class CandidateJudge {
 
  private:
   void decide(int job);  // applies run `job`, the next in order
+  // Whether the early-stop rule ends the evaluation after `done` runs; fills `why`.
+  bool stopsEarly(int done, std::string& why);
 
   CandidateRecord candidate_;
   JudgeContext context_;

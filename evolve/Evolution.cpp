@@ -60,6 +60,10 @@ void parallelFor(int count, int threads, Work work) {
 
 }  // namespace
 
+std::uint64_t earlyStopSeed(std::uint64_t runSeed, int generation, int slot) {
+  return streamSeed(runSeed, generation, slot, kEarlyStop);
+}
+
 std::string identityOf(const dsl::CheckedProgram& program) { return dsl::format(program.program, "h"); }
 
 Evolution::Evolution(Archive& archive, EvolveConfig config, Generator& generator, Prescreener* prescreener, int workers,
@@ -243,7 +247,8 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
   const std::vector<EvaluationRecord> worstRuns =
       worst ? archive_.evaluations(worst->record.id) : std::vector<EvaluationRecord>{};
   const Trajectories earlier = earlierTrajectories(generation);
-  const JudgeContext context{config_, *training_, worst ? &worst->record : nullptr, worstRuns, earlier};
+  const JudgeContext context{config_, static_cast<int>(training_->jobs().size()), worst ? &worst->record : nullptr,
+                             worstRuns, earlier};
   RunQueue queue(*training_);
   int done = 0;
   int pending = 0;
@@ -253,7 +258,7 @@ void Evolution::evaluate(int generation, const std::vector<Member>& population, 
       ++done;
       continue;
     }
-    CandidateJudge judge(c, context, streamSeed(config_.seed, c.generation, c.slot, kEarlyStop));
+    CandidateJudge judge(c, context, earlyStopSeed(config_.seed, c.generation, c.slot));
     for (const auto& run : archive_.evaluations(c.id)) judge.add(run);
     if (judge.settled()) {  // killed between its last run and its verdict
       archive_.settleCandidate(judge.record(), judge.used());

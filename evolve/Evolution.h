@@ -107,6 +107,9 @@ class Evolution {
   std::atomic<bool> stop_{false};
 };
 
+// The seed of the early-stop draws of the candidate in (generation, slot) of the run seeded `runSeed`.
+std::uint64_t earlyStopSeed(std::uint64_t runSeed, int generation, int slot);
+
 // The identity of a heuristic: its canonical text under a fixed name.
 std::string identityOf(const dsl::CheckedProgram& program);
 

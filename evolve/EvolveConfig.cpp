@@ -7,6 +7,14 @@
 namespace ails::evolve {
 using nlohmann::json;
 
+const char* earlyStopRuleName(EarlyStopRule rule) { return rule == EarlyStopRule::Paper ? "paper" : "paired-test"; }
+
+std::optional<EarlyStopRule> earlyStopRuleNamed(std::string_view name) {
+  if (name == "paper") return EarlyStopRule::Paper;
+  if (name == "paired-test") return EarlyStopRule::PairedTest;
+  return std::nullopt;
+}
+
 std::string toJson(const EvolveConfig& c) {
   json instances = json::array();
   for (const auto& i : c.instances) instances.push_back({{"name", i.name}, {"path", i.path}, {"bks", i.bestKnown}});
@@ -24,6 +32,9 @@ std::string toJson(const EvolveConfig& c) {
             {"seconds", c.budget.seconds},
             {"fuel", c.budget.fuel},
             {"early_stop", c.earlyStop},
+            {"early_stop_rule", earlyStopRuleName(c.earlyStopRule)},
+            {"early_stop_min_runs", c.earlyStopMinRuns},
+            {"early_stop_z", c.earlyStopZ},
             {"early_stop_floor", c.earlyStopFloor},
             {"prescreen_votes", c.prescreenVotes},
             {"prescreen_audit", c.prescreenAudit},
@@ -63,6 +74,14 @@ EvolveConfig configFromJson(const std::string& text) {
     c.budget = {j.at("iterations"), j.at("seconds"), j.at("fuel")};
     c.earlyStop = j.at("early_stop");
     c.earlyStopFloor = j.at("early_stop_floor");
+    // Archives from before the paired test used the paper's rule.
+    const std::string rule = j.value("early_stop_rule", "paper");
+    const std::optional<EarlyStopRule> namedRule = earlyStopRuleNamed(rule);
+    if (!namedRule)
+      throw solver::InputError("the archive's early-stop rule '" + rule + "' is neither paired-test nor paper");
+    c.earlyStopRule = *namedRule;
+    c.earlyStopMinRuns = j.value("early_stop_min_runs", c.earlyStopMinRuns);
+    c.earlyStopZ = j.value("early_stop_z", c.earlyStopZ);
     c.prescreenVotes = j.at("prescreen_votes");
     c.prescreenAudit = j.at("prescreen_audit");
     c.seed = j.at("seed");

@@ -7,10 +7,17 @@
 #include "loader/Backend.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ails::evolve {
+
+// How a candidate's evaluation ends early (CandidateJudge.h says how each decides).
+enum class EarlyStopRule { PairedTest, Paper };
+const char* earlyStopRuleName(EarlyStopRule rule);  // "paired-test", "paper"
+std::optional<EarlyStopRule> earlyStopRuleNamed(std::string_view name);
 
 struct LlmSettings {
   std::string baseUrl;  // e.g. http://127.0.0.1:8080/v1 ; empty: offline generator
@@ -38,7 +45,10 @@ struct EvolveConfig {
   std::vector<std::uint64_t> seeds{1, 2};
   EvaluationBudget budget{1000, 0, 5'000'000};
   bool earlyStop = true;
-  double earlyStopFloor = 0.5;   // the paper's p: stop with probability in [p, p + 0.1]
+  EarlyStopRule earlyStopRule = EarlyStopRule::PairedTest;
+  int earlyStopMinRuns = 6;      // paired-test: runs before the first check
+  double earlyStopZ = 2.0;       // paired-test: stop when worse by more than z standard errors
+  double earlyStopFloor = 0.5;   // paper: stop with probability in [p, p + 0.1]
   int prescreenVotes = 0;        // Vote-n; 0 is off
   double prescreenAudit = 0.25;  // share of "no" votes evaluated anyway, to measure precision
   std::uint64_t seed = 1;

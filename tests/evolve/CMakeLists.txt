@@ -16,6 +16,7 @@ add_executable(evolve_tests
   ProgramCacheTest.cpp
   PromptsTest.cpp
   RunQueueTest.cpp
+  StopRuleSimulationTest.cpp
 )
 target_link_libraries(evolve_tests PRIVATE ails_evolve_test_support ails_dsl_test_support nlohmann_json::nlohmann_json
                                            GTest::gtest_main)

@@ -108,9 +108,11 @@ TEST(CandidateJudge, TrajectoryKeysTellSearchesApartByCostAndIterationOfTheBest)
   EXPECT_NE(trajectoryKey({&a, &a}), trajectoryKey({&a, &otherIteration}));
 }
 
-// With the floor at 1 the stopping probability min(p + 0.1, max(p, excess)) is at least 1: every check stops.
+// The paper's rule: with the floor at 1 the stopping probability min(p + 0.1, max(p, excess)) is at least 1: every
+// check stops.
 TEST(CandidateJudge, StopsEarlyAfterTheFirstInstanceWhenWorseThanTheWorstMember) {
   JudgeSetting setting;
+  setting.config.earlyStopRule = EarlyStopRule::Paper;
   setting.config.earlyStopFloor = 1.0;
   setting.setWorst({1.0, 1.0, 1.0, 1.0});
   CandidateJudge judge = setting.judge(1);
@@ -131,6 +133,7 @@ TEST(CandidateJudge, StopsEarlyAfterTheFirstInstanceWhenWorseThanTheWorstMember)
 
 TEST(CandidateJudge, DoesNotStopACandidateAsGoodAsTheWorstMemberOrWithEarlyStoppingOff) {
   JudgeSetting setting;
+  setting.config.earlyStopRule = EarlyStopRule::Paper;
   setting.config.earlyStopFloor = 1.0;
   setting.setWorst({1.0, 1.0, 1.0, 1.0});
   CandidateJudge asGood = setting.judge(1);
@@ -145,6 +148,7 @@ TEST(CandidateJudge, DoesNotStopACandidateAsGoodAsTheWorstMemberOrWithEarlyStopp
 
 TEST(CandidateJudge, TheLastRunGivesAFitnessNotAStop) {
   JudgeSetting setting;
+  setting.config.earlyStopRule = EarlyStopRule::Paper;
   setting.config.earlyStopFloor = 1.0;
   setting.setWorst({1.0, 1.0, 1.0, 1.0});
   CandidateJudge judge = setting.judge(1);
@@ -170,11 +174,72 @@ double shareStopped(JudgeSetting& setting, double gap) {
 
 TEST(CandidateJudge, StopsWithTheProbabilityOfThePaper) {
   JudgeSetting setting;
+  setting.config.earlyStopRule = EarlyStopRule::Paper;
   setting.setWorst({1.0, 1.0, 1.0, 1.0});                // floor p = 0.5 by default
   EXPECT_NEAR(shareStopped(setting, 1.2), 0.5, 0.03);    // excess 0.2: p
   EXPECT_NEAR(shareStopped(setting, 1.55), 0.55, 0.03);  // excess 0.55
   EXPECT_NEAR(shareStopped(setting, 6.0), 0.6, 0.03);    // excess 5: at most p + 0.1
   EXPECT_EQ(shareStopped(setting, 6.0), shareStopped(setting, 6.0)) << "the draws depend on the seed alone";
+}
+
+// The paired test with one seed, so that each of the 4 runs is an instance (2 seen at least).
+JudgeSetting& pairedTestSetting(JudgeSetting& setting, const std::vector<double>& worst, double z, int minRuns) {
+  setting.config.seeds = {1};
+  setting.config.earlyStopRule = EarlyStopRule::PairedTest;
+  setting.config.earlyStopMinRuns = minRuns;
+  setting.config.earlyStopZ = z;
+  setting.setWorst(worst);
+  return setting;
+}
+
+CandidateStatus pairedTestVerdict(const std::vector<double>& worst, const std::vector<double>& gaps, double z = 2.0,
+                                  int minRuns = 2) {
+  JudgeSetting setting;
+  pairedTestSetting(setting, worst, z, minRuns);
+  CandidateJudge judge = setting.judge(1);
+  for (int job = 0; job < static_cast<int>(gaps.size()); ++job) judge.add(setting.run(1, job, gaps[job]));
+  return judge.settled() ? judge.record().status : CandidateStatus::Pending;
+}
+
+TEST(CandidateJudge, ThePairedTestStopsWhenEvenAnOptimisticFinalMeanIsWorse) {
+  // Differences 1.0, 1.2: predicted final difference 1.1, at least 1.1 - 2 x 0.141 x 2 / 4 = 0.96.
+  EXPECT_EQ(pairedTestVerdict({1.0, 3.0, 2.0, 2.0}, {2.0, 4.2}), CandidateStatus::EarlyStopped);
+  // Worse by the same mean, but differences 3.0, -0.8, 0.0: the remaining instance may make up for it.
+  EXPECT_EQ(pairedTestVerdict({1.0, 3.0, 2.0, 2.0}, {4.0, 2.2, 2.0}), CandidateStatus::Pending);
+  // A large spread between instances cancels in the differences.
+  EXPECT_EQ(pairedTestVerdict({0.1, 9.0, 2.0, 2.0}, {0.3, 9.3}), CandidateStatus::EarlyStopped);
+}
+
+TEST(CandidateJudge, ThePairedTestWaitsForItsMinimumOfRunsAndItsMargin) {
+  EXPECT_EQ(pairedTestVerdict({1.0, 1.0, 1.0, 1.0}, {5.0, 5.0}, 2.0, 3), CandidateStatus::Pending);
+  EXPECT_EQ(pairedTestVerdict({1.0, 1.0, 1.0, 1.0}, {5.0, 5.0, 5.0}, 2.0, 3), CandidateStatus::EarlyStopped);
+  // At z = 20 the optimistic final difference of 1.0, 1.2 is 1.1 - 20 x 0.0707 < 0.
+  EXPECT_EQ(pairedTestVerdict({1.0, 3.0, 2.0, 2.0}, {2.0, 4.2}, 20.0), CandidateStatus::Pending);
+  // Better than the worst member: never stopped, however consistently.
+  EXPECT_EQ(pairedTestVerdict({3.0, 3.0, 3.0, 3.0}, {1.0, 1.0, 1.0, 1.0}), CandidateStatus::Evaluated);
+}
+
+TEST(CandidateJudge, ThePairedTestNeedsTwoWholeInstances) {
+  // Two seeds, two instances: the first instance alone is never enough.
+  JudgeSetting setting;
+  setting.config.earlyStopRule = EarlyStopRule::PairedTest;
+  setting.config.earlyStopMinRuns = 2;
+  setting.setWorst({1.0, 1.0, 1.0, 1.0});
+  CandidateJudge judge = setting.judge(1);
+  for (int job = 0; job < 4; ++job) judge.add(setting.run(1, job, 9.0));
+  EXPECT_EQ(judge.record().status, CandidateStatus::Evaluated);
+}
+
+TEST(CandidateJudge, ThePairedTestSaysWhatItPredicted) {
+  JudgeSetting setting;
+  pairedTestSetting(setting, {1.0, 3.0, 2.0, 2.0}, 2.0, 2);
+  CandidateJudge judge = setting.judge(1);
+  judge.add(setting.run(1, 0, 2.0));
+  judge.add(setting.run(1, 1, 4.2));
+  EXPECT_NE(diagnosticsOf(judge).find("stopped after 2 of 4 runs: mean gap 3.100%, worst member #99 had 2.000% on "
+                                      "them; predicted final mean 1.100 points worse, at least 0.959 (z = 2.0)"),
+            std::string::npos)
+      << diagnosticsOf(judge);
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   app.add_option("--dir", dir, "Folder for request-K.{json,md} and answer-K.md")->required();
   app.add_option("--port", port, "Port on 127.0.0.1 (0: any free one)")->check(CLI::Range(0, 65535));
   app.add_option("--timeout", timeout, "Seconds to wait for an answer file before a 504")->check(CLI::PositiveNumber);
-  app.add_option("--first", first, "Number of the first request (to go on in a used folder)")->check(CLI::Range(1, 1 << 30));
+  app.add_option("--first", first, "Number of the first request (to go on in a used folder)")
+      ->check(CLI::Range(1, 1 << 30));
   CLI11_PARSE(app, argc, argv);
   try {
     ails::test::FileAnswerer answerer(dir, timeout, first);

@@ -31,7 +31,8 @@ evolve::CandidateJudge JudgeSetting::judge(long long id, std::uint64_t earlyStop
   evolve::CandidateRecord candidate;
   candidate.id = id;
   candidate.status = evolve::CandidateStatus::Pending;
-  const evolve::JudgeContext context{config, training, worst ? &*worst : nullptr, worstRuns, earlier};
+  const evolve::JudgeContext context{config, static_cast<int>(training.jobs().size()), worst ? &*worst : nullptr,
+                                     worstRuns, earlier};
   return evolve::CandidateJudge(candidate, context, earlyStopSeed);
 }
 
