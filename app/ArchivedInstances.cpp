@@ -1,11 +1,26 @@
 #include "app/ArchivedInstances.h"
 
+#include "app/BestKnown.h"
 #include "app/InstancePaths.h"
+#include "solver/InputError.h"
 
 #include <filesystem>
 
 namespace ails::app {
 namespace fs = std::filesystem;
+
+std::vector<evolve::TrainingInstance> namedInstances(const std::vector<std::string>& names,
+                                                     const std::string& instancesDir) {
+  std::vector<evolve::TrainingInstance> instances;
+  for (const auto& name : names) {
+    const std::string path = fs::absolute(findInstance(instancesDir, name)).string();
+    const std::string stem = fs::path(path).stem().string();
+    const auto bks = lookUpBestKnown(path, stem);
+    if (!bks) throw solver::InputError("instance " + stem + ": no best-known cost (bks.csv or .sol beside it)");
+    instances.push_back({stem, path, *bks});
+  }
+  return instances;
+}
 
 evolve::EvolveConfig forArchive(evolve::EvolveConfig config, const std::string& instancesDir) {
   const fs::path dir = fs::weakly_canonical(fs::absolute(instancesDir));

@@ -7,9 +7,13 @@
 #include "evolve/EvolveConfig.h"
 
 #include <string>
+#include <vector>
 
 namespace ails::app {
 
+// The named instances (names or .vrp paths) of `instancesDir` with their best-known costs. Throws InputError.
+std::vector<evolve::TrainingInstance> namedInstances(const std::vector<std::string>& names,
+                                                     const std::string& instancesDir);
 // The configuration as the archive stores it: paths under `instancesDir` made relative to it.
 evolve::EvolveConfig forArchive(evolve::EvolveConfig config, const std::string& instancesDir);
 // Paths relative to `instancesDir` (or absolute, as older archives have them) made usable

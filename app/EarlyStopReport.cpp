@@ -21,11 +21,11 @@ std::string describeRule(const evolve::EvolveConfig& c) {
 
 std::string row(const evolve::EvolveConfig& rule, const evolve::StopRuleOutcome& o) {
   char text[240];
-  std::snprintf(text, sizeof text, "| %s | %d of %d | %d | %s | %.0f %% |\n", describeRule(rule).c_str(), o.stopped,
-                o.judged, o.falseStops,
-                o.stopped > 0 ? (std::to_string(static_cast<int>(100.0 * o.falseStopRate() + 0.5)) + " %").c_str()
-                              : "-",
-                100.0 * o.saving());
+  std::snprintf(
+      text, sizeof text, "| %s | %d of %d | %d | %s | %.0f %% |\n", describeRule(rule).c_str(), o.stopped, o.judged,
+      o.falseStops,
+      o.stopped > 0 ? (std::to_string(static_cast<int>(100.0 * o.falseStopRate() + 0.5)) + " %").c_str() : "-",
+      100.0 * o.saving());
   return text;
 }
 

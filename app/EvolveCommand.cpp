@@ -27,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <thread>
 
 #include <unistd.h>
@@ -89,20 +90,6 @@ std::string instancesDirOf(const EvolveArgs& a) {
   return a.instancesDir.empty() ? defaultInstancesDir() : a.instancesDir;
 }
 
-// The named instances of `dir` with their best-known costs.
-std::vector<evolve::TrainingInstance> trainingInstances(std::vector<std::string> names, const std::string& dir) {
-  if (names.empty()) names = findProtocol("TRAIN10")->instances;
-  std::vector<evolve::TrainingInstance> instances;
-  for (const auto& name : names) {
-    const std::string path = fs::absolute(findInstance(dir, name)).string();
-    const std::string stem = fs::path(path).stem().string();
-    const auto bks = lookUpBestKnown(path, stem);
-    if (!bks) throw solver::InputError("instance " + stem + ": no best-known cost (bks.csv or .sol beside it)");
-    instances.push_back({stem, path, *bks});
-  }
-  return instances;
-}
-
 void setBudget(evolve::EvolveConfig& c, const EvolveArgs& a) {
   if (a.seconds > 0)
     c.budget = {0, a.seconds, c.budget.fuel};
@@ -122,7 +109,7 @@ void applyReplayOverrides(evolve::EvolveConfig& c, const EvolveArgs& a, const CL
       throw solver::InputError(std::string("--replay keeps the recorded run's ") + fixed +
                                "; only the evaluation can change (--instance, --seeds, --iterations, --time, --fuel, "
                                "--backend and the early-stop options)");
-  if (cmd.count("--instance") > 0) c.instances = trainingInstances(a.instanceNames, instancesDirOf(a));
+  if (cmd.count("--instance") > 0) c.instances = namedInstances(a.instanceNames, instancesDirOf(a));
   if (cmd.count("--seeds") > 0) c.seeds = a.config.seeds;
   if (cmd.count("--iterations") > 0 || cmd.count("--time") > 0) setBudget(c, a);
   if (cmd.count("--fuel") > 0) c.budget.fuel = a.config.budget.fuel;
@@ -138,7 +125,8 @@ void applyReplayOverrides(evolve::EvolveConfig& c, const EvolveArgs& a, const CL
 // Resolves names, budgets and seed heuristics into the configuration the archive stores.
 evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
   evolve::EvolveConfig c = a.config;
-  c.instances = trainingInstances(a.instanceNames, instancesDirOf(a));
+  c.instances =
+      namedInstances(a.instanceNames.empty() ? findProtocol("TRAIN10")->instances : a.instanceNames, instancesDirOf(a));
   setBudget(c, a);
   c.earlyStop = !a.noEarlyStop;
   c.earlyStopRule = *evolve::earlyStopRuleNamed(a.earlyStopRule);
@@ -298,6 +286,8 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--quiet,-q", a.quiet, "No progress line");
+  cmd->add_flag("--no-validate", a.noValidate,
+                "Skip the validation stage at the end of the run (`ails evolve validate` with its defaults)");
 
   CLI::App* report =
       cmd->add_subcommand("report", "Per-generation fitness, operator rates, tokens, CPU time, pre-screen precision");
@@ -309,7 +299,35 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   exportBest->add_option("archive", a.target, "The run's archive")->required();
   exportBest->add_option("--top,-k", a.top, "How many")->capture_default_str()->check(CLI::Range(1, 10000));
   exportBest->add_option("--out", a.outDir, "Folder to write them to")->capture_default_str();
-  return {cmd, report, exportBest};
+  ValidateArgs& v = a.validate;
+  CLI::App* validate = cmd->add_subcommand(
+      "validate",
+      "Race the top candidates by training fitness and the seeds on instances the training did not see, at a "
+      "higher fidelity; the result goes into the archive, and report and export rank by it");
+  validate->add_option("archive", a.target, "The run's archive")->required();
+  validate->add_option("--top,-k", v.top, "Candidates in the race besides the seeds")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  validate->add_option("--protocol,-p", v.protocol, "Validation instances: a protocol of `ails bench --list`")
+      ->capture_default_str();
+  validate->add_option("--instance", v.instances, "Validation instances instead of the protocol's")->delimiter(',');
+  validate->add_option("--instances-dir", v.instancesDir, "Folder with X/ and bks.csv (as for the run)");
+  validate->add_option("--seeds", v.seeds, "Solver seeds per instance")->delimiter(',')->capture_default_str();
+  validate
+      ->add_option("--iterations-per-customer", v.iterationsPerCustomer,
+                   "A run's budget: this many AILS iterations per customer of the instance")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  validate->add_option("--alpha", v.alpha, "Significance at which a candidate leaves the race")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  validate
+      ->add_option("--first-test", v.firstTest, "Blocks (instance, seed) before the first test (0: one per instance)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  validate->add_option("--jobs,-j", v.jobs, "Parallel runs (default: one per core)")->check(CLI::Range(1, 1024));
+  validate->add_flag("--quiet,-q", v.quiet, "No progress line");
+  return {cmd, report, exportBest, validate};
 }
 
 int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
@@ -391,12 +409,22 @@ int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
 #ifdef AILS_HAVE_MPI
   if (coordinator) std::cout << describeMpiRun(coordinator->stats());
 #endif
+  if (!a.noValidate && archive->population(config.generations)) {
+    ValidateArgs v = a.validate;
+    v.instancesDir = instancesDir, v.jobs = a.jobs, v.quiet = a.quiet;
+    try {
+      std::cout << validationSection(runValidation(*archive, v));
+    } catch (const solver::InputError& e) {
+      std::cout << "validation skipped: " << e.what() << " (`ails evolve validate ARCHIVE` runs it later)\n";
+    }
+  }
   return 0;
 }
 
 int runEvolveReport(const EvolveArgs& a) {
   const evolve::Archive archive = evolve::Archive::open(a.target);
   std::cout << evolutionReport(archive) << earlyStopSection(archive, a.earlyStopSweep);
+  if (const auto validation = evolve::storedValidation(archive)) std::cout << validationSection(*validation);
   if (!a.svg.empty()) {
     writeEvolutionSvg(archive, a.svg);
     std::cout << "convergence plot: " << a.svg << '\n';
@@ -406,29 +434,46 @@ int runEvolveReport(const EvolveArgs& a) {
 
 int runEvolveExport(const EvolveArgs& a) {
   const evolve::Archive archive = evolve::Archive::open(a.target);
-  auto candidates = archive.candidates();
-  std::vector<evolve::CandidateRecord> ranked;
-  for (auto& c : candidates)
-    if (c.fitness) ranked.push_back(c);
-  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return *x.fitness < *y.fitness; });
+  std::map<long long, evolve::CandidateRecord> byId;
+  for (auto& c : archive.candidates()) byId[c.id] = c;
+  // The validated order first (the seeds left out), then the others by training fitness.
+  std::vector<long long> ranked;
+  std::map<long long, double> validated;
+  if (const auto validation = evolve::storedValidation(archive))
+    for (const auto& v : validation->candidates)
+      if (!v.seed) ranked.push_back(v.id), validated[v.id] = v.meanGap;
+  std::vector<evolve::CandidateRecord> rest;
+  for (const auto& [id, c] : byId)
+    if (c.fitness && !validated.count(id)) rest.push_back(c);
+  std::stable_sort(rest.begin(), rest.end(), [](const auto& x, const auto& y) { return *x.fitness < *y.fitness; });
+  for (const auto& c : rest) ranked.push_back(c.id);
   if (ranked.empty()) throw solver::InputError(a.target + ": no evaluated heuristic to export");
   fs::create_directories(a.outDir);
   for (int k = 0; k < std::min<int>(a.top, static_cast<int>(ranked.size())); ++k) {
-    const auto& c = ranked[k];
+    const auto& c = byId.at(ranked[k]);
     const auto program = loader::checkSource(c.source, "candidate.rh");
     const fs::path path = fs::path(a.outDir) / ("rank" + std::to_string(k + 1) + "-" + program->program.name + ".rh");
     std::ofstream out(path);
-    char fitness[64];
+    char fitness[64], validation[96] = "";
     std::snprintf(fitness, sizeof fitness, "%.4f", *c.fitness);
+    if (validated.count(c.id))
+      std::snprintf(validation, sizeof validation, "; validated mean gap: %.4f %%", validated.at(c.id));
     out << "# Evolved by `ails evolve` (archive " << fs::path(a.target).filename().string() << ", candidate #" << c.id
-        << ", generation " << c.generation << ", " << c.op << ")\n# Training fitness (mean gap): " << fitness << " %\n";
+        << ", generation " << c.generation << ", " << c.op << ")\n# Training fitness (mean gap): " << fitness << " %"
+        << validation << "\n";
     std::string description = c.description;
     std::replace(description.begin(), description.end(), '\n', ' ');
     if (!description.empty()) out << "# " << description << '\n';
     out << c.source;
     if (!out) throw solver::InputError(path.string() + ": cannot write");
-    std::cout << path.string() << "  " << fitness << " %\n";
+    std::cout << path.string() << "  " << fitness << " %" << validation << "\n";
   }
+  return 0;
+}
+
+int runEvolveValidate(const EvolveArgs& a) {
+  evolve::Archive archive = evolve::Archive::open(a.target);
+  std::cout << validationSection(runValidation(archive, a.validate));
   return 0;
 }
 

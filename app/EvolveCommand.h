@@ -1,7 +1,8 @@
 #pragma once
 // `ails evolve`: the paper's automatic heuristic design (run, resume,
-// replay), and `ails evolve report` / `ails evolve export` on its archive.
+// replay), and `ails evolve report` / `export` / `validate` on its archive.
 
+#include "app/EvolveValidation.h"
 #include "evolve/EvolveConfig.h"
 
 #include <CLI/CLI.hpp>
@@ -27,7 +28,9 @@ struct EvolveArgs {
   std::string earlyStopRule = "paired-test";
   std::string backend = "jit";
   bool quiet = false;
-  // report / export
+  bool noValidate = false;
+  ValidateArgs validate;
+  // report / export / validate
   std::string target;
   std::string svg;
   bool earlyStopSweep = false;
@@ -39,6 +42,7 @@ struct EvolveCommands {
   CLI::App* run;
   CLI::App* report;
   CLI::App* exportBest;
+  CLI::App* validate;
 };
 
 EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& args);
@@ -46,5 +50,6 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& args);
 int runEvolve(EvolveArgs& args, const CLI::App& cmd);
 int runEvolveReport(const EvolveArgs& args);
 int runEvolveExport(const EvolveArgs& args);
+int runEvolveValidate(const EvolveArgs& args);
 
 }  // namespace ails::app

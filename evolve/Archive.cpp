@@ -36,6 +36,14 @@ CREATE TABLE IF NOT EXISTS population(
   generation INTEGER NOT NULL, rank INTEGER NOT NULL, candidate INTEGER NOT NULL, PRIMARY KEY(generation, rank));
 )sql";
 
+// Added after the first archives were made: created on open too.
+constexpr const char* kValidationSchema = R"sql(
+CREATE TABLE IF NOT EXISTS validation_runs(
+  candidate INTEGER NOT NULL REFERENCES candidates(id), instance TEXT NOT NULL, seed INTEGER NOT NULL,
+  iterations INTEGER NOT NULL, cost REAL NOT NULL, gap REAL NOT NULL, seconds REAL NOT NULL, cpu_seconds REAL NOT NULL,
+  error TEXT NOT NULL, PRIMARY KEY(candidate, instance, seed, iterations));
+)sql";
+
 // A prepared statement bound and stepped in one place.
 class Statement {
  public:
@@ -177,6 +185,7 @@ Archive Archive::create(const std::string& path, const std::string& configJson) 
   Archive archive(path, openDatabase(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX));
   archive.exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
   archive.exec(kSchema);
+  archive.exec(kValidationSchema);
   Statement(archive.db_, "INSERT INTO meta(key, value) VALUES('config', ?)").bind(1, configJson).step();
   Statement(archive.db_, "INSERT INTO meta(key, value) VALUES('schema', '1')").step();
   return archive;
@@ -189,7 +198,10 @@ Archive Archive::open(const std::string& path) {
     archive.exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
     Statement check(archive.db_, "SELECT count(*) FROM sqlite_master WHERE name IN ('meta', 'candidates')");
     check.step();
-    if (check.integer(0) == 2) return archive;
+    if (check.integer(0) == 2) {
+      archive.exec(kValidationSchema);
+      return archive;
+    }
   } catch (const std::runtime_error& e) {
     throw solver::InputError(path + ": not an ails evolve archive (" + e.what() + ")");
   }
@@ -314,6 +326,41 @@ std::vector<EvaluationRecord> Archive::allEvaluations() const {
   std::vector<EvaluationRecord> out;
   while (s.step()) out.push_back(readEvaluation(s));
   return out;
+}
+
+void Archive::insertValidationRun(const ValidationRunRecord& r) {
+  std::lock_guard lock(mutex_);
+  Statement s(db_,
+              "INSERT OR REPLACE INTO validation_runs(candidate, instance, seed, iterations, cost, gap, seconds, "
+              "cpu_seconds, error) VALUES(?,?,?,?,?,?,?,?,?)");
+  s.bind(1, r.candidate).bind(2, r.instance).bind(3, static_cast<long long>(r.seed)).bind(4, r.iterations);
+  s.bind(5, r.cost).bind(6, r.gap).bind(7, r.seconds).bind(8, r.cpuSeconds).bind(9, r.error);
+  s.step();
+}
+
+std::vector<ValidationRunRecord> Archive::validationRuns() const {
+  std::lock_guard lock(mutex_);
+  Statement s(db_,
+              "SELECT candidate, instance, seed, iterations, cost, gap, seconds, cpu_seconds, error FROM "
+              "validation_runs ORDER BY candidate, instance, seed, iterations");
+  std::vector<ValidationRunRecord> out;
+  while (s.step())
+    out.push_back({s.integer(0), s.text(1), static_cast<std::uint64_t>(s.integer(2)), s.integer(3), s.real(4),
+                   s.real(5), s.real(6), s.real(7), s.text(8)});
+  return out;
+}
+
+void Archive::setMeta(const std::string& key, const std::string& value) {
+  std::lock_guard lock(mutex_);
+  Statement(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES(?, ?)").bind(1, key).bind(2, value).step();
+}
+
+std::optional<std::string> Archive::meta(const std::string& key) const {
+  std::lock_guard lock(mutex_);
+  Statement s(db_, "SELECT value FROM meta WHERE key = ?");
+  s.bind(1, key);
+  if (!s.step()) return std::nullopt;
+  return s.text(0);
 }
 
 void Archive::insertLlmCall(const LlmCallRecord& r) {

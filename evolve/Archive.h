@@ -1,8 +1,8 @@
 #pragma once
 // The run's archive: one SQLite file (WAL journal) holding the configuration,
 // every LLM exchange, every candidate with its parents, operator, source and
-// diagnostics, every evaluation run, the pre-screen votes and each
-// generation's population. Each record is committed when it is made, so a
+// diagnostics, every evaluation run, the pre-screen votes, each generation's
+// population, and the validation stage's runs and summary. Each record is committed when it is made, so a
 // run killed at any moment resumes from what is there. Thread-safe.
 
 #include "evolve/CandidateRecord.h"
@@ -46,6 +46,20 @@ struct LlmCallRecord {
   std::string error;
 };
 
+// A run of the validation stage (evolve/Validation.h): a candidate on a
+// validation instance and seed, with an iteration budget scaled to its size.
+struct ValidationRunRecord {
+  long long candidate = 0;
+  std::string instance;
+  std::uint64_t seed = 0;
+  long long iterations = 0;
+  double cost = 0;
+  double gap = 0;  // %
+  double seconds = 0;
+  double cpuSeconds = 0;
+  std::string error;  // a fault or a rejected solution
+};
+
 struct PrescreenRecord {
   long long candidate = 0;
   int votesYes = 0;
@@ -86,6 +100,14 @@ class Archive {
 
   void recordPrescreen(const PrescreenRecord& record);
   std::vector<PrescreenRecord> prescreens() const;
+
+  // A run replaces one of the same candidate, instance, seed and budget.
+  void insertValidationRun(const ValidationRunRecord& record);
+  std::vector<ValidationRunRecord> validationRuns() const;
+
+  // Other records by key (the validation's summary), as text.
+  void setMeta(const std::string& key, const std::string& value);
+  std::optional<std::string> meta(const std::string& key) const;
 
   void savePopulation(int generation, const std::vector<long long>& members);
   std::optional<std::vector<long long>> population(int generation) const;

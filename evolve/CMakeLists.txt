@@ -15,6 +15,8 @@ add_library(ails_evolve STATIC
   Archive.cpp
   AstTools.cpp
   CandidateJudge.cpp
+  Race.cpp
+  Validation.cpp
   StopRuleSimulation.cpp
   CandidateRecord.cpp
   Evaluator.cpp
@@ -33,7 +35,7 @@ add_library(ails_evolve STATIC
 )
 target_include_directories(ails_evolve PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ails_evolve PUBLIC ails_loader PkgConfig::SQLITE3 CURL::libcurl Threads::Threads
-                                  PRIVATE nlohmann_json::nlohmann_json)
+                                  PRIVATE ails_stats nlohmann_json::nlohmann_json)
 
 # The prompts and the GBNF grammar, built in so that `ails evolve` needs no data files.
 set(PROMPT_NAMES task parents parent O1 O2 O3 O4 format repair vote)

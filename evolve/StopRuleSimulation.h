@@ -15,9 +15,9 @@
 namespace ails::evolve {
 
 struct StopRuleOutcome {
-  int judged = 0;      // candidates evaluated in full in generations 1 on
-  int stopped = 0;     // of them, those the rule stops
-  int falseStops = 0;  // of those, the ones whose fitness beat the worst member's
+  int judged = 0;          // candidates evaluated in full in generations 1 on
+  int stopped = 0;         // of them, those the rule stops
+  int falseStops = 0;      // of those, the ones whose fitness beat the worst member's
   long long runs = 0;      // the judged candidates' runs
   long long runsUsed = 0;  // of them, the runs the rule would have made
 

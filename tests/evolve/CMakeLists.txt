@@ -15,8 +15,10 @@ add_executable(evolve_tests
   OfflineGeneratorTest.cpp
   ProgramCacheTest.cpp
   PromptsTest.cpp
+  RaceTest.cpp
   RunQueueTest.cpp
   StopRuleSimulationTest.cpp
+  ValidationTest.cpp
 )
 target_link_libraries(evolve_tests PRIVATE ails_evolve_test_support ails_dsl_test_support nlohmann_json::nlohmann_json
                                            GTest::gtest_main)
