@@ -49,8 +49,7 @@ evolve::ValidationSummary runValidation(evolve::Archive& archive, const Validate
 std::string validationSection(const evolve::ValidationSummary& s) {
   std::ostringstream out;
   char line[400];
-  out << "\n## Validation\n\n"
-      << s.instances.size() << " instances the training did not see (";
+  out << "\n## Validation\n\n" << s.instances.size() << " instances the training did not see (";
   for (std::size_t i = 0; i < s.instances.size(); ++i) out << (i ? ", " : "") << s.instances[i];
   out << "), seeds";
   for (auto seed : s.seeds) out << ' ' << seed;
@@ -58,8 +57,7 @@ std::string validationSection(const evolve::ValidationSummary& s) {
                 ", %.0f x n iterations per run; a race (Wilcoxon against the leader, alpha %.2f) over %d blocks, "
                 "%.2f CPU-hours.\n\n",
                 s.iterationsPerCustomer, s.alpha, s.blocks, s.cpuSeconds / 3600);
-  out << line
-      << "| rank | candidate | operator | training fitness % | validated mean gap % | blocks run | status |\n"
+  out << line << "| rank | candidate | operator | training fitness % | validated mean gap % | blocks run | status |\n"
       << "|---:|---:|---|---:|---:|---:|---|\n";
   int rank = 0;
   for (const auto& c : s.candidates) {

@@ -16,15 +16,14 @@ namespace ails::evolve {
 struct RaceEntrant {
   long long id = 0;
   bool reference = false;
-  std::vector<double> gaps;  // one per block it ran, in block order
-  int leftAfter = 0;         // blocks run when it left; 0 while it is in
+  std::vector<double> gaps;   // one per block it ran, in block order
+  int leftAfter = 0;          // blocks run when it left; 0 while it is in
   double pAgainstLeader = 1;  // at the last test
 };
 
 class Race {
  public:
-  Race(const std::vector<long long>& contenders, const std::vector<long long>& references, double alpha,
-       int firstTest);
+  Race(const std::vector<long long>& contenders, const std::vector<long long>& references, double alpha, int firstTest);
 
   // The entrants still in, contenders first, each in the order given.
   std::vector<long long> running() const;

@@ -87,11 +87,11 @@ ValidationSummary validate(Archive& archive, const ValidationOptions& o, const V
           results[k] = it->second;
           continue;
         }
-        const JobResult r = instances.run(programs.at(running[k]), {block.instance, block.seed},
-                                          {iterations, 0, o.fuel}, o.backend);
+        const JobResult r =
+            instances.run(programs.at(running[k]), {block.instance, block.seed}, {iterations, 0, o.fuel}, o.backend);
         std::string error;
         if (r.faulted()) error = !r.error.empty() ? r.error : "faulted: " + r.lastFault;
-        const ValidationRunRecord record{running[k], described.name, block.seed, iterations, r.cost,
+        const ValidationRunRecord record{running[k], described.name, block.seed,   iterations, r.cost,
                                          r.gap,      r.seconds,      r.cpuSeconds, error};
         archive.insertValidationRun(record);
         std::lock_guard lock(mutex);
@@ -118,8 +118,8 @@ ValidationSummary validate(Archive& archive, const ValidationOptions& o, const V
   s.blocks = race.blocks();
   s.cpuSeconds = cpu;
   for (const auto& e : race.entrants()) {
-    ValidatedCandidate v{e.id, byId.at(e.id).op, e.reference, byId.at(e.id).fitness, 0, static_cast<int>(e.gaps.size()),
-                         e.leftAfter};
+    ValidatedCandidate v{
+        e.id, byId.at(e.id).op, e.reference, byId.at(e.id).fitness, 0, static_cast<int>(e.gaps.size()), e.leftAfter};
     for (double g : e.gaps) v.meanGap += g / static_cast<double>(e.gaps.size());
     s.candidates.push_back(v);
   }
@@ -161,15 +161,10 @@ std::string toJson(const ValidationSummary& s) {
                        {"losses", c.losses},
                        {"p", c.wilcoxon.pValue}});
   }
-  return json{{"instances", s.instances},
-              {"seeds", s.seeds},
-              {"iterations_per_customer", s.iterationsPerCustomer},
-              {"alpha", s.alpha},
-              {"blocks", s.blocks},
-              {"candidates", candidates},
-              {"best", s.best},
-              {"against_seeds", against},
-              {"cpu_seconds", s.cpuSeconds}}
+  return json{
+      {"instances", s.instances}, {"seeds", s.seeds},         {"iterations_per_customer", s.iterationsPerCustomer},
+      {"alpha", s.alpha},         {"blocks", s.blocks},       {"candidates", candidates},
+      {"best", s.best},           {"against_seeds", against}, {"cpu_seconds", s.cpuSeconds}}
       .dump(2);
 }
 
@@ -185,8 +180,8 @@ std::optional<ValidationSummary> storedValidation(const Archive& archive) {
     s.alpha = j.at("alpha");
     s.blocks = j.at("blocks");
     for (const auto& c : j.at("candidates")) {
-      ValidatedCandidate v{c.at("id"), c.at("op"), c.at("seed"), std::nullopt, c.at("mean_gap"), c.at("blocks"),
-                           c.at("left_after")};
+      ValidatedCandidate v{c.at("id"),       c.at("op"),     c.at("seed"),      std::nullopt,
+                           c.at("mean_gap"), c.at("blocks"), c.at("left_after")};
       if (!c.at("training_fitness").is_null()) v.trainingFitness = c.at("training_fitness").get<double>();
       s.candidates.push_back(v);
     }

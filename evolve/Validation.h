@@ -66,8 +66,7 @@ struct ValidationSummary {
 using ValidationProgress = std::function<void(int block, int blocks, const std::vector<long long>& running)>;
 
 // Throws InputError when the archive has no evaluated candidate or seed.
-ValidationSummary validate(Archive& archive, const ValidationOptions& options,
-                           const ValidationProgress& progress = {});
+ValidationSummary validate(Archive& archive, const ValidationOptions& options, const ValidationProgress& progress = {});
 
 std::string toJson(const ValidationSummary& summary);
 std::optional<ValidationSummary> storedValidation(const Archive& archive);  // the last one saved

@@ -56,6 +56,26 @@ TEST_P(OfflineOperators, MakeNewProgramsThatCheck) {
   EXPECT_GE(distinct.size(), static_cast<std::size_t>(valid) * 3 / 4) << operatorName(GetParam());
 }
 
+// Every O1 form comes out, and checks: one that never checked would be retried away unseen.
+TEST(OfflineGenerator, O1MakesEveryFormAndEachChecks) {
+  OfflineGenerator generator;
+  std::set<std::string> names;
+  for (int i = 0; i < 400; ++i) {
+    GenerationRequest r;
+    r.op = Operator::O1;
+    r.seed = 5000 + i;
+    const GeneratedCandidate out = generator.generate(r);
+    if (out.source.empty()) continue;
+    std::string errors;
+    const auto program = compileText(out.source, &errors);
+    ASSERT_TRUE(program) << errors << "\n" << out.source;
+    names.insert(program->program.name);
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"cluster_growth", "filtered_ring", "global_ranking", "multi_centre",
+                                          "multi_disks", "ranked_neighbourhood", "route_removal", "route_strings",
+                                          "scored_strings", "shaw_growth", "worst_removal"}));
+}
+
 INSTANTIATE_TEST_SUITE_P(All, OfflineOperators,
                          ::testing::Values(Operator::O1, Operator::O2, Operator::O3, Operator::O4),
                          [](const auto& info) { return std::string(operatorName(info.param)); });

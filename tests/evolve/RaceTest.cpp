@@ -34,7 +34,8 @@ TEST(Race, NoTestBeforeTheFirstTestBlock) {
 
 TEST(Race, ReferencesStayWhateverTheyScoreAndMayLead) {
   Race race({1, 2}, {10}, 0.05, 1);
-  for (int block = 0; block < 8; ++block) race.addBlock({{1, 3.0 + block}, {2, 3.0 + block + (block % 2 ? 0.1 : -0.1)}, {10, 1.0 + block}});
+  for (int block = 0; block < 8; ++block)
+    race.addBlock({{1, 3.0 + block}, {2, 3.0 + block + (block % 2 ? 0.1 : -0.1)}, {10, 1.0 + block}});
   // The reference leads and both contenders are significantly worse: they leave, it stays.
   EXPECT_EQ(race.running(), (std::vector<long long>{10}));
   EXPECT_EQ(race.leader(), 10);
