@@ -22,6 +22,7 @@ add_executable(ails
   ArchivedInstances.cpp
   BenchCommand.cpp
   EarlyStopReport.cpp
+  EvolveFidelity.cpp
   EvolveValidation.cpp
   BenchReport.cpp
   CheckSolutionCommand.cpp

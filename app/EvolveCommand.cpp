@@ -3,6 +3,7 @@
 #include "app/ArchivedInstances.h"
 #include "app/BestKnown.h"
 #include "app/EarlyStopReport.h"
+#include "app/EvolveFidelity.h"
 #include "app/EvolveReport.h"
 #include "app/InstancePaths.h"
 #include "app/ProgressLine.h"
@@ -92,9 +93,19 @@ std::string instancesDirOf(const EvolveArgs& a) {
 
 void setBudget(evolve::EvolveConfig& c, const EvolveArgs& a) {
   if (a.seconds > 0)
-    c.budget = {0, a.seconds, c.budget.fuel};
+    c.budget = {0, a.seconds, c.budget.fuel, 0};
+  else if (a.iterationsPerCustomer > 0)
+    c.budget = {0, 0, c.budget.fuel, a.iterationsPerCustomer};
   else
-    c.budget = {a.iterations, 0, c.budget.fuel};
+    c.budget = {a.iterations, 0, c.budget.fuel, 0};
+}
+
+// --instance, else the protocol's instances.
+std::vector<evolve::TrainingInstance> trainingSet(const EvolveArgs& a) {
+  if (!a.instanceNames.empty()) return namedInstances(a.instanceNames, instancesDirOf(a));
+  const auto protocol = findProtocol(a.protocol);
+  if (!protocol) throw solver::InputError("--protocol: unknown protocol " + a.protocol + " (see ails bench --list)");
+  return namedInstances(protocol->instances, instancesDirOf(a));
 }
 
 // A replay takes the recorded answers; it may evaluate them otherwise (another
@@ -107,11 +118,12 @@ void applyReplayOverrides(evolve::EvolveConfig& c, const EvolveArgs& a, const CL
                             "--repair-turns", "--prescreen-votes", "--prescreen-audit"})
     if (cmd.count(fixed) > 0)
       throw solver::InputError(std::string("--replay keeps the recorded run's ") + fixed +
-                               "; only the evaluation can change (--instance, --seeds, --iterations, --time, --fuel, "
-                               "--backend and the early-stop options)");
-  if (cmd.count("--instance") > 0) c.instances = namedInstances(a.instanceNames, instancesDirOf(a));
+                               "; only the evaluation can change (--instance, --protocol, --seeds, --iterations, "
+                               "--iterations-per-customer, --time, --fuel, --backend and the early-stop options)");
+  if (cmd.count("--instance") > 0 || cmd.count("--protocol") > 0) c.instances = trainingSet(a);
   if (cmd.count("--seeds") > 0) c.seeds = a.config.seeds;
-  if (cmd.count("--iterations") > 0 || cmd.count("--time") > 0) setBudget(c, a);
+  if (cmd.count("--iterations") > 0 || cmd.count("--time") > 0 || cmd.count("--iterations-per-customer") > 0)
+    setBudget(c, a);
   if (cmd.count("--fuel") > 0) c.budget.fuel = a.config.budget.fuel;
   if (cmd.count("--backend") > 0)
     c.backend = a.backend == "jit" ? loader::defaultBackend() : loader::Backend::Interpreter;
@@ -125,8 +137,7 @@ void applyReplayOverrides(evolve::EvolveConfig& c, const EvolveArgs& a, const CL
 // Resolves names, budgets and seed heuristics into the configuration the archive stores.
 evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
   evolve::EvolveConfig c = a.config;
-  c.instances =
-      namedInstances(a.instanceNames.empty() ? findProtocol("TRAIN10")->instances : a.instanceNames, instancesDirOf(a));
+  c.instances = trainingSet(a);
   setBudget(c, a);
   c.earlyStop = !a.noEarlyStop;
   c.earlyStopRule = *evolve::earlyStopRuleNamed(a.earlyStopRule);
@@ -197,14 +208,20 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
                   "Population places given to random non-elite candidates, for diversity")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
-  cmd->add_option("--instance", a.instanceNames, "Training instances (default: the paper's 10, protocol TRAIN10)")
-      ->delimiter(',');
+  cmd->add_option("--instance", a.instanceNames, "Training instances instead of --protocol's")->delimiter(',');
+  cmd->add_option("--protocol,-p", a.protocol,
+                  "Training instances: a protocol of `ails bench --list` (TRAIN10: the paper's 10)")
+      ->capture_default_str();
   cmd->add_option("--instances-dir", a.instancesDir,
                   "Folder with X/ and bks.csv (default: $AILS_INSTANCES, else ../shared/instances, "
                   "../../shared/instances or instances)");
   cmd->add_option("--seeds", c.seeds, "Solver seeds per training instance")->delimiter(',')->capture_default_str();
   cmd->add_option("--iterations", a.iterations, "AILS iterations per evaluation run (reproducible fitness)")
       ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--iterations-per-customer", a.iterationsPerCustomer,
+                  "AILS iterations per customer of the instance per run, instead of --iterations (a budget scaled "
+                  "with n, reproducible too)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--time", a.seconds,
                   "Seconds per evaluation run instead of iterations (fitness then depends on load)")
@@ -327,7 +344,14 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       ->check(CLI::NonNegativeNumber);
   validate->add_option("--jobs,-j", v.jobs, "Parallel runs (default: one per core)")->check(CLI::Range(1, 1024));
   validate->add_flag("--quiet,-q", v.quiet, "No progress line");
-  return {cmd, report, exportBest, validate};
+  CLI::App* fidelity = cmd->add_subcommand(
+      "fidelity",
+      "Spearman correlation of training rank and validation rank: of a validated archive's own training budget and of "
+      "replays of the same run at other budgets");
+  fidelity->add_option("archive", a.target, "The validated archive (validate with --alpha 0 so that all run)")
+      ->required();
+  fidelity->add_option("others", a.others, "Replays of the run at other training budgets");
+  return {cmd, report, exportBest, validate, fidelity};
 }
 
 int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
@@ -468,6 +492,11 @@ int runEvolveExport(const EvolveArgs& a) {
     if (!out) throw solver::InputError(path.string() + ": cannot write");
     std::cout << path.string() << "  " << fitness << " %" << validation << "\n";
   }
+  return 0;
+}
+
+int runEvolveFidelity(const EvolveArgs& a) {
+  std::cout << fidelityReport(evolve::Archive::open(a.target), a.others);
   return 0;
 }
 

@@ -20,7 +20,9 @@ struct EvolveArgs {
   std::vector<std::string> instanceNames;
   std::string instancesDir;
   std::vector<std::string> seedHeuristics;
+  std::string protocol = "TRAIN10";
   long long iterations = 1000;
+  double iterationsPerCustomer = 0;
   double seconds = 0;
   int jobs = 0;
   double mpiTimeout = 60;
@@ -36,6 +38,7 @@ struct EvolveArgs {
   bool earlyStopSweep = false;
   int top = 3;
   std::string outDir = ".";
+  std::vector<std::string> others;  // fidelity
 };
 
 struct EvolveCommands {
@@ -43,6 +46,7 @@ struct EvolveCommands {
   CLI::App* report;
   CLI::App* exportBest;
   CLI::App* validate;
+  CLI::App* fidelity;
 };
 
 EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& args);
@@ -51,5 +55,6 @@ int runEvolve(EvolveArgs& args, const CLI::App& cmd);
 int runEvolveReport(const EvolveArgs& args);
 int runEvolveExport(const EvolveArgs& args);
 int runEvolveValidate(const EvolveArgs& args);
+int runEvolveFidelity(const EvolveArgs& args);
 
 }  // namespace ails::app

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
     if (evolveCommands.report->parsed()) return runEvolveReport(evolve);
     if (evolveCommands.exportBest->parsed()) return runEvolveExport(evolve);
     if (evolveCommands.validate->parsed()) return runEvolveValidate(evolve);
+    if (evolveCommands.fidelity->parsed()) return runEvolveFidelity(evolve);
     if (evolveCommands.run->parsed()) return runEvolve(evolve, *evolveCommands.run);
     return 0;
   });

@@ -7,6 +7,7 @@
 #include "solver/SolutionChecker.h"
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 
 namespace ails::evolve {
@@ -40,7 +41,9 @@ JobResult TrainingSet::run(const std::shared_ptr<const dsl::CheckedProgram>& pro
                       program->program.name);
     solver::Ails ails(instance, *loaded_[job.instance].neighbours, params_, {&ruin}, job.seed);
     solver::StopRule stop;
-    if (budget.iterations > 0)
+    if (budget.iterationsPerCustomer > 0)
+      stop.iterations = std::max<long long>(1, std::llround(budget.iterationsPerCustomer * instance.numCustomers()));
+    else if (budget.iterations > 0)
       stop.iterations = budget.iterations;
     else
       stop.seconds = budget.seconds;

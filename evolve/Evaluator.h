@@ -27,9 +27,10 @@ struct TrainingInstance {
 };
 
 struct EvaluationBudget {
-  long long iterations = 0;  // per run; 0 when seconds is used
-  double seconds = 0;        // per run
-  std::int64_t fuel = 0;     // back edges per ruin call
+  long long iterations = 0;          // per run; 0 when seconds or iterationsPerCustomer is used
+  double seconds = 0;                // per run
+  std::int64_t fuel = 0;             // back edges per ruin call
+  double iterationsPerCustomer = 0;  // per run: this x n iterations, n the instance's customers
 };
 
 // One run of a candidate: the index into TrainingSet::jobs().

@@ -31,6 +31,7 @@ std::string toJson(const EvolveConfig& c) {
             {"iterations", c.budget.iterations},
             {"seconds", c.budget.seconds},
             {"fuel", c.budget.fuel},
+            {"iterations_per_customer", c.budget.iterationsPerCustomer},
             {"early_stop", c.earlyStop},
             {"early_stop_rule", earlyStopRuleName(c.earlyStopRule)},
             {"early_stop_min_runs", c.earlyStopMinRuns},
@@ -71,7 +72,7 @@ EvolveConfig configFromJson(const std::string& text) {
     c.diversitySlots = j.at("diversity_slots");
     for (const auto& i : j.at("instances")) c.instances.push_back({i.at("name"), i.at("path"), i.at("bks")});
     c.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
-    c.budget = {j.at("iterations"), j.at("seconds"), j.at("fuel")};
+    c.budget = {j.at("iterations"), j.at("seconds"), j.at("fuel"), j.value("iterations_per_customer", 0.0)};
     c.earlyStop = j.at("early_stop");
     c.earlyStopFloor = j.at("early_stop_floor");
     // Archives from before the paired test used the paper's rule.

@@ -56,6 +56,20 @@ expect_ok(${AILS} evolve report ${ARCHIVE})
 if(NOT out MATCHES "## Validation")
   message(FATAL_ERROR "report lacks the stored validation: ${out}")
 endif()
+expect_error("only 2 candidates ran every validation block" ${AILS} evolve fidelity ${ARCHIVE})
+expect_ok(${AILS} evolve validate ${ARCHIVE} --instances-dir ${DIR} --instance X-n148-k46 --seeds 1,2 --top 5
+          --iterations-per-customer 1 --alpha 0 -q)
+set(FIDELITY ${WORK}/cli-fidelity.sqlite)
+file(REMOVE ${FIDELITY} ${FIDELITY}-wal ${FIDELITY}-shm)
+expect_ok(${AILS} evolve --replay ${ARCHIVE} --archive ${FIDELITY} --instances-dir ${DIR} --iterations-per-customer 0.3
+          --no-validate --quiet)
+expect_ok(${AILS} evolve fidelity ${ARCHIVE} ${FIDELITY})
+foreach(part "Training rank against validation rank \\(4 candidates" "40 iterations, 1 instances x 2 seeds \\| 4 \\|"
+        "0.3 x n iterations, 1 instances x 2 seeds \\| 4 \\|")
+  if(NOT out MATCHES "${part}")
+    message(FATAL_ERROR "fidelity printed no '${part}': ${out}")
+  endif()
+endforeach()
 expect_error("X-n101-k25 is a training instance" ${AILS} evolve validate ${ARCHIVE} --instances-dir ${DIR}
              --instance X-n101-k25)
 expect_ok(${AILS} evolve export ${ARCHIVE} --top 2 --out ${WORK}/evolved)
@@ -83,6 +97,7 @@ expect_error("no archive there" ${AILS} evolve --archive ${WORK}/missing.sqlite 
 expect_error("needs an LLM" ${AILS} evolve --config ${WORK}/evolve.toml --archive ${WORK}/vote.sqlite --prescreen-votes 3)
 expect_error("unknown operator O7" ${AILS} evolve --config ${WORK}/evolve.toml --archive ${WORK}/ops.sqlite --operators O1,O7)
 expect_error("not found" ${AILS} evolve --archive ${WORK}/noinstance.sqlite --instance X-n9-k1 --instances-dir ${DIR})
+expect_error("unknown protocol Q99" ${AILS} evolve --archive ${WORK}/noinstance.sqlite --protocol Q99 --instances-dir ${DIR})
 # A refused start leaves no archive behind.
 foreach(name vote ops noinstance)
   if(EXISTS ${WORK}/${name}.sqlite)
