@@ -219,13 +219,16 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   cmd->add_option("--iterations", a.iterations, "AILS iterations per evaluation run (reproducible fitness)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--iterations-per-customer", a.iterationsPerCustomer,
-                  "AILS iterations per customer of the instance per run, instead of --iterations (a budget scaled "
-                  "with n, reproducible too)")
-      ->check(CLI::PositiveNumber);
+  CLI::Option* perCustomer =
+      cmd->add_option("--iterations-per-customer", a.iterationsPerCustomer,
+                      "AILS iterations per customer of the instance per run, instead of --iterations (a budget scaled "
+                      "with n, reproducible too)")
+          ->check(CLI::PositiveNumber);
   cmd->add_option("--time", a.seconds,
                   "Seconds per evaluation run instead of iterations (fitness then depends on load)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->excludes(perCustomer);
+  perCustomer->excludes(cmd->get_option("--iterations"));
   cmd->add_option("--fuel", c.budget.fuel, "Loop back edges allowed per ruin call")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

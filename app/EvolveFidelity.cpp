@@ -46,7 +46,8 @@ std::string fidelityReport(const evolve::Archive& validated, const std::vector<s
                              " candidates ran every validation block; validate with --alpha 0 and a larger --top");
   std::ostringstream out;
   out << "Training rank against validation rank (" << validatedGap.size() << " candidates the validation ran on all "
-      << validation->blocks << " blocks):\n\n| archive | training budget | candidates | Spearman rho |\n|---|---|---:|---:|\n";
+      << validation->blocks
+      << " blocks):\n\n| archive | training budget | candidates | Spearman rho |\n|---|---|---:|---:|\n";
   std::vector<std::string> paths{validated.path()};
   paths.insert(paths.end(), others.begin(), others.end());
   for (const auto& path : paths) {

@@ -23,7 +23,8 @@ std::vector<double> averageRanks(const std::vector<double>& values) {
 }
 
 double spearman(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() != y.size() || x.size() < 2) throw std::invalid_argument("spearman: needs two equal-length samples of 2+");
+  if (x.size() != y.size() || x.size() < 2)
+    throw std::invalid_argument("spearman: needs two equal-length samples of 2+");
   const std::vector<double> rx = averageRanks(x), ry = averageRanks(y);
   const double mean = (static_cast<double>(x.size()) + 1.0) / 2.0;
   double sxy = 0, sxx = 0, syy = 0;
