@@ -399,7 +399,7 @@ int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
   if (!config.llm.baseUrl.empty())
     llm = std::make_unique<evolve::LlmGenerator>(config, *archive);
   else
-    generator = std::make_unique<evolve::OfflineGenerator>();
+    generator = std::make_unique<evolve::OfflineGenerator>(config.offlineGeneratorVersion);
   const int workers = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   evolve::RunnerFactory runners;
 #ifdef AILS_HAVE_MPI

@@ -44,6 +44,7 @@ std::string toJson(const EvolveConfig& c) {
             {"seed_sources", c.seedSources},
             {"backend", std::string(loader::backendName(c.backend))},
             {"replay_from", c.replayFrom},
+            {"offline_generator_version", c.offlineGeneratorVersion},
             {"llm",
              {{"base_url", l.baseUrl},
               {"model", l.model},
@@ -93,6 +94,7 @@ EvolveConfig configFromJson(const std::string& text) {
     if (!named) throw solver::InputError("the archive's backend '" + backend + "' is neither jit nor interp");
     c.backend = *named;
     c.replayFrom = j.at("replay_from");
+    c.offlineGeneratorVersion = j.value("offline_generator_version", 1);
     const json& l = j.at("llm");
     c.llm = {l.at("base_url"),    l.at("model"),   l.at("api_key_env"), l.at("temperature"),
              l.at("max_tokens"),  l.at("timeout"), l.at("retries"),     l.at("backoff"),

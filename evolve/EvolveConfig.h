@@ -56,7 +56,8 @@ struct EvolveConfig {
   std::vector<std::string> seedSources;            // and their text
   loader::Backend backend = loader::Backend::Jit;  // a build without the JIT runs the interpreter
   LlmSettings llm;
-  std::string replayFrom;  // an archive whose LLM answers are replayed
+  std::string replayFrom;           // an archive whose LLM answers are replayed
+  int offlineGeneratorVersion = 2;  // OfflineGenerator.h; archives from before it have 1
 
   int offspringPerGeneration() const {
     return static_cast<int>(operators.size()) * (offspringPerOperator > 0 ? offspringPerOperator : populationSize);

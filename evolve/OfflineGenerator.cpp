@@ -185,14 +185,30 @@ ExprPtr withHole(const std::string& pattern, const Expr& filling) {
   return e;
 }
 
+// The start of a heuristic that grows its selection from a random seed, the
+// members kept in an array, for at most `roundsPerCustomer` x omega rounds.
+std::string growthStart(int roundsPerCustomer) {
+  return "    let target = min(omega, num_customers())\n"
+         "    let members = array(0)\n"
+         "    let seed = random_customer()\n"
+         "    select(seed)\n"
+         "    members[0] = int(seed)\n"
+         "    let m = 1\n"
+         "    let rounds = 0\n"
+         "    while count() < target and rounds < " +
+         std::to_string(roundsPerCustomer) +
+         " * target + 20 {\n"
+         "        rounds += 1\n";
+}
+
 // O1: a program of one of several forms, its scores sampled afresh.
-std::string newForm(solver::Random& random) {
+std::string newForm(solver::Random& random, int version) {
   std::vector<ScopedVar> scope{
       {"omega", Type::Int, false}, {"c", Type::Customer, false}, {"centre", Type::Customer, false}};
   ExprSampler s(random, scope);
   std::ostringstream out;
   const char* fill = "    while count() < target {\n        select(random_customer())\n    }\n";
-  switch (random.below(11)) {
+  switch (random.below(version >= 2 ? 11 : 6)) {
     case 0:  // rank the centre's neighbourhood by a score
       out << "ruin ranked_neighbourhood(jitter: float = " << s.positive() << ") {\n"
           << "    let target = min(omega, num_customers())\n"
@@ -319,16 +335,7 @@ std::string newForm(solver::Random& random) {
     case 6:  // Shaw relatedness: grow from a seed, each time the customer most related to a removed one
       out << "ruin shaw_growth(w_dist: float = " << s.positive() << ", w_demand: float = " << s.positive()
           << ", w_route: float = " << s.positive() << ", noise: float = " << s.positive() << ") {\n"
-          << "    let target = min(omega, num_customers())\n"
-          << "    let members = array(0)\n"
-          << "    let seed = random_customer()\n"
-          << "    select(seed)\n"
-          << "    members[0] = int(seed)\n"
-          << "    let m = 1\n"
-          << "    let rounds = 0\n"
-          << "    while count() < target and rounds < 4 * target + 20 {\n"
-          << "        rounds += 1\n"
-          << "        let r = customer(members[random_int(0, m - 1)])\n"
+          << growthStart(4) << "        let r = customer(members[random_int(0, m - 1)])\n"
           << "        let best = depot()\n"
           << "        let best_score = 0.0\n"
           << "        for c in neighbours(r) {\n"
@@ -399,16 +406,7 @@ std::string newForm(solver::Random& random) {
       break;
     case 9:  // cluster growth: a frontier grown along routes or to the nearest customer of a removed one
       out << "ruin cluster_growth(p_route: float = " << number(std::round(random.uniform() * 100) / 100) << ") {\n"
-          << "    let target = min(omega, num_customers())\n"
-          << "    let members = array(0)\n"
-          << "    let seed = random_customer()\n"
-          << "    select(seed)\n"
-          << "    members[0] = int(seed)\n"
-          << "    let m = 1\n"
-          << "    let rounds = 0\n"
-          << "    while count() < target and rounds < 6 * target + 20 {\n"
-          << "        rounds += 1\n"
-          << "        let a = customer(members[random_int(0, m - 1)])\n"
+          << growthStart(6) << "        let a = customer(members[random_int(0, m - 1)])\n"
           << "        let cand = depot()\n"
           << "        if random_float() < p_route {\n"
           << "            if not is_depot(next(a)) and not selected(next(a)) {\n"
@@ -697,7 +695,7 @@ GeneratedCandidate OfflineGenerator::generate(const GenerationRequest& request) 
     const auto& parents = request.parents;
     switch (request.op) {
       case Operator::O1:
-        text = newForm(random);
+        text = newForm(random, version_);
         what = "a new form";
         break;
       case Operator::O2:

@@ -11,13 +11,20 @@
 
 namespace ails::evolve {
 
+// Version 1 had O1's first six forms; version 2 added five from the LLM's
+// answers. An archive records the version it was made with, so that a replay
+// of an older run draws the same candidates.
+inline constexpr int kOfflineGeneratorVersion = 2;
+
 class OfflineGenerator : public Generator {
  public:
-  explicit OfflineGenerator(int maxAttempts = 12) : maxAttempts_(maxAttempts) {}
+  explicit OfflineGenerator(int version = kOfflineGeneratorVersion, int maxAttempts = 12)
+      : version_(version), maxAttempts_(maxAttempts) {}
   GeneratedCandidate generate(const GenerationRequest& request) override;
   int concurrency() const override { return 8; }
 
  private:
+  int version_;
   int maxAttempts_;
 };
 

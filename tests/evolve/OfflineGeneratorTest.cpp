@@ -76,6 +76,21 @@ TEST(OfflineGenerator, O1MakesEveryFormAndEachChecks) {
                                           "scored_strings", "shaw_growth", "worst_removal"}));
 }
 
+// An archive of version 1 replays with version 1's forms only.
+TEST(OfflineGenerator, Version1KeepsItsSixForms) {
+  OfflineGenerator generator(1);
+  std::set<std::string> names;
+  for (int i = 0; i < 200; ++i) {
+    GenerationRequest r;
+    r.op = Operator::O1;
+    r.seed = 5000 + i;
+    const GeneratedCandidate out = generator.generate(r);
+    if (const auto program = compileText(out.source)) names.insert(program->program.name);
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"filtered_ring", "global_ranking", "multi_centre", "ranked_neighbourhood",
+                                          "route_strings", "scored_strings"}));
+}
+
 INSTANTIATE_TEST_SUITE_P(All, OfflineOperators,
                          ::testing::Values(Operator::O1, Operator::O2, Operator::O3, Operator::O4),
                          [](const auto& info) { return std::string(operatorName(info.param)); });
