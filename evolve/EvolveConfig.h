@@ -46,8 +46,8 @@ struct EvolveConfig {
   EvaluationBudget budget{1000, 0, 5'000'000};
   bool earlyStop = true;
   EarlyStopRule earlyStopRule = EarlyStopRule::PairedTest;
-  int earlyStopMinRuns = 6;      // paired-test: runs before the first check
-  double earlyStopZ = 0.5;       // paired-test: how optimistic the prediction of the runs left is (docs/EVOLVE.md)
+  int earlyStopMinRuns = 10;     // paired-test: runs before the first check
+  double earlyStopZ = 1.0;       // paired-test: how optimistic the prediction of the runs left is (docs/EVOLVE.md)
   double earlyStopFloor = 0.5;   // paper: stop with probability in [p, p + 0.1]
   int prescreenVotes = 0;        // Vote-n; 0 is off
   double prescreenAudit = 0.25;  // share of "no" votes evaluated anyway, to measure precision
