@@ -56,11 +56,11 @@ TEST_P(OfflineOperators, MakeNewProgramsThatCheck) {
   EXPECT_GE(distinct.size(), static_cast<std::size_t>(valid) * 3 / 4) << operatorName(GetParam());
 }
 
-// Every O1 form comes out, and checks: one that never checked would be retried away unseen.
-TEST(OfflineGenerator, O1MakesEveryFormAndEachChecks) {
-  OfflineGenerator generator;
+// The names of the programs O1 makes for `requests` seeds; every one must check
+// (a form that never checked would be retried away unseen).
+std::set<std::string> o1FormNames(OfflineGenerator generator, int requests) {
   std::set<std::string> names;
-  for (int i = 0; i < 400; ++i) {
+  for (int i = 0; i < requests; ++i) {
     GenerationRequest r;
     r.op = Operator::O1;
     r.seed = 5000 + i;
@@ -68,27 +68,24 @@ TEST(OfflineGenerator, O1MakesEveryFormAndEachChecks) {
     if (out.source.empty()) continue;
     std::string errors;
     const auto program = compileText(out.source, &errors);
-    ASSERT_TRUE(program) << errors << "\n" << out.source;
-    names.insert(program->program.name);
+    EXPECT_TRUE(program) << errors << "\n" << out.source;
+    if (program) names.insert(program->program.name);
   }
-  EXPECT_EQ(names, (std::set<std::string>{"cluster_growth", "filtered_ring", "global_ranking", "multi_centre",
-                                          "multi_disks", "ranked_neighbourhood", "route_removal", "route_strings",
-                                          "scored_strings", "shaw_growth", "worst_removal"}));
+  return names;
+}
+
+TEST(OfflineGenerator, O1MakesEveryFormAndEachChecks) {
+  EXPECT_EQ(o1FormNames(OfflineGenerator(), 400),
+            (std::set<std::string>{"cluster_growth", "filtered_ring", "global_ranking", "multi_centre", "multi_disks",
+                                   "ranked_neighbourhood", "route_removal", "route_strings", "scored_strings",
+                                   "shaw_growth", "worst_removal"}));
 }
 
 // An archive of version 1 replays with version 1's forms only.
 TEST(OfflineGenerator, Version1KeepsItsSixForms) {
-  OfflineGenerator generator(1);
-  std::set<std::string> names;
-  for (int i = 0; i < 200; ++i) {
-    GenerationRequest r;
-    r.op = Operator::O1;
-    r.seed = 5000 + i;
-    const GeneratedCandidate out = generator.generate(r);
-    if (const auto program = compileText(out.source)) names.insert(program->program.name);
-  }
-  EXPECT_EQ(names, (std::set<std::string>{"filtered_ring", "global_ranking", "multi_centre", "ranked_neighbourhood",
-                                          "route_strings", "scored_strings"}));
+  EXPECT_EQ(o1FormNames(OfflineGenerator(1), 200),
+            (std::set<std::string>{"filtered_ring", "global_ranking", "multi_centre", "ranked_neighbourhood",
+                                   "route_strings", "scored_strings"}));
 }
 
 INSTANTIATE_TEST_SUITE_P(All, OfflineOperators,
