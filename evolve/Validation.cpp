@@ -9,7 +9,6 @@
 #include <atomic>
 #include <cmath>
 #include <map>
-#include <mutex>
 #include <thread>
 #include <tuple>
 
@@ -78,8 +77,7 @@ ValidationSummary validate(Archive& archive, const ValidationOptions& o, const V
     const std::vector<long long> running = race.running();
     if (progress) progress(static_cast<int>(b), static_cast<int>(blocks.size()), running);
     std::vector<ValidationRunRecord> results(running.size());
-    std::atomic<std::size_t> next{0};
-    std::mutex mutex;
+    std::atomic<std::size_t> next{0};  // each index is one thread's: results[k] needs no lock
     auto work = [&] {
       for (std::size_t k; (k = next.fetch_add(1)) < running.size();) {
         const RunKey key{running[k], described.name, block.seed, iterations};
@@ -94,7 +92,6 @@ ValidationSummary validate(Archive& archive, const ValidationOptions& o, const V
         const ValidationRunRecord record{running[k], described.name, block.seed,   iterations, r.cost,
                                          r.gap,      r.seconds,      r.cpuSeconds, error};
         archive.insertValidationRun(record);
-        std::lock_guard lock(mutex);
         results[k] = record;
       }
     };
