@@ -43,12 +43,6 @@ class WorkDir {
   fs::path path_;
 };
 
-std::string seconds(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g s", value);
-  return text;
-}
-
 struct Step {
   const PlannedInstance* instance;
   unsigned seed;
@@ -59,31 +53,35 @@ bool hasRun(const std::vector<RunRecord>& records, const std::string& arm, const
                      [&](const RunRecord& r) { return r.arm == arm && r.instance == instance && r.seed == seed; });
 }
 
-// Runs of an earlier comparison are reused only under the same budgets.
+// Runs of an earlier comparison are reused only under the same budgets, in the same unit.
 void checkResumedBudgets(const std::vector<RunRecord>& records, const BenchPlan& plan, const std::string& file) {
   for (const RunRecord& r : records)
     for (const PlannedInstance& instance : plan.instances) {
-      const double budget = plan.budgetSeconds(instance);
-      if (r.instance == instance.name && std::abs(r.budget - budget) > 1e-6 * budget)
-        throw solver::InputError(file + ": " + r.instance + " was run with a budget of " + seconds(r.budget) +
-                                 ", this comparison gives it " + seconds(budget) + "; use another CSV");
+      const double budget = plan.budget(instance);
+      if (r.instance == instance.name && (r.budgetUnit != plan.unit() || std::abs(r.budget - budget) > 1e-6 * budget))
+        throw solver::InputError(file + ": " + r.instance + " was run with a budget of " +
+                                 describeBudget(r.budget, r.budgetUnit) + ", this comparison gives it " +
+                                 describeBudget(budget, plan.unit()) + "; use another CSV");
     }
 }
 
 std::vector<ArmTask> tasksFor(const std::vector<ArmSpec>& arms, const PlannedInstance& instance, unsigned seed,
-                              double budget, const std::string& ails, const fs::path& dir,
-                              const std::vector<int>& cpus) {
+                              const BenchPlan& plan, const ArmBenchOptions& options, const std::string& ails,
+                              const fs::path& dir, const std::vector<int>& cpus) {
+  const double budget = plan.budget(instance);
+  const double timeout = options.runTimeout.value_or(defaultTimeout(budget, plan.unit()));
   std::vector<ArmTask> tasks;
   for (std::size_t i = 0; i < arms.size(); ++i)
-    tasks.push_back({&arms[i], &instance, seed, budget, ails, dir.string(), cpus[i % cpus.size()]});
+    tasks.push_back(
+        {&arms[i], &instance, seed, budget, plan.unit(), timeout, ails, dir.string(), cpus[i % cpus.size()]});
   return tasks;
 }
 
 // One untimed trial of every arm before the benchmark, so that a bad arm stops it at once.
-void tryArms(const std::vector<ArmSpec>& arms, const BenchPlan& plan, const std::string& ails, const WorkDir& work,
-             const std::vector<int>& cpus) {
+void tryArms(const std::vector<ArmSpec>& arms, const BenchPlan& plan, const ArmBenchOptions& options,
+             const std::string& ails, const WorkDir& work, const std::vector<int>& cpus) {
   std::fprintf(stderr, "trying every arm once on %s (untimed)\n", plan.instances.front().name.c_str());
-  const auto tasks = tasksFor(arms, plan.instances.front(), 1, 0, ails, work.sub("trial"), cpus);
+  const auto tasks = tasksFor(arms, plan.instances.front(), 1, plan, options, ails, work.sub("trial"), cpus);
   std::vector<ChildCommand> commands;
   for (const ArmTask& task : tasks) commands.push_back(armTrialCommand(task));
   const auto outcomes = runTogether(commands);
@@ -107,7 +105,7 @@ std::string describeRun(const RunRecord& r) {
 
 std::string titleOf(const BenchPlan& plan, const std::vector<ArmSpec>& arms) {
   std::ostringstream title;
-  title << plan.label << " side by side: " << plan.factor << " x n s, seeds";
+  title << plan.label << " side by side: " << plan.describeBudget() << ", seeds";
   for (unsigned s : plan.seeds) title << ' ' << s;
   title << "; arms";
   for (const ArmSpec& arm : arms)
@@ -130,9 +128,10 @@ std::vector<Step> stepsToRun(const BenchPlan& plan, const std::vector<ArmSpec>& 
 }
 
 // All arms at once on one step; the records replace any earlier ones of the step (a new arm was added).
-void runStep(const Step& step, const BenchPlan& plan, const std::vector<ArmSpec>& arms, const std::string& ails,
-             const fs::path& dir, const std::vector<int>& cpus, std::vector<RunRecord>& records) {
-  const auto tasks = tasksFor(arms, *step.instance, step.seed, plan.budgetSeconds(*step.instance), ails, dir, cpus);
+void runStep(const Step& step, const BenchPlan& plan, const ArmBenchOptions& options, const std::vector<ArmSpec>& arms,
+             const std::string& ails, const fs::path& dir, const std::vector<int>& cpus,
+             std::vector<RunRecord>& records) {
+  const auto tasks = tasksFor(arms, *step.instance, step.seed, plan, options, ails, dir, cpus);
   std::vector<ChildCommand> commands;
   for (const ArmTask& task : tasks) commands.push_back(armCommand(task));
   const auto outcomes = runTogether(commands);
@@ -144,6 +143,31 @@ void runStep(const Step& step, const BenchPlan& plan, const std::vector<ArmSpec>
   std::error_code ignored;
   fs::remove_all(dir, ignored);
 }
+
+// Under a time budget, the budgets left; under an iteration budget, the time so far per iteration of budget
+// (known after the first step) times the iterations left.
+class TimeLeft {
+ public:
+  TimeLeft(const BenchPlan& plan, const std::vector<Step>& steps) : plan_(plan) {
+    for (const Step& step : steps) left_ += plan.budget(*step.instance);
+  }
+  void stepDone(const Step& step) {
+    left_ -= plan_.budget(*step.instance);
+    done_ += plan_.budget(*step.instance);
+  }
+  // "about 120 s left", or "time left unknown" before the first iteration-budgeted step.
+  std::string describe(double elapsed) const {
+    char text[64];
+    if (plan_.unit() == BudgetUnit::Iterations && done_ == 0) return "time left unknown";
+    const double seconds = plan_.unit() == BudgetUnit::Seconds ? left_ : elapsed / done_ * left_;
+    std::snprintf(text, sizeof text, "about %.0f s left", seconds);
+    return text;
+  }
+
+ private:
+  const BenchPlan& plan_;
+  double left_ = 0, done_ = 0;
+};
 
 int finish(const std::vector<RunRecord>& records, const PairedReportOptions& report, const std::string& markdown) {
   // The report is made from the CSV's text, so that --from-csv prints the same one.
@@ -165,7 +189,11 @@ int runArmBench(const BenchSelection& selection, const ArmBenchOptions& options)
   const BenchPlan plan = planBench(selection);
   if (plan.instances.empty()) throw solver::InputError("no instances to run");
   for (const ArmSpec& arm : arms)
-    if (arm.kind == ArmSpec::Kind::Ails2 && !fs::exists(fs::path(arm.ails2Dir) / "run.sh"))
+    if (arm.kind == ArmSpec::Kind::Ails2 && plan.unit() == BudgetUnit::Iterations)
+      throw solver::InputError("--arm " + arm.name +
+                               ": AILS-II's run.sh takes a time limit only; iteration budgets are for solve and build "
+                               "arms (use --factor)");
+    else if (arm.kind == ArmSpec::Kind::Ails2 && !fs::exists(fs::path(arm.ails2Dir) / "run.sh"))
       throw solver::InputError("--arm " + arm.name + ": " + arm.ails2Dir + "/run.sh not found");
     else if (!arm.executable.empty() && !fs::is_regular_file(arm.executable))
       throw solver::InputError("--arm " + arm.name + ": " + arm.executable + " is not a file");
@@ -189,25 +217,24 @@ int runArmBench(const BenchSelection& selection, const ArmBenchOptions& options)
                  cpus.size());
 
   const std::vector<Step> steps = stepsToRun(plan, arms, records);
-  double secondsLeft = 0;
-  for (const Step& step : steps) secondsLeft += plan.budgetSeconds(*step.instance);
-  std::fprintf(stderr, "side by side: arms %zu, (instance, seed) steps to run %zu (done before %zu), about %.0f s\n",
-               arms.size(), steps.size(), plan.instances.size() * plan.seeds.size() - steps.size(), secondsLeft);
+  TimeLeft timeLeft(plan, steps);
+  std::fprintf(stderr, "side by side: arms %zu, (instance, seed) steps to run %zu (done before %zu), %s\n", arms.size(),
+               steps.size(), plan.instances.size() * plan.seeds.size() - steps.size(), timeLeft.describe(0).c_str());
 
   WorkDir work;
-  if (!steps.empty()) tryArms(arms, plan, ails, work, cpus);
+  if (!steps.empty()) tryArms(arms, plan, options, ails, work, cpus);
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const Step& step = steps[k];
-    runStep(step, plan, arms, ails, work.sub("step-" + std::to_string(k)), cpus, records);
+    runStep(step, plan, options, arms, ails, work.sub("step-" + std::to_string(k)), cpus, records);
     if (!csv.empty()) writeRunCsv(csv, records);
     std::string line;
     for (std::size_t i = records.size() - arms.size(); i < records.size(); ++i)
       line += (line.empty() ? "" : ", ") + describeRun(records[i]);
-    secondsLeft -= plan.budgetSeconds(*step.instance);
-    std::fprintf(stderr, "[%zu/%zu] %s seed %u: %s (elapsed %.0f s, about %.0f s left)\n", k + 1, steps.size(),
-                 step.instance->name.c_str(), step.seed, line.c_str(),
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), secondsLeft);
+    timeLeft.stepDone(step);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "[%zu/%zu] %s seed %u: %s (elapsed %.0f s, %s)\n", k + 1, steps.size(),
+                 step.instance->name.c_str(), step.seed, line.c_str(), elapsed, timeLeft.describe(elapsed).c_str());
   }
   if (!csv.empty() && steps.empty()) writeRunCsv(csv, records);
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -53,6 +54,7 @@ RunRecord emptyRecord(const ArmTask& task, const ChildOutcome& outcome) {
   r.instance = task.instance->name;
   r.seed = task.seed;
   r.budget = task.budget;
+  r.budgetUnit = task.unit;
   r.seconds = outcome.seconds;
   return r;
 }
@@ -117,12 +119,16 @@ void readAils2Result(RunRecord& r, const ArmTask& task) {
 
 }  // namespace
 
-double killAfterSeconds(double budget) { return 30 + 1.5 * budget; }
+double defaultTimeout(double budget, BudgetUnit unit) { return unit == BudgetUnit::Seconds ? 30 + 1.5 * budget : 3600; }
 
 ChildCommand armCommand(const ArmTask& task) {
-  const double timeout = killAfterSeconds(task.budget);
-  if (task.arm->kind == ArmSpec::Kind::Ails2) return withFiles(task, ails2Command(task, task.budget), timeout);
-  return withFiles(task, solveCommand(task, {"--time", number(task.budget)}), timeout);
+  // AILS-II's run.sh takes a time limit only; runArmBench refuses it an iteration budget.
+  if (task.arm->kind == ArmSpec::Kind::Ails2) return withFiles(task, ails2Command(task, task.budget), task.timeout);
+  const std::vector<std::string> stopping =
+      task.unit == BudgetUnit::Seconds
+          ? std::vector<std::string>{"--time", number(task.budget)}
+          : std::vector<std::string>{"--iterations", std::to_string(std::llround(task.budget))};
+  return withFiles(task, solveCommand(task, stopping), task.timeout);
 }
 
 ChildCommand armTrialCommand(const ArmTask& task) {

@@ -15,14 +15,18 @@ struct ArmTask {
   const ArmSpec* arm = nullptr;
   const PlannedInstance* instance = nullptr;
   unsigned seed = 1;
-  double budget = 0;    // seconds, the same for every arm
+  double budget = 0;  // the same for every arm
+  BudgetUnit unit = BudgetUnit::Seconds;
+  double timeout = 0;   // seconds after which the run is killed
   std::string ails;     // the `ails` executable that runs the solve arms
   std::string workDir;  // where the child's output files go
   int cpu = -1;
 };
 
-// A budget plus a generous grace for start-up, instance reading and a slow machine.
-double killAfterSeconds(double budget);
+// The default timeout of a run: under a time budget, the budget plus a generous grace for start-up,
+// instance reading and a slow machine; under an iteration budget, whose time no one knows before,
+// an hour (a .rh heuristic's fuel bounds each iteration, so only a far too large budget gets there).
+double defaultTimeout(double budget, BudgetUnit unit);
 // The timed run.
 ChildCommand armCommand(const ArmTask& task);
 // A short untimed run before the benchmark (one iteration; for AILS-II about a

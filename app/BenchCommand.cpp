@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -33,8 +34,8 @@ void execute(BenchRun& run, const BenchArgs& a) {
     solver::NeighbourLists neighbours(instance, std::max(a.search.params.knnSize, a.search.params.varphi));
     solver::Ails ails(instance, neighbours, a.search.params, borrow(ruins), run.seed);
     solver::StopRule stop;
-    if (a.iterations)
-      stop.iterations = a.iterations;
+    if (run.iterationBudget)
+      stop.iterations = run.iterationBudget;
     else
       stop.seconds = run.budgetSeconds;
     ProgressLine recorder(false, run.bks);
@@ -63,8 +64,16 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
                   "../../shared/instances or instances)");
   cmd->add_option("--factor", a.factor, "Seconds per unit of n (default: the protocol's, 0.1)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--iterations", a.iterations, "An iteration budget per run instead of time")
-      ->check(CLI::PositiveNumber);
+  CLI::Option* factor = cmd->get_option("--factor");
+  CLI::Option* iterations = cmd->add_option("--iterations", a.iterations, "An iteration budget per run instead of time")
+                                ->check(CLI::PositiveNumber)
+                                ->excludes(factor);
+  cmd->add_option("--iterations-per-customer", a.iterationsPerCustomer,
+                  "An iteration budget per run of this x n, n the instance's customers (as ails evolve's budgets), "
+                  "instead of time")
+      ->check(CLI::PositiveNumber)
+      ->excludes(factor)
+      ->excludes(iterations);
   cmd->add_option("--seeds", a.seeds, "Seeds (default: 1..the protocol's seed count)")->delimiter(',');
   cmd->add_option("--jobs,-j", a.jobs, "Parallel runs (default: one per core)")->check(CLI::Range(1, 1024));
   cmd->add_option("--csv", a.csv, "Write one line per run as CSV");
@@ -89,13 +98,20 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber)
       ->group("Side by side");
+  CLI::Option* timeout = cmd->add_option("--run-timeout", side.runTimeout,
+                                         "Kill a run after this many seconds (default: 30 + 1.5 x the budget under a "
+                                         "time budget, 3600 under an iteration budget); it counts as timed out")
+                             ->check(CLI::PositiveNumber)
+                             ->group("Side by side");
   resume->needs(arm);
+  timeout->needs(arm);
   fromCsv->excludes(arm)->excludes(resume)->excludes(cmd->get_option("--csv"));
   // Each arm carries its own solve options; the in-process runs' options do not apply to arms.
   for (CLI::Option* option : cmd->get_options())
     if (option->get_group() == "Search" || option->get_group() == "AILS parameters" || option->check_name("--jobs") ||
-        option->check_name("--iterations") || option->check_name("--svg-dir"))
+        option->check_name("--svg-dir"))
       arm->excludes(option), fromCsv->excludes(option);
+  fromCsv->excludes(iterations)->excludes("--iterations-per-customer");
   cmd->footer(
       "Side by side, e.g.: ails bench -p Q11 --seeds 1,2 --arm ails2=ails2:../shared/anchors/ails2 --arm ours=solve "
       "--arm en=\"solve:--ruin heuristics/en.rh\" --csv q11-side.csv\n"
@@ -110,14 +126,16 @@ int runBench(const BenchArgs& a) {
                 << " seed(s) - " << p.use << '\n';
     return 0;
   }
+  const BenchSelection selection{a.protocol, a.instances,  a.instancesDir,         a.factor,
+                                 a.seeds,    a.iterations, a.iterationsPerCustomer};
   if (!a.side.arms.empty() || !a.side.fromCsv.empty()) {
     ArmBenchOptions side = a.side;
     side.csv = a.csv, side.markdown = a.markdown;
     if (!side.fromCsv.empty()) return printArmReport(side);
-    return runArmBench({a.protocol, a.instances, a.instancesDir, a.factor, a.seeds}, side);
+    return runArmBench(selection, side);
   }
   makeRuins(a.search);  // reject unknown heuristics before starting
-  const BenchPlan plan = planBench({a.protocol, a.instances, a.instancesDir, a.factor, a.seeds});
+  const BenchPlan plan = planBench(selection);
 
   std::vector<BenchRun> runs;
   for (const PlannedInstance& instance : plan.instances)
@@ -126,6 +144,7 @@ int runBench(const BenchArgs& a) {
       r.name = instance.name, r.path = instance.path, r.seed = seed;
       r.n = instance.n;
       r.budgetSeconds = plan.budgetSeconds(instance);
+      if (plan.unit() == BudgetUnit::Iterations) r.iterationBudget = std::llround(plan.budget(instance));
       r.bks = instance.bks;
       runs.push_back(r);
     }
@@ -175,19 +194,15 @@ int runBench(const BenchArgs& a) {
     lastPrint = t;
     std::lock_guard lock(mutex);
     std::fprintf(stderr, "%s  %d of %zu runs done, elapsed %s, about %s left%s", terminal ? "\r" : "", finished.load(),
-                 runs.size(), formatClock(t).c_str(), a.iterations ? "?" : formatClock(timeLeft(t)).c_str(),
+                 runs.size(), formatClock(t).c_str(),
+                 plan.unit() == BudgetUnit::Iterations ? "?" : formatClock(timeLeft(t)).c_str(),
                  terminal ? "\x1b[K" : "\n");
   }
   for (auto& w : workers) w.join();
   std::fprintf(stderr, "%sdone in %s\n", terminal ? "\n" : "", formatClock(elapsed()).c_str());
 
   std::ostringstream title;
-  title << plan.label << ": ";
-  if (a.iterations)
-    title << *a.iterations << " iterations";
-  else
-    title << plan.factor << " x n s";
-  title << ", seeds";
+  title << plan.label << ": " << plan.describeBudget() << ", seeds";
   for (unsigned s : plan.seeds) title << ' ' << s;
   title << ", ruin";
   for (const auto& r : a.search.ruins) title << ' ' << r;

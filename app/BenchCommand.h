@@ -20,12 +20,13 @@ struct BenchArgs {
   std::string instancesDir;
   std::optional<double> factor;
   std::optional<long long> iterations;
+  std::optional<double> iterationsPerCustomer;
   std::vector<unsigned> seeds;
   int jobs = 0;
   std::string csv, markdown, svgDir;
   bool list = false;
   SearchOptions search;
-  ArmBenchOptions side;  // --arm, --resume, --from-csv, --tie-tolerance (csv and markdown are copied in)
+  ArmBenchOptions side;  // --arm, --resume, --from-csv, --tie-tolerance, --run-timeout (csv and markdown are copied in)
 };
 
 CLI::App* addBenchCommand(CLI::App& app, BenchArgs& args);

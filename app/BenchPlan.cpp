@@ -5,6 +5,8 @@
 #include "app/Protocols.h"
 #include "solver/InputError.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +27,24 @@ int customersInHeader(const std::string& path) {
 
 }  // namespace
 
+double BenchPlan::budget(const PlannedInstance& instance) const {
+  if (iterations) return static_cast<double>(*iterations);
+  // The rule of `ails evolve`'s budgets, so that a comparison can repeat a validation's runs.
+  if (iterationsPerCustomer) return std::max(1.0, std::round(*iterationsPerCustomer * instance.customers));
+  return budgetSeconds(instance);
+}
+
+std::string BenchPlan::describeBudget() const {
+  char text[80];
+  if (iterations)
+    std::snprintf(text, sizeof text, "%lld iterations", *iterations);
+  else if (iterationsPerCustomer)
+    std::snprintf(text, sizeof text, "%g x n iterations (n customers)", *iterationsPerCustomer);
+  else
+    std::snprintf(text, sizeof text, "%g x n s", factor);
+  return text;
+}
+
 BenchPlan planBench(const BenchSelection& s) {
   const auto protocol = findProtocol(s.protocol);
   if (!protocol && s.instances.empty()) throw solver::InputError("--protocol " + s.protocol + ": unknown protocol");
@@ -33,13 +53,18 @@ BenchPlan planBench(const BenchSelection& s) {
   plan.instancesDir = s.instancesDir.empty() ? defaultInstancesDir() : s.instancesDir;
   plan.factor = s.factor.value_or(protocol ? protocol->timeFactor : 0.1);
   plan.seeds = s.seeds;
+  if (s.iterations && s.iterationsPerCustomer)
+    throw solver::InputError("--iterations and --iterations-per-customer exclude each other");
+  plan.iterations = s.iterations;
+  plan.iterationsPerCustomer = s.iterationsPerCustomer;
   if (plan.seeds.empty())
     for (int seed = 1; seed <= (protocol ? protocol->seeds : 1); ++seed) plan.seeds.push_back(seed);
   for (const auto& name : s.instances.empty() ? protocol->instances : s.instances) {
     PlannedInstance instance;
     instance.path = findInstance(plan.instancesDir, name);
     instance.name = fs::path(instance.path).stem().string();
-    instance.n = protocolSize(instance.name, customersInHeader(instance.path));
+    instance.customers = customersInHeader(instance.path);
+    instance.n = protocolSize(instance.name, instance.customers);
     instance.bks = lookUpBestKnown(instance.path, instance.name);
     plan.instances.push_back(instance);
   }

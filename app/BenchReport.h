@@ -13,7 +13,8 @@ struct BenchRun {
   std::string name, path;
   unsigned seed = 1;
   int n = 0;
-  double budgetSeconds = 0;  // estimate for ordering and time left
+  double budgetSeconds = 0;                  // the time budget; under an iteration budget, an estimate for ordering
+  std::optional<long long> iterationBudget;  // instead of time
   std::optional<double> bks;
   // Results
   bool done = false, feasible = false;

@@ -12,6 +12,7 @@ add_library(ails_bench_harness STATIC
   PairedReport.cpp
   Protocols.cpp
   RunCsv.cpp
+  RunBudget.cpp
   RunRecord.cpp
   Scheduling.cpp
 )

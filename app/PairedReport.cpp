@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -61,8 +62,16 @@ std::string gapCell(const std::vector<const RunRecord*>& runs, const std::map<st
   return cell;
 }
 
+// The budget column's head: its unit when every run has the same, else each cell names its own.
+std::optional<BudgetUnit> commonUnit(const std::vector<RunRecord>& records) {
+  for (const RunRecord& r : records)
+    if (r.budgetUnit != records.front().budgetUnit) return std::nullopt;
+  return records.front().budgetUnit;
+}
+
 void gapTable(std::ostringstream& out, const std::vector<RunRecord>& records, const std::vector<std::string>& arms) {
-  out << "| instance | budget (s) |";
+  const auto unit = commonUnit(records);
+  out << "| instance | budget" << (unit ? std::string(" (") + budgetUnitName(*unit) + ")" : std::string()) << " |";
   for (const auto& arm : arms) out << ' ' << arm << " gap % |";
   out << "\n|---|---|";
   for (std::size_t i = 0; i < arms.size(); ++i) out << "---|";
@@ -70,10 +79,11 @@ void gapTable(std::ostringstream& out, const std::vector<RunRecord>& records, co
   std::map<std::string, std::map<std::string, double>> meanGaps;
   for (const auto& arm : arms) meanGaps[arm] = meanGapByInstance(records, arm);
   for (const std::string& instance : instancesInOrder(records)) {
-    double budget = 0;
+    const RunRecord* last = nullptr;
     for (const RunRecord& r : records)
-      if (r.instance == instance) budget = r.budget;
-    out << "| " << instance << " | " << format("%g", budget) << " |";
+      if (r.instance == instance) last = &r;
+    out << "| " << instance << " | "
+        << (unit ? format("%g", last->budget) : describeBudget(last->budget, last->budgetUnit)) << " |";
     for (const auto& arm : arms) out << ' ' << gapCell(runsOf(records, arm, instance), meanGaps[arm]) << " |";
     out << '\n';
   }

@@ -12,8 +12,10 @@ namespace ails::app {
 namespace {
 
 const char* const kHeader =
+    "arm,instance,seed,budget,budget_unit,cost,gap,feasible,checked,seconds,iterations,search_seconds,status,note";
+// Before iteration budgets: every budget in seconds.
+const char* const kHeaderInSeconds =
     "arm,instance,seed,budget,cost,gap,feasible,checked,seconds,iterations,search_seconds,status,note";
-constexpr int kColumns = 13;
 
 std::string quoted(const std::string& field) {
   if (field.find_first_of(",\"\n\r") == std::string::npos) return field;
@@ -82,8 +84,9 @@ std::string runCsvLine(const RunRecord& r) {
   const auto optional = [](const auto& value, auto format) { return value ? format(*value) : std::string(); };
   std::ostringstream line;
   line << quoted(r.arm) << ',' << quoted(r.instance) << ',' << r.seed << ',' << number("%.6g", r.budget) << ','
-       << optional(r.cost, solver::formatCost) << ',' << optional(r.gap, [](double g) { return number("%.6f", g); })
-       << ',' << (r.feasible ? 1 : 0) << ',' << (r.checked ? 1 : 0) << ',' << number("%.3f", r.seconds) << ','
+       << budgetUnitName(r.budgetUnit) << ',' << optional(r.cost, solver::formatCost) << ','
+       << optional(r.gap, [](double g) { return number("%.6f", g); }) << ',' << (r.feasible ? 1 : 0) << ','
+       << (r.checked ? 1 : 0) << ',' << number("%.3f", r.seconds) << ','
        << optional(r.iterations, [](long long i) { return std::to_string(i); }) << ','
        << optional(r.searchSeconds, [](double s) { return number("%.3f", s); }) << ',' << statusName(r.status) << ','
        << quoted(r.note);
@@ -123,31 +126,37 @@ std::vector<RunRecord> parseRunCsv(const std::string& text, const std::string& f
   std::string header;
   if (nextRow(text, at, f))
     for (std::size_t i = 0; i < f.size(); ++i) header += (i ? "," : "") + f[i];
-  if (header != kHeader)
+  const bool hasUnit = header == kHeader;
+  if (!hasUnit && header != kHeaderInSeconds)
     throw solver::inputErrorAt(fileName, 1, "not a comparison CSV: the header must be " + runCsvHeader());
+  const std::size_t columns = hasUnit ? 14 : 13;
   std::vector<RunRecord> records;
   for (int line = 2; nextRow(text, at, f); ++line) {
     if (f.size() == 1 && f[0].empty()) continue;
     const std::string where = fileName + ":" + std::to_string(line);
-    if (f.size() != kColumns)
-      throw solver::InputError(where + ": " + std::to_string(f.size()) + " fields, " + std::to_string(kColumns) +
+    if (f.size() != columns)
+      throw solver::InputError(where + ": " + std::to_string(f.size()) + " fields, " + std::to_string(columns) +
                                " expected");
+    if (!hasUnit) f.insert(f.begin() + 4, budgetUnitName(BudgetUnit::Seconds));
     RunRecord r;
     r.arm = f[0];
     r.instance = f[1];
     r.seed = required<unsigned>(f[2], "seed", where);
     r.budget = required<double>(f[3], "budget", where);
-    r.cost = parsed<double>(f[4], "cost", where);
-    r.gap = parsed<double>(f[5], "gap", where);
-    r.feasible = required<int>(f[6], "feasible", where) != 0;
-    r.checked = required<int>(f[7], "checked", where) != 0;
-    r.seconds = required<double>(f[8], "seconds", where);
-    r.iterations = parsed<long long>(f[9], "iterations", where);
-    r.searchSeconds = parsed<double>(f[10], "search_seconds", where);
-    const auto status = parseStatus(f[11]);
-    if (!status) throw solver::InputError(where + ": unknown status '" + f[11] + "'");
+    const auto unit = parseBudgetUnit(f[4]);
+    if (!unit) throw solver::InputError(where + ": budget_unit '" + f[4] + "' is neither s nor iterations");
+    r.budgetUnit = *unit;
+    r.cost = parsed<double>(f[5], "cost", where);
+    r.gap = parsed<double>(f[6], "gap", where);
+    r.feasible = required<int>(f[7], "feasible", where) != 0;
+    r.checked = required<int>(f[8], "checked", where) != 0;
+    r.seconds = required<double>(f[9], "seconds", where);
+    r.iterations = parsed<long long>(f[10], "iterations", where);
+    r.searchSeconds = parsed<double>(f[11], "search_seconds", where);
+    const auto status = parseStatus(f[12]);
+    if (!status) throw solver::InputError(where + ": unknown status '" + f[12] + "'");
     r.status = *status;
-    r.note = f[12];
+    r.note = f[13];
     if (r.arm.empty() || r.instance.empty()) throw solver::InputError(where + ": no arm or instance");
     records.push_back(r);
   }

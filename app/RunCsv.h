@@ -1,7 +1,8 @@
 #pragma once
 // The CSV of a side-by-side comparison, one line per run:
-//   arm,instance,seed,budget,cost,gap,feasible,checked,seconds,iterations,search_seconds,status,note
-// Unknown values are empty; fields with a comma, quote or line break are quoted.
+//   arm,instance,seed,budget,budget_unit,cost,gap,feasible,checked,seconds,iterations,search_seconds,status,note
+// budget_unit is "s" or "iterations". Unknown values are empty; fields with a comma, quote or line
+// break are quoted. CSVs written before iteration budgets, without budget_unit, are read as seconds.
 
 #include "app/RunRecord.h"
 

@@ -2,6 +2,8 @@
 // One run of a side-by-side comparison (`ails bench --arm`): one arm on one
 // instance with one seed, as the table, the statistics and the CSV see it.
 
+#include "app/RunBudget.h"
+
 #include <optional>
 #include <string>
 
@@ -22,7 +24,8 @@ struct RunRecord {
   std::string arm;
   std::string instance;  // the name, X-n101-k25, never a path
   unsigned seed = 1;
-  double budget = 0;                // seconds
+  double budget = 0;  // in budgetUnit
+  BudgetUnit budgetUnit = BudgetUnit::Seconds;
   std::optional<double> cost, gap;  // gap in % of the BKS, when the instance has one
   bool feasible = false, checked = false;
   double seconds = 0;  // wall time of the child process

@@ -35,6 +35,7 @@ add_test(NAME cli.evolve_report_export_resume
 add_executable(bench_harness_tests
   Ails2OutputTest.cpp
   ArmSpecTest.cpp
+  BenchPlanTest.cpp
   ChildProcessTest.cpp
   PairedReportTest.cpp
   RunCsvTest.cpp

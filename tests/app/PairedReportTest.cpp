@@ -49,5 +49,18 @@ TEST(BenchPairedReport, TheToleranceMakesTies) {
   EXPECT_FALSE(has(report, "c gap %")) << report;
 }
 
+TEST(BenchPairedReport, NamesTheBudgetsUnit) {
+  std::vector<RunRecord> runs = handMadeRuns();
+  for (RunRecord& r : runs) r.budgetUnit = BudgetUnit::Iterations, r.budget *= 1000;
+  const std::string report = pairedReport(runs, {"iterations", {}, 0});
+  EXPECT_TRUE(has(report, "| instance | budget (iterations) | a gap % |")) << report;
+  EXPECT_TRUE(has(report, "| I2 | 2000 | 1.000 |")) << report;
+  // Runs under budgets of both units (from two CSVs, say): each cell says its own.
+  runs.front().budgetUnit = BudgetUnit::Seconds, runs.front().budget = 1;
+  const std::string mixed = pairedReport(runs, {"mixed", {}, 0});
+  EXPECT_TRUE(has(mixed, "| instance | budget | a gap % |")) << mixed;
+  EXPECT_TRUE(has(mixed, "| I2 | 2000 iterations | 1.000 |")) << mixed;
+}
+
 }  // namespace
 }  // namespace ails::test

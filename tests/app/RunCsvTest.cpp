@@ -63,22 +63,53 @@ TEST(BenchRunCsv, WritesAndReadsBackEveryField) {
 
 TEST(BenchRunCsv, WritesTheDocumentedColumns) {
   EXPECT_EQ(runCsvHeader(),
-            "arm,instance,seed,budget,cost,gap,feasible,checked,seconds,iterations,search_seconds,status,note");
-  EXPECT_EQ(runCsvLine(checkedRun()), "ours,X-n101-k25,2,2.02,27600,0.032619,1,1,2.115,31234,2.020,ok,");
+            "arm,instance,seed,budget,budget_unit,cost,gap,feasible,checked,seconds,iterations,search_seconds,status,"
+            "note");
+  EXPECT_EQ(runCsvLine(checkedRun()), "ours,X-n101-k25,2,2.02,s,27600,0.032619,1,1,2.115,31234,2.020,ok,");
+}
+
+TEST(BenchRunCsv, KeepsAnIterationBudget) {
+  RunRecord r = checkedRun();
+  r.budget = 1000;
+  r.budgetUnit = BudgetUnit::Iterations;
+  r.iterations = 1000;
+  EXPECT_EQ(runCsvLine(r), "ours,X-n101-k25,2,1000,iterations,27600,0.032619,1,1,2.115,1000,2.020,ok,");
+  const std::vector<RunRecord> back = parseRunCsv(runCsvText({r}), "iterations.csv");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].budgetUnit, BudgetUnit::Iterations);
+  expectSame(back[0], r);
+}
+
+TEST(BenchRunCsv, ReadsACsvWrittenBeforeBudgetUnitsAsSeconds) {
+  const std::string old =
+      "arm,instance,seed,budget,cost,gap,feasible,checked,seconds,iterations,search_seconds,status,note\n"
+      "ours,X-n101-k25,2,2.02,27600,0.032619,1,1,2.115,31234,2.020,ok,\n";
+  const std::vector<RunRecord> back = parseRunCsv(old, "old.csv");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].budgetUnit, BudgetUnit::Seconds);
+  expectSame(back[0], checkedRun());
+  // A line of the new width under the old header is an error, not a shifted record.
+  EXPECT_THROW(parseRunCsv(old + runCsvLine(checkedRun()) + "\n", "mixed.csv"), solver::InputError);
 }
 
 TEST(BenchRunCsv, NamesTheLineOfABadField) {
   const std::string header = runCsvHeader() + "\n";
   const std::string good = runCsvLine(checkedRun()) + "\n";
   try {
-    parseRunCsv(header + good + "ours,X-n101-k25,x,2.02,,,0,0,1,,,failed,\n", "runs.csv");
+    parseRunCsv(header + good + "ours,X-n101-k25,x,2.02,s,,,0,0,1,,,failed,\n", "runs.csv");
     FAIL() << "a bad seed was accepted";
   } catch (const solver::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("runs.csv:3: seed"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parseRunCsv("instance,n,seed\n", "old.csv"), solver::InputError);
   EXPECT_THROW(parseRunCsv(header + "ours,X,1\n", "short.csv"), solver::InputError);
-  EXPECT_THROW(parseRunCsv(header + "ours,X-n101-k25,1,2,,,0,0,1,,,crashed,\n", "status.csv"), solver::InputError);
+  try {
+    parseRunCsv(header + "ours,X-n101-k25,1,2,min,,,0,0,1,,,failed,\n", "unit.csv");
+    FAIL() << "an unknown budget unit was accepted";
+  } catch (const solver::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unit.csv:2: budget_unit 'min'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parseRunCsv(header + "ours,X-n101-k25,1,2,s,,,0,0,1,,,crashed,\n", "status.csv"), solver::InputError);
   EXPECT_EQ(parseRunCsv(header + good + "\n", "blank-line.csv").size(), 1u);
 }
 
