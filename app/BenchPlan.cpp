@@ -3,10 +3,9 @@
 #include "app/BestKnown.h"
 #include "app/InstancePaths.h"
 #include "app/Protocols.h"
+#include "solver/Ails.h"
 #include "solver/InputError.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -30,7 +29,8 @@ int customersInHeader(const std::string& path) {
 double BenchPlan::budget(const PlannedInstance& instance) const {
   if (iterations) return static_cast<double>(*iterations);
   // The rule of `ails evolve`'s budgets, so that a comparison can repeat a validation's runs.
-  if (iterationsPerCustomer) return std::max(1.0, std::round(*iterationsPerCustomer * instance.customers));
+  if (iterationsPerCustomer)
+    return static_cast<double>(solver::scaledIterations(*iterationsPerCustomer, instance.customers));
   return budgetSeconds(instance);
 }
 

@@ -7,7 +7,6 @@
 #include "solver/SolutionChecker.h"
 
 #include <algorithm>
-#include <cmath>
 #include <ctime>
 
 namespace ails::evolve {
@@ -42,7 +41,7 @@ JobResult TrainingSet::run(const std::shared_ptr<const dsl::CheckedProgram>& pro
     solver::Ails ails(instance, *loaded_[job.instance].neighbours, params_, {&ruin}, job.seed);
     solver::StopRule stop;
     if (budget.iterationsPerCustomer > 0)
-      stop.iterations = std::max<long long>(1, std::llround(budget.iterationsPerCustomer * instance.numCustomers()));
+      stop.iterations = solver::scaledIterations(budget.iterationsPerCustomer, instance.numCustomers());
     else if (budget.iterations > 0)
       stop.iterations = budget.iterations;
     else

@@ -1,13 +1,13 @@
 #include "evolve/Validation.h"
 
 #include "loader/ProgramLoader.h"
+#include "solver/Ails.h"
 #include "solver/InputError.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <map>
 #include <thread>
 #include <tuple>
@@ -72,8 +72,8 @@ ValidationSummary validate(Archive& archive, const ValidationOptions& o, const V
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const Block& block = blocks[b];
     const TrainingInstance& described = instances.describe(block.instance);
-    const long long iterations = std::max<long long>(
-        1, std::llround(o.iterationsPerCustomer * instances.instance(block.instance).numCustomers()));
+    const long long iterations =
+        solver::scaledIterations(o.iterationsPerCustomer, instances.instance(block.instance).numCustomers());
     const std::vector<long long> running = race.running();
     if (progress) progress(static_cast<int>(b), static_cast<int>(blocks.size()), running);
     std::vector<ValidationRunRecord> results(running.size());

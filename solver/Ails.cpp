@@ -2,7 +2,9 @@
 
 #include "solver/Construction.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 namespace ails::solver {
@@ -11,6 +13,10 @@ Ails::Ails(const Instance& instance, const NeighbourLists& neighbours, const Ail
            std::vector<RuinHeuristic*> ruins, std::uint64_t seed)
     : instance_(instance), neighbours_(neighbours), params_(params), ruins_(std::move(ruins)), random_(seed) {
   if (ruins_.empty()) throw std::invalid_argument("AILS needs at least one ruin heuristic");
+}
+
+long long scaledIterations(double perCustomer, int customers) {
+  return std::max<long long>(1, std::llround(perCustomer * customers));
 }
 
 SearchResult Ails::run(const StopRule& stop, SearchObserver* observer) {

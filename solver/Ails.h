@@ -28,6 +28,10 @@ struct StopRule {
   std::optional<double> targetCost;  // stop once the best cost is at or below
 };
 
+// An iteration budget scaled with the instance: round(perCustomer x customers), at least 1
+// (the budgets of `ails evolve` and of `ails bench --iterations-per-customer`).
+long long scaledIterations(double perCustomer, int customers);
+
 struct SearchProgress {
   double seconds = 0;
   long long iteration = 0;
