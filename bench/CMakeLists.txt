@@ -15,3 +15,12 @@ target_link_libraries(evolve_scaling_simulation PRIVATE ails_evolve CLI11::CLI11
 
 add_executable(setup_benchmark SetupBenchmark.cpp)
 target_link_libraries(setup_benchmark PRIVATE ails_solver)
+
+add_executable(fuel_benchmark FuelBenchmark.cpp)
+target_link_libraries(fuel_benchmark PRIVATE ails_loader)
+
+if(AILS_WITH_JIT)
+  add_executable(limits_benchmark LimitsBenchmark.cpp)
+  target_link_libraries(limits_benchmark PRIVATE ails_loader ails_jit)
+  target_compile_definitions(limits_benchmark PRIVATE AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

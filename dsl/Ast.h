@@ -78,6 +78,7 @@ struct Stmt {
   int slot = -1;  // Let, Assign, IndexAssign (the array), For (the loop variable)
   int site = -1;  // For, While: fuel; IndexAssign: index check
   LoopSource loopSource{};
+  std::int64_t fuelCost = 0;  // For, While: the charge of one iteration (FuelCost.h)
 };
 
 struct Param {

@@ -13,7 +13,7 @@ std::vector<ExprPtr> cloneExprs(const std::vector<ExprPtr>& exprs) {
   return copy;
 }
 
-static_assert(aggregateFieldCount<Stmt>() == 15,
+static_assert(aggregateFieldCount<Stmt>() == 16,
               "Stmt gained a field: clone it in cloneStmt and compare it in AstCloneTest");
 
 StmtPtr cloneStmt(const Stmt& s) {
@@ -33,6 +33,7 @@ StmtPtr cloneStmt(const Stmt& s) {
   copy->slot = s.slot;
   copy->site = s.site;
   copy->loopSource = s.loopSource;
+  copy->fuelCost = s.fuelCost;
   return copy;
 }
 

@@ -5,6 +5,7 @@ add_library(ails_dsl STATIC
   Diagnostics.cpp
   DslRuin.cpp
   Formatter.cpp
+  FuelCost.cpp
   Frontend.cpp
   Interpreter.cpp
   Lexer.cpp

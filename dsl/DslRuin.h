@@ -13,10 +13,12 @@
 
 namespace ails::dsl {
 
-// Back edges allowed per call by default: ample for the paper's heuristics on
-// the AGS instances (EN sweeps all customers per radius step), small enough
-// that an endless loop costs a fraction of a second under the JIT.
-constexpr std::int64_t kDefaultFuel = 50'000'000;
+// Fuel per call by default (dsl/FuelCost.h): ample for the paper's heuristics
+// on the AGS instances (DDD sweeps all customers per radius step: 174 M on
+// Flanders2 at omega 100), small enough that the worst program within the
+// limits takes about a second per call (bench/FuelBenchmark.cpp, at most
+// about 5 ns per unit in the interpreter, 2.5 in the JIT).
+constexpr std::int64_t kDefaultFuel = 200'000'000;
 
 struct RunOutcome {
   RuntimeStatus status = RuntimeStatus::Ok;

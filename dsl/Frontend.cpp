@@ -2,6 +2,7 @@
 
 #include "dsl/Checker.h"
 #include "dsl/Formatter.h"
+#include "dsl/FuelCost.h"
 #include "dsl/Parser.h"
 #include "dsl/Verifier.h"
 
@@ -18,6 +19,7 @@ std::shared_ptr<const CheckedProgram> compileFrontEnd(const SourceFile& file, Di
   if (!program) return nullptr;
   if (!check(*program, diagnostics)) return nullptr;
   if (!verify(*program, diagnostics)) return nullptr;
+  assignFuelCosts(*program);
   std::string canonical = format(*program);
   return std::make_shared<const CheckedProgram>(file, std::move(*program), std::move(canonical));
 }

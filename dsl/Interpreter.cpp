@@ -43,11 +43,12 @@ class Run {
   bool failed() const { return ctx_.status != 0; }
   void raise(RuntimeStatus status, int site) { fault(ctx_, status, site); }
 
-  // Charges one back edge; false when the budget is gone.
-  bool burn(int site) {
-    if (--ctx_.fuel < 0) {
+  // Charges one back edge of `loop` (FuelCost.h); false when the budget is gone.
+  bool burn(const Stmt& loop) {
+    ctx_.fuel -= loop.fuelCost;
+    if (ctx_.fuel < 0) {
       ctx_.fuel = 0;
-      raise(RuntimeStatus::FuelExhausted, site);
+      raise(RuntimeStatus::FuelExhausted, loop.site);
       return false;
     }
     return true;
@@ -116,7 +117,7 @@ class Run {
           if (failed()) return Flow::Fault;
           if (!c.i) break;
           if (!continues(block(s.body), out)) break;
-          if (!burn(s.site)) return Flow::Fault;
+          if (!burn(s)) return Flow::Fault;
         }
         return out;
       }
@@ -133,7 +134,7 @@ class Run {
   bool iteration(const Stmt& s, std::int64_t value, Flow& out) {
     slots_[s.slot].i = value;
     if (!continues(block(s.body), out)) return false;
-    if (burn(s.site)) return true;
+    if (burn(s)) return true;
     out = Flow::Fault;
     return false;
   }

@@ -26,9 +26,11 @@ std::string languageReference() {
   for (const auto& b : builtins()) out += "- `" + std::string(b.signature) + "`: " + std::string(b.doc) + "\n";
   out +=
       "\n## Limits and runtime faults\n\n"
-      "Every loop iteration costs one unit of fuel (the solver's `--fuel`, " +
+      "Fuel measures work (the solver's `--fuel`, " +
       std::to_string(kDefaultFuel) +
-      " per call by default).\n"
+      " per call by default): every loop iteration costs the size of its body, one unit per\n"
+      "statement and operation, more for costly built-ins (`exp`, `log`, `pow`, `atan2`, `dist`, `offer`),\n"
+      "whichever branches it takes. Code outside loops is free.\n"
       "At most " +
       std::to_string(kMaxArrays) +
       " arrays, declared at the top level. A fault ends the call; "

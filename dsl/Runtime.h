@@ -3,9 +3,9 @@
 // heuristic runs against (the solver's flat arrays, the selection, the fuel)
 // and the runtime functions below. The JIT exposes to generated code those of
 // them it calls (jit/Jit.cpp, runtimeSymbols) and memset, memcpy and memmove;
-// the interpreter alone uses ails_rh_random_below and ails_rh_random_float,
-// which JIT code draws inline. Generated code reads RhContext through offsetof
-// (jit/Lowering.cpp), so it must stay a standard-layout struct.
+// JIT code draws random numbers inline except in large programs, which call
+// ails_rh_random_below and ails_rh_random_float as the interpreter does. Generated code reads RhContext through
+// offsetof (jit/Lowering.cpp), so it must stay a standard-layout struct.
 
 #include <cstdint>
 
@@ -18,7 +18,7 @@ namespace ails::dsl {
 
 enum class RuntimeStatus : std::int32_t {
   Ok = 0,
-  FuelExhausted = 1,      // R1: the loop budget ran out
+  FuelExhausted = 1,      // R1: the fuel ran out (dsl/FuelCost.h)
   IndexOutOfRange = 2,    // R2: an array index outside 0..n
   BadCustomer = 3,        // R3: customer(i) with i outside 0..n
   BadRoute = 4,           // R4: route(i) with i outside 0..num_routes()-1
@@ -85,7 +85,7 @@ struct RhContext {
   // Array storage: numNodes 8-byte elements each (int64, double or 0/1).
   std::uint64_t* arrays[kRuntimeMaxArrays];
 
-  std::int64_t fuel;    // back edges left
+  std::int64_t fuel;    // fuel left (dsl/FuelCost.h)
   std::int32_t status;  // RuntimeStatus
   std::int32_t site;    // Program::sites index of the fault
   RhHost* host;

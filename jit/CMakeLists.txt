@@ -1,4 +1,6 @@
 add_library(ails_jit STATIC
+  TieredOptimiser.cpp
+  CompileTier.cpp
   Jit.cpp
   Lowering.cpp
 )

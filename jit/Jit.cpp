@@ -1,7 +1,10 @@
 #include "jit/Jit.h"
 
+#include "dsl/Interpreter.h"
 #include "jit/Lowering.h"
+#include "jit/TieredOptimiser.h"
 
+#include <llvm/ExecutionEngine/Orc/CompileUtils.h>
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
 #include <llvm/ExecutionEngine/Orc/ThreadSafeModule.h>
 #include <llvm/IRReader/IRReader.h>
@@ -11,9 +14,12 @@
 #include <llvm/Support/raw_ostream.h>
 #include <llvm/Target/TargetMachine.h>
 
+#include <atomic>
+#include <condition_variable>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
+#include <thread>
 #include <unordered_map>
 #include <utility>
 
@@ -41,7 +47,9 @@ llvm::orc::SymbolMap runtimeSymbols(llvm::orc::LLJIT& jit) {
     map[jit.mangleAndIntern(name)] = llvm::JITEvaluatedSymbol(
         llvm::pointerToJITTargetAddress(function), llvm::JITSymbolFlags::Exported | llvm::JITSymbolFlags::Callable);
   };
+  add("ails_rh_random_below", &dsl::ails_rh_random_below);
   add("ails_rh_random_int", &dsl::ails_rh_random_int);
+  add("ails_rh_random_float", &dsl::ails_rh_random_float);
   add("ails_rh_dist_computed", &dsl::ails_rh_dist_computed);
   add("ails_rh_offer", &dsl::ails_rh_offer);
   add("ails_rh_select_best", &dsl::ails_rh_select_best);
@@ -58,19 +66,41 @@ llvm::orc::SymbolMap runtimeSymbols(llvm::orc::LLJIT& jit) {
   return map;
 }
 
-void optimise(llvm::Module& module, llvm::TargetMachine* machine) {
-  llvm::LoopAnalysisManager loops;
-  llvm::FunctionAnalysisManager functions;
-  llvm::CGSCCAnalysisManager cgscc;
-  llvm::ModuleAnalysisManager modules;
-  llvm::PassBuilder builder(machine);
-  builder.registerModuleAnalyses(modules);
-  builder.registerCGSCCAnalyses(cgscc);
-  builder.registerFunctionAnalyses(functions);
-  builder.registerLoopAnalyses(loops);
-  builder.crossRegisterProxies(loops, functions, cgscc, modules);
-  builder.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2).run(module, modules);
+// Code generation by the tier the module was optimised for (CompileTier.h).
+class TieredCompiler : public llvm::orc::IRCompileLayer::IRCompiler {
+ public:
+  TieredCompiler(std::unique_ptr<llvm::TargetMachine> optimising, std::unique_ptr<llvm::TargetMachine> fast)
+      : IRCompiler(llvm::orc::irManglingOptionsFromTargetOptions(optimising->Options)),
+        optimising_(std::move(optimising)),
+        fast_(std::move(fast)) {}
+
+  llvm::Expected<std::unique_ptr<llvm::MemoryBuffer>> operator()(llvm::Module& module) override {
+    llvm::TargetMachine& machine = markedTier(module) == CompileTier::Fast ? *fast_ : *optimising_;
+    return llvm::orc::SimpleCompiler(machine)(module);
+  }
+
+ private:
+  std::unique_ptr<llvm::TargetMachine> optimising_;
+  std::unique_ptr<llvm::TargetMachine> fast_;
+};
+
+std::unique_ptr<llvm::TargetMachine> targetMachine(llvm::orc::JITTargetMachineBuilder builder,
+                                                   llvm::CodeGenOpt::Level level) {
+  builder.setCodeGenOptLevel(level);
+  auto machine = orThrow(builder.createTargetMachine(), "JIT: target machine");
+  // Without this, CodeGenOpt::None still selects instructions through the SelectionDAG.
+  if (level == llvm::CodeGenOpt::None) machine->setO0WantsFastISel(true);
+  return machine;
 }
+
+// A compile that may outlive the caller's wait (compileWithJit's deadline).
+struct PendingCompile {
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  std::shared_ptr<class CompiledCode> code;
+  std::exception_ptr error;
+};
 
 class CompiledCode;
 
@@ -81,7 +111,21 @@ class Engine {
     return engine;
   }
 
-  std::shared_ptr<CompiledCode> get(const std::shared_ptr<const dsl::CheckedProgram>& program);
+  // The program's code, compiled now or found in the cache; null when the
+  // compile did not finish within `deadline` (it goes on in the background).
+  std::shared_ptr<CompiledCode> get(const std::shared_ptr<const dsl::CheckedProgram>& program,
+                                    std::chrono::milliseconds deadline);
+
+  // Waits for the compiles still running in the background: they use the engine.
+  ~Engine() {
+    std::unique_lock lock(mutex_);
+    compilesDone_.wait(lock, [&] { return running_ == 0; });
+  }
+
+  void countInterpreted() {
+    std::lock_guard lock(mutex_);
+    ++stats_.interpreted;
+  }
 
   JitCacheStats stats() {
     std::lock_guard lock(mutex_);
@@ -92,9 +136,13 @@ class Engine {
   std::string optimisedIrText(const dsl::CheckedProgram& program) {
     std::lock_guard lock(mutex_);
     llvm::LLVMContext context;
-    auto module = lowerAndOptimise(program, "ails_rh_" + program.program.name, context);
+    // A dot cannot occur in a runtime symbol, so no heuristic's name (`exp`, say) can clash with one.
+    const CompileTier tier = planCompile(program.program).tier;
+    auto module = lowerAndOptimise(program, "heuristic." + program.program.name, context, tier);
     std::string text;
     llvm::raw_string_ostream out(text);
+    if (tier == CompileTier::Interpreted)
+      out << "; too large to compile within the time limit: this program runs in the interpreter\n";
     module->print(out, nullptr);
     return text;
   }
@@ -119,23 +167,37 @@ class Engine {
   }
 
  private:
-  // Under mutex_: the target machine is shared.
+  // Under mutex_: the target machine is shared. A module of the interpreted tier is not optimised.
   std::unique_ptr<llvm::Module> lowerAndOptimise(const dsl::CheckedProgram& program, const std::string& name,
-                                                 llvm::LLVMContext& context) {
-    auto module = lowerToIr(program, name, context);
+                                                 llvm::LLVMContext& context, CompileTier tier) {
+    auto module = lowerToIr(program, name, context,
+                            tier == CompileTier::Optimised ? LoweringStyle::Inline : LoweringStyle::Compact);
     module->setDataLayout(jit_->getDataLayout());
     module->setTargetTriple(jit_->getTargetTriple().str());
-    optimise(*module, machine_.get());
+    if (tier != CompileTier::Interpreted) optimiseForTier(*module, machine_.get(), tier);
     return module;
   }
+
+  // Under mutex_: lowers, optimises, links and caches one program.
+  std::shared_ptr<CompiledCode> compile(const std::shared_ptr<const dsl::CheckedProgram>& program);
+  void compileInBackground(std::shared_ptr<const dsl::CheckedProgram> program, std::shared_ptr<PendingCompile> pending);
 
   Engine() {
     llvm::InitializeNativeTarget();
     llvm::InitializeNativeTargetAsmPrinter();
     auto machineBuilder = orThrow(llvm::orc::JITTargetMachineBuilder::detectHost(), "JIT: host detection");
     machineBuilder.setCodeGenOptLevel(llvm::CodeGenOpt::Default);
-    machine_ = orThrow(machineBuilder.createTargetMachine(), "JIT: target machine");
-    jit_ = orThrow(llvm::orc::LLJITBuilder().setJITTargetMachineBuilder(machineBuilder).create(), "JIT: LLJIT");
+    machine_ = targetMachine(machineBuilder, llvm::CodeGenOpt::Default);
+    jit_ = orThrow(
+        llvm::orc::LLJITBuilder()
+            .setJITTargetMachineBuilder(machineBuilder)
+            .setCompileFunctionCreator([](llvm::orc::JITTargetMachineBuilder builder)
+                                           -> llvm::Expected<std::unique_ptr<llvm::orc::IRCompileLayer::IRCompiler>> {
+              return std::make_unique<TieredCompiler>(targetMachine(builder, llvm::CodeGenOpt::Default),
+                                                      targetMachine(builder, llvm::CodeGenOpt::None));
+            })
+            .create(),
+        "JIT: LLJIT");
     if (auto error = jit_->getMainJITDylib().define(llvm::orc::absoluteSymbols(runtimeSymbols(*jit_))))
       throw std::runtime_error("JIT: runtime symbols: " + describe(std::move(error)));
     // Link errors (a missing symbol, say) are reported to the session, not
@@ -152,6 +214,9 @@ class Engine {
   std::mutex mutex_;
   std::string sessionErrors_;
   std::unordered_map<std::string, std::weak_ptr<CompiledCode>> cache_;
+  std::unordered_map<std::string, std::shared_ptr<PendingCompile>> pending_;  // by canonical source
+  int running_ = 0;                                                           // compile threads
+  std::condition_variable compilesDone_;
   long long counter_ = 0;
   JitCacheStats stats_;
 };
@@ -170,19 +235,73 @@ class CompiledCode {
   dsl::NativeEntry entry_;
 };
 
-std::shared_ptr<CompiledCode> Engine::get(const std::shared_ptr<const dsl::CheckedProgram>& program) {
-  std::lock_guard lock(mutex_);
-  // Forget entries whose code is gone, so that the cache does not grow with
-  // every heuristic an evolution run ever compiled.
-  if (cache_.size() > 64)
-    for (auto it = cache_.begin(); it != cache_.end();) it = it->second.expired() ? cache_.erase(it) : std::next(it);
-  if (auto cached = cache_[program->canonical].lock()) {
-    ++stats_.hits;
-    return cached;
+std::shared_ptr<CompiledCode> Engine::get(const std::shared_ptr<const dsl::CheckedProgram>& program,
+                                          std::chrono::milliseconds deadline) {
+  std::shared_ptr<PendingCompile> pending;
+  {
+    std::lock_guard lock(mutex_);
+    // Forget entries whose code is gone, so that the cache does not grow with
+    // every heuristic an evolution run ever compiled.
+    if (cache_.size() > 64)
+      for (auto it = cache_.begin(); it != cache_.end();) it = it->second.expired() ? cache_.erase(it) : std::next(it);
+    if (auto cached = cache_[program->canonical].lock()) {
+      ++stats_.hits;
+      return cached;
+    }
+    // A compile on its own thread, so that the caller can stop waiting for it.
+    auto& slot = pending_[program->canonical];
+    if (!slot) {
+      slot = std::make_shared<PendingCompile>();
+      ++running_;
+      std::thread(&Engine::compileInBackground, this, program, slot).detach();
+    }
+    pending = slot;
   }
+  std::unique_lock wait(pending->mutex);
+  if (!pending->finished.wait_for(wait, deadline, [&] { return pending->done; })) {
+    std::lock_guard lock(mutex_);
+    ++stats_.deadlineMisses;
+    return nullptr;
+  }
+  if (pending->error) std::rethrow_exception(pending->error);
+  // Moved out, so that the code's lifetime is its users' alone; a second
+  // waiter for the same program finds it in the cache, or compiles it again.
+  if (auto code = std::move(pending->code)) return code;
+  wait.unlock();
+  return get(program, deadline);
+}
+
+void Engine::compileInBackground(std::shared_ptr<const dsl::CheckedProgram> program,
+                                 std::shared_ptr<PendingCompile> pending) {
+  std::shared_ptr<CompiledCode> code;
+  std::exception_ptr error;
+  {
+    std::lock_guard lock(mutex_);
+    try {
+      code = compile(program);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    pending_.erase(program->canonical);
+  }
+  {
+    std::lock_guard lock(pending->mutex);
+    pending->code = std::move(code);
+    pending->error = error;
+    pending->done = true;
+  }
+  pending->finished.notify_all();
+  pending.reset();  // outside mutex_: dropping the last reference to late code releases it under mutex_
+  std::lock_guard lock(mutex_);
+  --running_;
+  compilesDone_.notify_all();
+}
+
+std::shared_ptr<CompiledCode> Engine::compile(const std::shared_ptr<const dsl::CheckedProgram>& program) {
   const std::string name = "ails_rh_heuristic_" + std::to_string(counter_++);
   auto context = std::make_unique<llvm::LLVMContext>();
-  auto module = lowerAndOptimise(*program, name, *context);
+  context->setDiscardValueNames(true);  // names cost compile time and only `ails-dsl ir` shows them
+  auto module = lowerAndOptimise(*program, name, *context, planCompile(program->program).tier);
   llvm::orc::JITDylib& dylib = jit_->getMainJITDylib();
   auto tracker = dylib.createResourceTracker();
   if (auto error = jit_->addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context))))
@@ -221,8 +340,14 @@ class JitHeuristic : public dsl::Executable {
 
 }  // namespace
 
-std::unique_ptr<dsl::Executable> compileWithJit(std::shared_ptr<const dsl::CheckedProgram> program) {
-  auto code = Engine::instance().get(program);
+std::unique_ptr<dsl::Executable> compileWithJit(std::shared_ptr<const dsl::CheckedProgram> program,
+                                                std::chrono::milliseconds deadline) {
+  if (planCompile(program->program).tier == CompileTier::Interpreted) {
+    Engine::instance().countInterpreted();
+    return dsl::makeInterpreter(std::move(program));
+  }
+  auto code = Engine::instance().get(program, deadline);
+  if (!code) return dsl::makeInterpreter(std::move(program));
   return std::make_unique<JitHeuristic>(std::move(program), std::move(code));
 }
 

@@ -7,16 +7,27 @@
 
 #include "dsl/Executable.h"
 #include "dsl/Frontend.h"
+#include "jit/CompileTier.h"
 
+#include <chrono>
 #include <memory>
 #include <string>
 
 namespace ails::jit {
 
-// The runnable form, or an exception (std::runtime_error) if LLVM fails.
-std::unique_ptr<dsl::Executable> compileWithJit(std::shared_ptr<const dsl::CheckedProgram> program);
+// The default wait for a compile. Every program within the front end's limits
+// compiles well within it (CompileTier.h); a machine loaded enough to miss it
+// gets the interpreter, which computes the same selections.
+constexpr std::chrono::milliseconds kCompileDeadline{2000};
 
-// The optimised (O2) LLVM IR of the program, as the JIT compiles it.
+// The runnable form: native code, or the interpreter when the program is too
+// large to compile (CompileTier.h) or the compile did not finish within
+// `deadline` (it finishes in the background and is dropped).
+// Throws std::runtime_error if LLVM fails.
+std::unique_ptr<dsl::Executable> compileWithJit(std::shared_ptr<const dsl::CheckedProgram> program,
+                                                std::chrono::milliseconds deadline = kCompileDeadline);
+
+// The optimised LLVM IR of the program, as the JIT compiles it (the tier CompileTier.h picks).
 std::string optimisedIr(const dsl::CheckedProgram& program);
 
 // Compiles and links raw IR text in the heuristics' sandbox and drops it
@@ -26,9 +37,11 @@ std::string optimisedIr(const dsl::CheckedProgram& program);
 std::string linkInSandbox(const std::string& irText, const std::string& function);
 
 struct JitCacheStats {
-  long long compilations = 0;  // distinct programs compiled
-  long long hits = 0;          // requests served by already compiled code
-  long long live = 0;          // compiled programs currently in memory
+  long long compilations = 0;    // distinct programs compiled
+  long long hits = 0;            // requests served by already compiled code
+  long long live = 0;            // compiled programs currently in memory
+  long long interpreted = 0;     // programs too large to compile, run by the interpreter
+  long long deadlineMisses = 0;  // requests that got the interpreter because the compile was late
 };
 JitCacheStats jitCacheStats();
 

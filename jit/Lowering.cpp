@@ -26,9 +26,11 @@ static_assert(std::is_standard_layout_v<RhContext>, "generated code reads RhCont
 
 class Lowering {
  public:
-  Lowering(const dsl::CheckedProgram& program, llvm::LLVMContext& context, const std::string& functionName)
+  Lowering(const dsl::CheckedProgram& program, llvm::LLVMContext& context, const std::string& functionName,
+           LoweringStyle style)
       : program_(program.program),
         context_(context),
+        style_(style),
         module_(std::make_unique<llvm::Module>(functionName, context)),
         b_(context) {
     i1_ = b_.getInt1Ty();
@@ -57,6 +59,12 @@ class Lowering {
     // reads it (select_best) and at the exit.
     count_ = b_.CreateAlloca(i64_, nullptr, "count");
     b_.CreateStore(field(i64_, offsetof(RhContext, count)), count_);
+    // Inline draws keep the stream's state in locals, which O2 promotes to
+    // registers: in memory, every store the program makes might alias it, and
+    // the optimiser's time grows with the square of the draws.
+    if (style_ == LoweringStyle::Inline)
+      for (int w = 0; w < 4; ++w) randomWords_[w] = b_.CreateAlloca(i64_, nullptr, "random");
+    loadRandomState();
     b_.CreateStore(omega_, slots_[0]);
     for (std::size_t p = 0; p < program_.params.size(); ++p) {
       llvm::Value* v = b_.CreateLoad(f64_, b_.CreateConstGEP1_64(f64_, params_, p));
@@ -69,6 +77,7 @@ class Lowering {
     b_.SetInsertPoint(exit_);
     b_.CreateStore(b_.CreateLoad(i64_, fuel_), fieldAddress(offsetof(RhContext, fuel)));
     b_.CreateStore(b_.CreateLoad(i64_, count_), fieldAddress(offsetof(RhContext, count)));
+    storeRandomState();
     b_.CreateRetVoid();
 
     std::string problems;
@@ -143,10 +152,10 @@ class Lowering {
     b_.SetInsertPoint(ok);
   }
 
-  // The back-edge charge: one unit of fuel per loop iteration.
-  void burn(int site) {
-    llvm::Value* left = b_.CreateSub(b_.CreateLoad(i64_, fuel_), b_.getInt64(1));
-    check(b_.CreateICmpSLT(left, b_.getInt64(0)), RuntimeStatus::FuelExhausted, site);
+  // The back-edge charge of `loop`: the cost of one iteration (dsl/FuelCost.h).
+  void burn(const Stmt& loop) {
+    llvm::Value* left = b_.CreateSub(b_.CreateLoad(i64_, fuel_), b_.getInt64(loop.fuelCost));
+    check(b_.CreateICmpSLT(left, b_.getInt64(0)), RuntimeStatus::FuelExhausted, loop.site);
     b_.CreateStore(left, fuel_);
   }
 
@@ -226,7 +235,7 @@ class Lowering {
         b_.CreateCondBr(expr(*s.value), body, done);
         b_.SetInsertPoint(body);
         loopBody(s.body, latch, done);
-        burn(s.site);
+        burn(s);
         b_.CreateBr(header);
         b_.SetInsertPoint(done);
         return;
@@ -262,11 +271,11 @@ class Lowering {
   //
   // `last`, when given, is the counter's bound (the loop runs first..last-1 at
   // most) and lets an innermost loop charge its fuel without a test per
-  // iteration: with F fuel on entry it runs at most min(last, first + F + 1)
-  // times, decrementing fuel unconditionally, and faults after the loop if
-  // that cut it short. That is exactly the interpreter's behaviour (the fault
-  // comes at the back edge of body F + 1) because the body, having no loop of
-  // its own, cannot spend fuel.
+  // iteration: with F fuel on entry and a charge of w per iteration it runs at
+  // most min(last - first, F / w + 1) times, charging unconditionally, and
+  // faults after the loop if that cut it short. That is exactly the
+  // interpreter's behaviour (the fault comes at the back edge of iteration
+  // F / w + 1) because the body, having no loop of its own, cannot spend fuel.
   template <class More, class Element, class Step>
   void countedLoop(const Stmt& s, llvm::Value* first, More more, Element element, Step step,
                    llvm::Value* last = nullptr) {
@@ -274,9 +283,10 @@ class Lowering {
     llvm::Value* limit = nullptr;
     if (bulkFuel) {
       // In unsigned arithmetic, so that no range bound can overflow:
-      // trips = last - first (or 0), runs = min(trips, fuel + 1), limit = first + runs <= last.
+      // trips = last - first (or 0), runs = min(trips, fuel / w + 1), limit = first + runs <= last.
       llvm::Value* trips = b_.CreateSelect(b_.CreateICmpSGT(last, first), b_.CreateSub(last, first), b_.getInt64(0));
-      llvm::Value* budget = b_.CreateAdd(b_.CreateLoad(i64_, fuel_), b_.getInt64(1));
+      llvm::Value* budget =
+          b_.CreateAdd(b_.CreateUDiv(b_.CreateLoad(i64_, fuel_), b_.getInt64(s.fuelCost)), b_.getInt64(1));
       llvm::Value* runs = b_.CreateSelect(b_.CreateICmpULT(budget, trips), budget, trips);
       limit = b_.CreateAdd(first, runs);
     }
@@ -295,9 +305,9 @@ class Lowering {
     llvm::BasicBlock* exitByBreak = newBlock("for.break");
     loopBody(s.body, latch, exitByBreak);
     if (bulkFuel)
-      b_.CreateStore(b_.CreateSub(b_.CreateLoad(i64_, fuel_), b_.getInt64(1)), fuel_);
+      b_.CreateStore(b_.CreateSub(b_.CreateLoad(i64_, fuel_), b_.getInt64(s.fuelCost)), fuel_);
     else
-      burn(s.site);
+      burn(s);
     llvm::Value* next = step(counter);
     counter->addIncoming(next, b_.GetInsertBlock());
     b_.CreateBr(header);
@@ -511,10 +521,23 @@ class Lowering {
     return phi;
   }
 
-  // solver::Random::next (xoshiro256**) on the host stream's state, inline.
+  // Between the stream's state in the context and its copy in locals (inline
+  // style only): at entry, at exit, and around runtime calls that draw.
+  void loadRandomState() {
+    if (style_ != LoweringStyle::Inline) return;
+    for (int w = 0; w < 4; ++w)
+      b_.CreateStore(b_.CreateLoad(i64_, b_.CreateConstGEP1_64(i64_, randomState_, w)), randomWords_[w]);
+  }
+  void storeRandomState() {
+    if (style_ != LoweringStyle::Inline) return;
+    for (int w = 0; w < 4; ++w)
+      b_.CreateStore(b_.CreateLoad(i64_, randomWords_[w]), b_.CreateConstGEP1_64(i64_, randomState_, w));
+  }
+
+  // solver::Random::next (xoshiro256**) on the stream's state in locals.
   llvm::Value* randomNext() {
     llvm::Value* words[4];
-    for (int w = 0; w < 4; ++w) words[w] = b_.CreateLoad(i64_, b_.CreateConstGEP1_64(i64_, randomState_, w));
+    for (int w = 0; w < 4; ++w) words[w] = b_.CreateLoad(i64_, randomWords_[w]);
     const auto rotl = [&](llvm::Value* x, int k) {
       return b_.CreateIntrinsic(llvm::Intrinsic::fshl, {i64_}, {x, x, b_.getInt64(k)});
     };
@@ -526,12 +549,14 @@ class Lowering {
     words[0] = b_.CreateXor(words[0], words[3]);
     words[2] = b_.CreateXor(words[2], t);
     words[3] = rotl(words[3], 45);
-    for (int w = 0; w < 4; ++w) b_.CreateStore(words[w], b_.CreateConstGEP1_64(i64_, randomState_, w));
+    for (int w = 0; w < 4; ++w) b_.CreateStore(words[w], randomWords_[w]);
     return result;
   }
 
   // Uniform in [0, bound): solver::Random::below's multiply-shift.
   llvm::Value* randomBelow(llvm::Value* bound) {
+    if (style_ == LoweringStyle::Compact)
+      return b_.CreateCall(runtime("ails_rh_random_below", i64_, {ptr_, i64_}), {ctx_, bound});
     llvm::Type* i128 = b_.getInt128Ty();
     llvm::Value* product = b_.CreateMul(b_.CreateZExt(randomNext(), i128), b_.CreateZExt(bound, i128));
     return b_.CreateTrunc(b_.CreateLShr(product, 64), i64_);
@@ -574,12 +599,16 @@ class Lowering {
       case BuiltinId::NumNeighbours: return k_;
       case BuiltinId::RandomCustomer: return b_.CreateAdd(b_.getInt64(1), randomBelow(numCustomers_));
       case BuiltinId::RandomInt: {
+        storeRandomState();
         llvm::Value* v = b_.CreateCall(runtime("ails_rh_random_int", i64_, {ptr_, i64_, i64_, i32_}),
                                        {ctx_, a[0], a[1], b_.getInt32(e.site)});
+        loadRandomState();
         leaveIfFaulted();
         return v;
       }
       case BuiltinId::RandomFloat:
+        if (style_ == LoweringStyle::Compact)
+          return b_.CreateCall(runtime("ails_rh_random_float", f64_, {ptr_}), {ctx_});
         // solver::Random::uniform: the top 53 bits times 2^-53.
         return b_.CreateFMul(b_.CreateUIToFP(b_.CreateLShr(randomNext(), 11), f64_),
                              llvm::ConstantFP::get(f64_, 0x1.0p-53));
@@ -636,6 +665,7 @@ class Lowering {
 
   const dsl::Program& program_;
   llvm::LLVMContext& context_;
+  const LoweringStyle style_;
   std::unique_ptr<llvm::Module> module_;
   llvm::IRBuilder<> b_;
   llvm::Type *i1_, *i8_, *i32_, *i64_, *f64_, *ptr_;
@@ -649,14 +679,15 @@ class Lowering {
   llvm::Value *dist_, *neighbours_, *succ_, *pred_, *routeOf_, *routeLoad_, *routeSize_, *routeFirst_, *demand_;
   llvm::Value *xs_, *ys_, *numNodes_, *numCustomers_, *numRoutes_, *k_, *capacity_, *omega_, *params_;
   llvm::Value *stamps_, *stamp_, *selection_, *randomState_;
+  llvm::AllocaInst* randomWords_[4] = {};
   std::vector<llvm::Value*> arrays_;
 };
 
 }  // namespace
 
 std::unique_ptr<llvm::Module> lowerToIr(const dsl::CheckedProgram& program, const std::string& functionName,
-                                        llvm::LLVMContext& context) {
-  return Lowering(program, context, functionName).run();
+                                        llvm::LLVMContext& context, LoweringStyle style) {
+  return Lowering(program, context, functionName, style).run();
 }
 
 }  // namespace ails::jit

@@ -16,7 +16,12 @@
 
 namespace ails::jit {
 
+// Inline draws the random stream in generated code (xoshiro256** and a
+// 128-bit multiply-shift); Compact calls the runtime for each draw, which keeps
+// large programs small and within what FastISel selects (CompileTier.h).
+enum class LoweringStyle { Inline, Compact };
+
 std::unique_ptr<llvm::Module> lowerToIr(const dsl::CheckedProgram& program, const std::string& functionName,
-                                        llvm::LLVMContext& context);
+                                        llvm::LLVMContext& context, LoweringStyle style = LoweringStyle::Inline);
 
 }  // namespace ails::jit

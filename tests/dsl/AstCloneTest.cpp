@@ -14,7 +14,7 @@ using namespace dsl;
 // Field-by-field comparisons, guarded like the clone code so that a new field must be compared too.
 static_assert(aggregateFieldCount<SourceRange>() == 2, "SourceRange gained a field: compare it in expectSameRange");
 static_assert(aggregateFieldCount<Expr>() == 14, "Expr gained a field: compare it in expectSameExpr");
-static_assert(aggregateFieldCount<Stmt>() == 15, "Stmt gained a field: compare it in expectSameStmt");
+static_assert(aggregateFieldCount<Stmt>() == 16, "Stmt gained a field: compare it in expectSameStmt");
 static_assert(aggregateFieldCount<Param>() == 5, "Param gained a field: compare it in expectSameParam");
 static_assert(aggregateFieldCount<Program>() == 8, "Program gained a field: compare it in expectSameProgram");
 
@@ -77,6 +77,7 @@ void expectSameStmt(const Stmt& a, const Stmt& b) {
   EXPECT_EQ(a.slot, b.slot);
   EXPECT_EQ(a.site, b.site);
   EXPECT_EQ(a.loopSource, b.loopSource);
+  EXPECT_EQ(a.fuelCost, b.fuelCost);
 }
 
 void expectSameBlock(const Block& a, const Block& b) {
@@ -143,6 +144,7 @@ StmtPtr handSetStmt(int depth) {
   s->loopRange = {29, 40};
   s->slot = 3;
   s->site = 1;
+  s->fuelCost = 17;
   s->loopSource = LoopSource::Range;
   return s;
 }

@@ -7,6 +7,7 @@ add_executable(dsl_tests
   AstCloneTest.cpp
   BuiltinEquivalenceTest.cpp
   FormatterTest.cpp
+  FuelCostTest.cpp
   GoldenTest.cpp
   GrammarTest.cpp
   HostileTest.cpp

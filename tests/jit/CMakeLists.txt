@@ -1,4 +1,5 @@
 add_executable(jit_tests
+  CompileTierTest.cpp
   DifferentialTest.cpp
   JitTest.cpp
 )

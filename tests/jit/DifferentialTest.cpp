@@ -2,6 +2,7 @@
 // over random solution states: status, fault site, fuel used, selection and
 // the random stream's position.
 
+#include "jit/CompileTier.h"
 #include "tests/dsl/DslTestSupport.h"
 #include "tests/dsl/ProgramGenerator.h"
 
@@ -15,19 +16,31 @@ namespace {
 
 using namespace dsl;
 
-TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) {
+// The program with straight-line statements ahead of its body: past the
+// optimised tier's size, so that the JIT compiles it with the fast tier
+// (compact lowering, FastISel). Code outside loops costs no fuel.
+std::string padded(const std::string& source) {
+  std::string padding;
+  for (int i = 0; i < 150; ++i)
+    padding += "\n    let pad_" + std::to_string(i) + " = " + std::to_string(i) + " * 3 + 1";
+  return std::string(source).insert(source.find('{') + 1, padding);
+}
+
+void expectAgreement(int programs, bool fastTier) {
   std::deque<solver::StartingState> states;
   states.emplace_back(readInstance("X-n101-k25.vrp"), 1, true);
   states.emplace_back(readInstance("X-n148-k46.vrp"), 2, false);
   states.emplace_back(withoutDenseMatrix(readInstance("X-n101-k25.vrp")), 3, true);
   std::map<RuntimeStatus, int> outcomes;
   long long selected = 0;
-  const int programs = 250;
-  for (std::uint64_t seed = 0; seed < programs; ++seed) {
-    const std::string source = generateProgram(seed);
+  for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(programs); ++seed) {
+    const std::string source = fastTier ? padded(generateProgram(seed)) : generateProgram(seed);
     std::string errors;
     const auto program = compileText(source, &errors);
     ASSERT_TRUE(program) << errors << source;
+    if (fastTier) {
+      ASSERT_EQ(jit::planCompile(program->program).tier, jit::CompileTier::Fast) << source;
+    }
     for (int run = 0; run < 6; ++run) {
       const solver::StartingState& state = states[(seed + run) % states.size()];
       const int omega = 1 + static_cast<int>((seed * 7 + run * 13) % 60);
@@ -48,6 +61,10 @@ TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) {
   EXPECT_GE(outcomes.size(), 5u) << "too few distinct fault kinds";
   EXPECT_GT(selected, programs * 6 * 5);
 }
+
+TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) { expectAgreement(250, false); }
+
+TEST(DifferentialTest, InterpreterAndTheFastTierAgreeOnGeneratedPrograms) { expectAgreement(100, true); }
 
 }  // namespace
 }  // namespace ails::test

@@ -63,7 +63,7 @@ TEST(JitTest, IdenticalHeuristicsShareCodeAndDroppedCodeIsFreed) {
 TEST(JitTest, OptimisedIrHasTheHotQueriesInline) {
   const auto program = loader::loadProgram(std::string(AILS_SOURCE_DIR) + "/heuristics/concentric.rh");
   const std::string ir = jit::optimisedIr(*program);
-  EXPECT_NE(ir.find("define void @ails_rh_concentric"), std::string::npos);
+  EXPECT_NE(ir.find("define void @heuristic.concentric"), std::string::npos);
   // The random draw, the neighbour walk and select() are loads and stores:
   // the whole heuristic calls nothing but LLVM intrinsics (rotates).
   std::istringstream lines(ir);
@@ -72,6 +72,17 @@ TEST(JitTest, OptimisedIrHasTheHotQueriesInline) {
       EXPECT_NE(line.find("@llvm."), std::string::npos) << line;
     }
   EXPECT_NE(ir.find(" i128 "), std::string::npos) << "the inline multiply-shift draw";
+}
+
+TEST(JitTest, AHeuristicNamedAfterARuntimeFunctionDoesNotCallItself) {
+  const auto program = compileText("ruin exp() {\n    let x = exp(random_float())\n    select(customer(int(x)))\n}\n");
+  ASSERT_TRUE(program);
+  const std::string ir = jit::optimisedIr(*program);
+  const std::string definition = "define void @heuristic.exp(";
+  const auto defined = ir.find(definition);
+  ASSERT_NE(defined, std::string::npos) << ir;
+  EXPECT_NE(ir.find("call double @ails_rh_exp("), std::string::npos) << ir;
+  EXPECT_EQ(ir.find("@heuristic.exp(", defined + definition.size()), std::string::npos) << "a self-call:\n" << ir;
 }
 
 }  // namespace

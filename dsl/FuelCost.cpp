@@ -1,0 +1,67 @@
+#include "dsl/FuelCost.h"
+
+#include "dsl/Builtins.h"
+
+namespace ails::dsl {
+
+// Measured with bench/FuelBenchmark.cpp: a unit is about the interpreter's
+// time for one plain operation; a built-in costs as many units as it takes.
+std::int64_t builtinFuelCost(BuiltinId id) {
+  switch (id) {
+    case BuiltinId::Dist: return 16;  // a computed distance, or a cache miss in a large matrix
+    case BuiltinId::Exp:
+    case BuiltinId::Log:
+    case BuiltinId::Pow:
+    case BuiltinId::Atan2: return 12;  // libm calls
+    case BuiltinId::RandomCustomer:
+    case BuiltinId::RandomInt:
+    case BuiltinId::RandomFloat:
+    case BuiltinId::RandomRoute: return 2;
+    // The pool is sorted by select_best: an offer pays for its share of the
+    // sort (log2 of the 4(n+1) pool entries, for n up to about 250,000).
+    case BuiltinId::Offer: return 24;
+    case BuiltinId::SelectBest: return 4;
+    default: return 1;
+  }
+}
+
+namespace {
+
+std::int64_t exprCost(const Expr& e) {
+  std::int64_t cost = e.kind == Expr::Kind::Call ? builtinFuelCost(e.builtin) : 1;
+  for (const auto& a : e.args) cost += exprCost(*a);
+  return cost;
+}
+
+std::int64_t blockCost(Block& statements);
+
+// The cost of running `s` once, without the iterations of a loop `s` is
+// (they are charged by the loop itself); sets the loop's own charge.
+std::int64_t statementCost(Stmt& s) {
+  std::int64_t cost = 1;
+  if (s.index) cost += exprCost(*s.index);
+  for (const auto& a : s.loopArgs) cost += exprCost(*a);
+  switch (s.kind) {
+    case Stmt::Kind::While: {
+      const std::int64_t condition = exprCost(*s.value);
+      s.fuelCost = 1 + condition + blockCost(s.body);  // the next test of the condition included
+      return cost + condition;
+    }
+    case Stmt::Kind::For: s.fuelCost = 1 + blockCost(s.body); return cost;
+    default:
+      if (s.value) cost += exprCost(*s.value);
+      return cost + blockCost(s.body) + blockCost(s.elseBody);
+  }
+}
+
+std::int64_t blockCost(Block& statements) {
+  std::int64_t cost = 0;
+  for (auto& s : statements) cost += statementCost(*s);
+  return cost;
+}
+
+}  // namespace
+
+void assignFuelCosts(Program& program) { blockCost(program.body); }
+
+}  // namespace ails::dsl

@@ -1,0 +1,24 @@
+#pragma once
+// Fuel that measures work. Every loop iteration is charged, at its back edge,
+// the cost of one pass through the loop: the statements and expressions of its
+// body (built-in calls weighted by what they cost), the condition of a while,
+// and the set-up of the loops nested in it (their own iterations are charged
+// by them). The cost of a pass is the same whichever branches it takes, an
+// upper bound, so that both back ends charge identical amounts at identical
+// points and a fault leaves the same fuel in each. Code outside every loop runs
+// once per call and is bounded by the program size limit (Verifier.h), so it
+// is not charged.
+
+#include "dsl/Ast.h"
+
+#include <cstdint>
+
+namespace ails::dsl {
+
+// What one call of a built-in costs, in fuel units (1 is a plain operation).
+std::int64_t builtinFuelCost(BuiltinId id);
+
+// Sets Stmt::fuelCost of every loop in the program.
+void assignFuelCosts(Program& program);
+
+}  // namespace ails::dsl

@@ -1,0 +1,71 @@
+// Compile time bounded whatever the program: the tier chosen from the
+// program's size, the interpreter for programs too large to compile, and the
+// compile deadline's fallback to the interpreter.
+
+#include "jit/CompileTier.h"
+#include "jit/Jit.h"
+#include "tests/dsl/DslTestSupport.h"
+
+#include <gtest/gtest.h>
+
+namespace ails::test {
+namespace {
+
+std::string repeated(const std::string& line, int times) {
+  std::string body;
+  for (int i = 0; i < times; ++i) body += "    " + line + "\n";
+  return "ruin big() {\n    let b = false\n" + body + "}\n";
+}
+
+std::shared_ptr<const dsl::CheckedProgram> checked(const std::string& source) {
+  std::string errors;
+  auto program = compileText(source, &errors);
+  if (!program) throw std::logic_error(errors);
+  return program;
+}
+
+TEST(CompileTierTest, TheTierFollowsTheProgramsSize) {
+  const auto small = jit::planCompile(checked(repeated("b = select(random_customer())", 100))->program);
+  EXPECT_EQ(small.nodes, 2 + 100 * 3) << "the let and its literal, three nodes per line";
+  EXPECT_EQ(small.tier, jit::CompileTier::Optimised);
+  EXPECT_EQ(jit::planCompile(checked(repeated("b = select(random_customer())", 200))->program).tier,
+            jit::CompileTier::Fast);
+  EXPECT_EQ(jit::planCompile(checked(repeated("b = select(random_customer())", 2000))->program).tier,
+            jit::CompileTier::Interpreted);
+  const auto loops = jit::planCompile(checked(repeated("for i in range(0, 2) { b = true }", 20))->program);
+  EXPECT_EQ(loops.loops, 20);
+  EXPECT_EQ(loops.tier, jit::CompileTier::Fast) << "O2's time grows with the square of the loops";
+  std::string nested = "ruin deep() {\n";
+  for (int d = 0; d < 8; ++d) nested += "for i" + std::to_string(d) + " in range(0, 2) {\n";
+  nested += std::string(8, '}') + "\n}\n";
+  const auto deep = jit::planCompile(checked(nested)->program);
+  EXPECT_EQ(deep.loopDepth, 8);
+  EXPECT_EQ(deep.tier, jit::CompileTier::Fast);
+}
+
+TEST(CompileTierTest, AProgramTooLargeToCompileRunsInTheInterpreterWithTheSameResults) {
+  static const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
+  const auto program = checked(repeated("b = select(random_customer())", 2000));
+  const auto before = jit::jitCacheStats();
+  const auto code = jit::compileWithJit(program);
+  EXPECT_EQ(code->nativeEntry(), nullptr);
+  EXPECT_EQ(jit::jitCacheStats().interpreted, before.interpreted + 1);
+  EXPECT_EQ(jit::jitCacheStats().compilations, before.compilations);
+  EXPECT_EQ(runOn(program, loader::Backend::Jit, state, 10, 4, 1000),
+            runOn(program, loader::Backend::Interpreter, state, 10, 4, 1000));
+}
+
+TEST(CompileTierTest, ACompileLateForItsDeadlineFallsBackToTheInterpreter) {
+  // A distinct program, so that the cache cannot answer at once.
+  const auto program = checked(repeated("b = select(random_customer())", 300) + "# deadline test\n");
+  const auto before = jit::jitCacheStats();
+  const auto late = jit::compileWithJit(program, std::chrono::milliseconds(0));
+  EXPECT_EQ(late->nativeEntry(), nullptr);
+  EXPECT_EQ(jit::jitCacheStats().deadlineMisses, before.deadlineMisses + 1);
+  // The engine is still sound: with time to finish, the same program gets native code.
+  const auto onTime = jit::compileWithJit(program);
+  EXPECT_NE(onTime->nativeEntry(), nullptr);
+}
+
+}  // namespace
+}  // namespace ails::test
