@@ -23,6 +23,7 @@ add_library(ails_evolve STATIC
   EvolveConfig.cpp
   Evolution.cpp
   LlmClient.cpp
+  LlmOutage.cpp
   LlmGenerator.cpp
   LocalRunner.cpp
   OfflineGenerator.cpp

@@ -3,7 +3,6 @@
 #include <curl/curl.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
@@ -81,10 +80,13 @@ HttpResult post(const std::string& url, const std::string& body, const std::stri
 
 std::string excerpt(const std::string& body) { return body.size() > 300 ? body.substr(0, 300) + "..." : body; }
 
+// What a down or overloaded endpoint answers: retrying later can change it.
+bool isOutageStatus(long status) { return status == 408 || status == 429 || status >= 500; }
+
 }  // namespace
 
-LlmClient::LlmClient(LlmSettings settings)
-    : settings_(std::move(settings)), slots_(std::max(1, settings_.concurrency)) {
+LlmClient::LlmClient(LlmSettings settings, OutagePolicy outage)
+    : settings_(std::move(settings)), outage_(std::move(outage)), slots_(std::max(1, settings_.concurrency)) {
   static std::once_flag init;
   std::call_once(init, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
   if (const char* key = std::getenv(settings_.apiKeyEnv.c_str())) apiKey_ = key;
@@ -107,14 +109,16 @@ ChatReply LlmClient::complete(const nlohmann::json& body) {
   const std::string url = settings_.baseUrl + "/chat/completions";
   const std::string text = body.dump();
   thread_local std::mt19937_64 jitter(std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  const WaitClock& clock = outage_.policy().clock;
   std::string lastProblem;
-  for (int attempt = 0; attempt <= settings_.retries; ++attempt) {
+  for (int attempt = 0;; ++attempt) {
     HttpResult http;
     {
       slots_.acquire();
       http = post(url, text, apiKey_, settings_.timeoutSeconds);
       slots_.release();
     }
+    bool outage = true;  // what the last failure says of the endpoint
     if (http.curlError.empty() && http.status == 200) {
       try {
         const auto reply = nlohmann::json::parse(http.body);
@@ -126,26 +130,35 @@ ChatReply LlmClient::complete(const nlohmann::json& body) {
         }
         out.attempts = attempt + 1;
         tokens_ += out.promptTokens + out.completionTokens;
+        outage_.answered();
         return out;
       } catch (const nlohmann::json::exception& e) {
         lastProblem = std::string("malformed response (") + e.what() + "): " + excerpt(http.body);
+        outage = false;
       }
     } else if (!http.curlError.empty()) {
       lastProblem = url + ": " + http.curlError;
     } else {
       lastProblem = url + ": HTTP " + std::to_string(http.status) + ": " + excerpt(http.body);
-      // Retrying cannot change these answers.
-      if (http.status == 400 || http.status == 401 || http.status == 403 || http.status == 404)
-        throw LlmError(lastProblem);
+      // Retrying cannot change the answer to a request the server refuses.
+      if (!isOutageStatus(http.status)) throw LlmError(lastProblem);
     }
-    if (attempt == settings_.retries) break;
-    double wait = http.retryAfterSeconds >= 0 ? http.retryAfterSeconds
-                                              : settings_.backoffSeconds * std::pow(2.0, attempt) *
-                                                    std::uniform_real_distribution<double>(0.5, 1.0)(jitter);
-    wait = std::min(wait, 300.0);
-    std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+    if (attempt < settings_.retries) {
+      double wait = http.retryAfterSeconds >= 0 ? http.retryAfterSeconds
+                                                : settings_.backoffSeconds * std::pow(2.0, attempt) *
+                                                      std::uniform_real_distribution<double>(0.5, 1.0)(jitter);
+      clock.sleep(std::min(wait, 300.0));
+      continue;
+    }
+    if (!outage || !outage_.waitToRetry(lastProblem)) {
+      std::string why = " (after " + std::to_string(attempt + 1) + " attempts";
+      if (outage && outage_.abandoned())
+        why += "; stopped waiting for the endpoint";
+      else if (outage && outage_.policy().limitSeconds > 0)
+        why += "; the endpoint was down for " + formatDuration(outage_.downFor()) + ", the outage limit";
+      throw LlmError(lastProblem + why + ")");
+    }
   }
-  throw LlmError(lastProblem + " (after " + std::to_string(settings_.retries + 1) + " attempts)");
 }
 
 }  // namespace ails::evolve

@@ -3,9 +3,11 @@
 // llama.cpp's server, Ollama): POST {base}/chat/completions, the key from an
 // environment variable, a timeout per request, bounded retries with
 // exponential backoff that honour Retry-After, a limit on requests in flight,
-// and the token counts of each response's `usage`.
+// the token counts of each response's `usage`, and, past the retries, waiting
+// out an outage (LlmOutage.h).
 
 #include "evolve/EvolveConfig.h"
+#include "evolve/LlmOutage.h"
 
 #include <nlohmann/json.hpp>
 
@@ -30,8 +32,9 @@ struct ChatReply {
   int attempts = 0;
 };
 
-// A request that failed for good: every retry used up, or an answer that
-// retrying cannot change (400, 401, 403, 404).
+// A request that failed for good: every retry used up (and an outage that
+// lasted the limit), or an answer that retrying cannot change (a 4xx other
+// than 408 and 429).
 class LlmError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -39,17 +42,21 @@ class LlmError : public std::runtime_error {
 
 class LlmClient {
  public:
-  // Reads the key from settings.apiKeyEnv (no key is sent when it is unset or empty).
-  explicit LlmClient(LlmSettings settings);
+  // Reads the key from settings.apiKeyEnv (no key is sent when it is unset or
+  // empty). The policy's clock also times the retries' backoff.
+  explicit LlmClient(LlmSettings settings, OutagePolicy outage = {});
 
   // The JSON body for `messages` (with the grammar when the settings ask for one).
   nlohmann::json requestBody(const std::vector<ChatMessage>& messages, const std::string& grammar) const;
   ChatReply complete(const nlohmann::json& body);
 
   long long tokensUsed() const { return tokens_; }
+  // Ends the waits for an endpoint that is down (safe in a signal handler).
+  void stopWaiting() { outage_.abandon(); }
 
  private:
   LlmSettings settings_;
+  OutageWatch outage_;
   std::string apiKey_;
   std::counting_semaphore<1024> slots_;
   std::atomic<long long> tokens_{0};

@@ -9,7 +9,8 @@
 
 namespace ails::evolve {
 
-LlmGenerator::LlmGenerator(const EvolveConfig& config, Archive& archive) : config_(config), archive_(archive) {
+LlmGenerator::LlmGenerator(const EvolveConfig& config, Archive& archive, OutagePolicy outage)
+    : config_(config), archive_(archive) {
   auto index = [](const std::vector<LlmCallRecord>& calls, std::map<Key, LlmCallRecord>& into) {
     for (const auto& c : calls)
       if (c.error.empty()) into[{c.generation, c.slot, c.purpose, c.turn}] = c;
@@ -17,7 +18,7 @@ LlmGenerator::LlmGenerator(const EvolveConfig& config, Archive& archive) : confi
   if (!config_.replayFrom.empty())
     index(Archive::open(config_.replayFrom).llmCalls(), replay_);
   else
-    client_.emplace(config_.llm);
+    client_.emplace(config_.llm, std::move(outage));
   index(archive_.llmCalls(), recorded_);
   for (const auto& [key, call] : recorded_) tokens_ += call.promptTokens + call.completionTokens;
 }
@@ -53,7 +54,7 @@ std::string LlmGenerator::exchange(const Key& key, const std::vector<ChatMessage
   }
   archive_.insertLlmCall(record);
   // A request that failed for good stops the run; --resume continues it.
-  if (!record.error.empty()) throw solver::InputError("the LLM request failed: " + record.error);
+  if (!record.error.empty()) throw LlmStopped("the LLM request failed: " + record.error);
   tokens_ += record.promptTokens + record.completionTokens;
   return record.answer;
 }

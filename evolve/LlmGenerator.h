@@ -10,6 +10,7 @@
 #include "evolve/Archive.h"
 #include "evolve/Evolution.h"
 #include "evolve/LlmClient.h"
+#include "solver/InputError.h"
 
 #include <atomic>
 #include <map>
@@ -18,15 +19,27 @@
 
 namespace ails::evolve {
 
+// A request that failed for good (LlmError): the run stops, and --resume
+// continues it with every answer so far.
+class LlmStopped : public solver::InputError {
+ public:
+  using solver::InputError::InputError;
+};
+
 class LlmGenerator : public Generator, public Prescreener {
  public:
-  LlmGenerator(const EvolveConfig& config, Archive& archive);
+  // `outage`: how a live run waits for an endpoint that is down (a replay calls none).
+  LlmGenerator(const EvolveConfig& config, Archive& archive, OutagePolicy outage = {});
 
   GeneratedCandidate generate(const GenerationRequest& request) override;
   int concurrency() const override { return config_.llm.concurrency; }
   int votesFor(const GenerationRequest& request, const std::string& candidate, const ParentInfo& worst,
                int votes) override;
   long long tokensUsed() const { return tokens_; }
+  // Ends the waits for an endpoint that is down (safe in a signal handler).
+  void stopWaiting() {
+    if (client_) client_->stopWaiting();
+  }
 
  private:
   using Key = std::tuple<int, int, std::string, int>;  // generation, slot, purpose, turn

@@ -12,6 +12,7 @@ add_executable(evolve_tests
   EvolutionTest.cpp
   FileAnswererTest.cpp
   LlmClientTest.cpp
+  LlmOutageTest.cpp
   OfflineGeneratorTest.cpp
   ProgramCacheTest.cpp
   PromptsTest.cpp
