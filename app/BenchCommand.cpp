@@ -2,6 +2,7 @@
 
 #include "app/BenchPlan.h"
 #include "app/BenchReport.h"
+#include "app/OptionChecks.h"
 #include "app/ProgressLine.h"
 #include "app/Protocols.h"
 #include "solver/Ails.h"
@@ -63,15 +64,15 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
                   "Folder with X/, AGS/ and bks.csv (default: $AILS_INSTANCES, else ../shared/instances, "
                   "../../shared/instances or instances)");
   cmd->add_option("--factor", a.factor, "Seconds per unit of n (default: the protocol's, 0.1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   CLI::Option* factor = cmd->get_option("--factor");
   CLI::Option* iterations = cmd->add_option("--iterations", a.iterations, "An iteration budget per run instead of time")
-                                ->check(CLI::PositiveNumber)
+                                ->check(positiveNumber())
                                 ->excludes(factor);
   cmd->add_option("--iterations-per-customer", a.iterationsPerCustomer,
                   "An iteration budget per run of this x n, n the instance's customers (as ails evolve's budgets), "
                   "instead of time")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->excludes(factor)
       ->excludes(iterations);
   cmd->add_option("--seeds", a.seeds, "Seeds (default: 1..the protocol's seed count)")->delimiter(',');
@@ -96,12 +97,12 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& a) {
                              ->group("Side by side");
   cmd->add_option("--tie-tolerance", side.tieTolerance, "Gap difference (pp) that still counts as a tie")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber)
+      ->check(nonNegativeNumber())
       ->group("Side by side");
   CLI::Option* timeout = cmd->add_option("--run-timeout", side.runTimeout,
                                          "Kill a run after this many seconds (default: 30 + 1.5 x the budget under a "
                                          "time budget, 3600 under an iteration budget); it counts as timed out")
-                             ->check(CLI::PositiveNumber)
+                             ->check(positiveNumber())
                              ->group("Side by side");
   resume->needs(arm);
   timeout->needs(arm);

@@ -1,5 +1,6 @@
 # The side-by-side harness of `ails bench --arm` with the protocol and instance lookup it
-# shares with the commands: a library, so that the tests can link it.
+# shares with the commands, and the resume command `ails evolve` prints: a library, so that
+# the tests can link it.
 add_library(ails_bench_harness STATIC
   Ails2Output.cpp
   ArmBench.cpp
@@ -8,6 +9,7 @@ add_library(ails_bench_harness STATIC
   BenchPlan.cpp
   BestKnown.cpp
   ChildProcess.cpp
+  EvolveResume.cpp
   InstancePaths.cpp
   PairedReport.cpp
   Protocols.cpp
@@ -29,6 +31,7 @@ add_executable(ails
   CheckSolutionCommand.cpp
   EvolveCommand.cpp
   EvolveReport.cpp
+  OptionChecks.cpp
   ProgressLine.cpp
   SearchOptions.cpp
   SolveCommand.cpp
@@ -40,5 +43,5 @@ if(AILS_WITH_MPI)
   target_link_libraries(ails PRIVATE ails_evolve_mpi)
 endif()
 
-add_executable(ails-dsl DslMain.cpp)
+add_executable(ails-dsl DslMain.cpp OptionChecks.cpp)
 target_link_libraries(ails-dsl PRIVATE ails_loader CLI11::CLI11 nlohmann_json::nlohmann_json)

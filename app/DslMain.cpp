@@ -2,6 +2,7 @@
 // .rh language.
 
 #include "app/ErrorReporting.h"
+#include "app/OptionChecks.h"
 #include "dsl/Formatter.h"
 #include "dsl/Parser.h"
 #include "dsl/Reference.h"
@@ -166,8 +167,9 @@ int main(int argc, char** argv) {
 
   CLI::App* reference = app.add_subcommand("reference", "Print the language reference (markdown)");
 
-  CLI11_PARSE(app, argc, argv);
+  app::checkNumericOptions(app);
   return app::runReportingErrors([&] {
+    if (const auto end = app::parseCommandLine(app, argc, argv)) return *end;
     if (check->parsed()) return runCheck(checkFiles, format);
     if (runCommand->parsed()) return runOnce(run);
     if (ir->parsed()) return runIr(irFile);

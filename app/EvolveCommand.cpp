@@ -5,7 +5,9 @@
 #include "app/EarlyStopReport.h"
 #include "app/EvolveFidelity.h"
 #include "app/EvolveReport.h"
+#include "app/EvolveResume.h"
 #include "app/InstancePaths.h"
+#include "app/OptionChecks.h"
 #include "app/ProgressLine.h"
 #include "app/Protocols.h"
 #include "evolve/Archive.h"
@@ -39,14 +41,41 @@ namespace fs = std::filesystem;
 namespace {
 
 evolve::Evolution* runningEvolution = nullptr;
+evolve::LlmGenerator* runningLlm = nullptr;
 
-// The first Ctrl-C ends the run after the evaluations under way; a second one
-// ends it at once, which loses nothing either (the archive is as after kill -9).
+// The first Ctrl-C ends the run after the evaluations under way (and ends a
+// wait for an LLM endpoint that is down); a second one ends it at once, which
+// loses nothing either (the archive is as after kill -9).
 void onInterrupt(int) {
   static volatile std::sig_atomic_t interrupted = 0;
   if (interrupted) _exit(130);
   interrupted = 1;
   if (runningEvolution) runningEvolution->requestStop();
+  if (runningLlm) runningLlm->stopWaiting();
+}
+
+// Whom Ctrl-C reaches while a run is under way.
+class InterruptTarget {
+ public:
+  InterruptTarget(evolve::Evolution& evolution, evolve::LlmGenerator* llm) {
+    runningEvolution = &evolution;
+    runningLlm = llm;
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+  }
+  ~InterruptTarget() { runningEvolution = nullptr, runningLlm = nullptr; }
+  InterruptTarget(const InterruptTarget&) = delete;
+  InterruptTarget& operator=(const InterruptTarget&) = delete;
+};
+
+evolve::OutagePolicy outagePolicy(const EvolveArgs& a) {
+  evolve::OutagePolicy policy;
+  policy.limitSeconds = a.llmOutageLimit;
+  policy.report = [](const std::string& line) {
+    static const bool terminal = ::isatty(2);
+    std::fprintf(stderr, "%s%s\n", terminal ? "\r\033[K" : "", line.c_str());  // below the progress line
+  };
+  return policy;
 }
 
 // Redrawn in place on a terminal; into a log, one line every 30 seconds.
@@ -218,20 +247,20 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   cmd->add_option("--seeds", c.seeds, "Solver seeds per training instance")->delimiter(',')->capture_default_str();
   cmd->add_option("--iterations", a.iterations, "AILS iterations per evaluation run (reproducible fitness)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   CLI::Option* perCustomer =
       cmd->add_option("--iterations-per-customer", a.iterationsPerCustomer,
                       "AILS iterations per customer of the instance per run, instead of --iterations (a budget scaled "
                       "with n, reproducible too)")
-          ->check(CLI::PositiveNumber);
+          ->check(positiveNumber());
   cmd->add_option("--time", a.seconds,
                   "Seconds per evaluation run instead of iterations (fitness then depends on load)")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->excludes(perCustomer);
   perCustomer->excludes(cmd->get_option("--iterations"));
   cmd->add_option("--fuel", c.budget.fuel, "Loop back edges allowed per ruin call")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--backend", a.backend,
                   "jit (LLVM; falls back to interp when not built in) or interp (the reference interpreter)")
       ->capture_default_str()
@@ -248,7 +277,7 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   cmd->add_option("--early-stop-z", c.earlyStopZ,
                   "paired-test: standard errors by which the mean difference must exceed 0 to stop")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->add_option("--early-stop-floor", c.earlyStopFloor,
                   "paper: runs worse on average than the worst member's stop the evaluation with probability in [p, p "
                   "+ 0.1]; this is p")
@@ -273,10 +302,15 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   cmd->add_option("--llm-model", c.llm.model, "Model name sent with each request")->capture_default_str();
   cmd->add_option("--llm-key-env", c.llm.apiKeyEnv, "Environment variable holding the API key (unset: no key sent)")
       ->capture_default_str();
-  cmd->add_option("--llm-temperature", c.llm.temperature, "Sampling temperature")->capture_default_str();
-  cmd->add_option("--llm-max-tokens", c.llm.maxTokens, "Completion token limit per request")->capture_default_str();
+  cmd->add_option("--llm-temperature", c.llm.temperature, "Sampling temperature")
+      ->capture_default_str()
+      ->check(nonNegativeNumber());
+  cmd->add_option("--llm-max-tokens", c.llm.maxTokens, "Completion token limit per request")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10'000'000));
   cmd->add_option("--llm-timeout", c.llm.timeoutSeconds, "Seconds per request before it is retried")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 86400.0));
   cmd->add_option("--llm-retries", c.llm.retries, "Retries of a failed request (backoff, honouring Retry-After)")
       ->capture_default_str()
       ->check(CLI::Range(0, 20));
@@ -284,7 +318,15 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
          "--llm-backoff", c.llm.backoffSeconds,
          "Seconds before the first retry when the server sends no Retry-After; doubled for each retry, with jitter")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
+  cmd->add_option("--llm-outage-limit", a.llmOutageLimit,
+                  "How long the LLM endpoint may stay down before the run stops, as 90s, 30min or 2h (0: stop once "
+                  "--llm-retries are used up). Past the retries, a request that met an outage (no connection, a "
+                  "timeout, HTTP 5xx or 429) tries again after pauses doubling from 30 s up to 5 min, a line on "
+                  "stderr for each; any other 4xx stops the run at once. Not recorded in the archive: give it again "
+                  "with --resume")
+      ->transform(durationInSeconds())
+      ->default_str(durationWord(a.llmOutageLimit));
   cmd->add_option("--llm-concurrency", c.llm.concurrency, "Requests in flight at once")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
@@ -337,14 +379,14 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       ->add_option("--iterations-per-customer", v.iterationsPerCustomer,
                    "A run's budget: this many AILS iterations per customer of the instance")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   validate->add_option("--alpha", v.alpha, "Significance at which a candidate leaves the race")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   validate
       ->add_option("--first-test", v.firstTest, "Blocks (instance, seed) before the first test (0: one per instance)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   validate->add_option("--jobs,-j", v.jobs, "Parallel runs (default: one per core)")->check(CLI::Range(1, 1024));
   validate->add_flag("--quiet,-q", v.quiet, "No progress line");
   CLI::App* fidelity = cmd->add_subcommand(
@@ -397,7 +439,7 @@ int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
   // An LLM run (live, or replayed from its recorded answers) or an offline one,
   // which a replay repeats by running the same deterministic generator.
   if (!config.llm.baseUrl.empty())
-    llm = std::make_unique<evolve::LlmGenerator>(config, *archive);
+    llm = std::make_unique<evolve::LlmGenerator>(config, *archive, outagePolicy(a));
   else
     generator = std::make_unique<evolve::OfflineGenerator>(config.offlineGeneratorVersion);
   const int workers = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -414,15 +456,20 @@ int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
 #endif
   evolve::Evolution evolution(*archive, config, llm ? static_cast<evolve::Generator&>(*llm) : *generator,
                               llm ? llm.get() : nullptr, workers, runners);
-  runningEvolution = &evolution;
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
   evolve::EvolutionHooks hooks;
   const bool show = !a.quiet;
   if (show) hooks.progress = drawProgress;
   if (llm) hooks.tokens = [&] { return llm->tokensUsed(); };
-  evolution.run(hooks);
-  runningEvolution = nullptr;
+  try {
+    const InterruptTarget interrupts(evolution, llm.get());
+    evolution.run(hooks);
+  } catch (const evolve::LlmStopped& e) {
+    const std::optional<double> limit =
+        cmd.count("--llm-outage-limit") > 0 ? std::optional(a.llmOutageLimit) : std::nullopt;
+    throw solver::InputError(std::string(e.what()) +
+                             "\nthe archive keeps the run so far; once the endpoint answers, continue it with:\n  " +
+                             resumeCommand(a.archive, a.instancesDir, limit));
+  }
   if (show && ::isatty(2)) std::fputc('\n', stderr);
   std::cout << summarizeEvolution(*archive);
   const evolve::EvaluationStats& stats = evolution.evaluationStats();

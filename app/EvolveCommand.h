@@ -26,6 +26,7 @@ struct EvolveArgs {
   double seconds = 0;
   int jobs = 0;
   double mpiTimeout = 60;
+  double llmOutageLimit = 30 * 60;  // seconds; not recorded in the archive, like --jobs
   bool noEarlyStop = false;
   std::string earlyStopRule = "paired-test";
   std::string backend = "jit";

@@ -1,5 +1,6 @@
 #include "app/SearchOptions.h"
 
+#include "app/OptionChecks.h"
 #include "loader/HeuristicLoader.h"
 #include "loader/RuinSpec.h"
 #include "solver/AilsRules.h"
@@ -53,11 +54,11 @@ void addSearchOptions(CLI::App& command, SearchOptions& o) {
       ->group("AILS parameters");
   command.add_option("--dmin", p.dMin, "Final reference distance")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->group("AILS parameters");
   command.add_option("--dmax", p.dMax, "Initial reference distance and initial omega")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->group("AILS parameters");
   command.add_option("--eta-min", p.etaMin, "Final acceptance weight eta")
       ->capture_default_str()
@@ -69,7 +70,7 @@ void addSearchOptions(CLI::App& command, SearchOptions& o) {
       ->group("AILS parameters");
   command.add_option("--epsilon", p.epsilon, "Least improvement that counts as a new best")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber)
+      ->check(nonNegativeNumber())
       ->group("AILS parameters");
   // Checked before it is applied, so that a bad value is a usage error, not an exception.
   const CLI::Validator knownRule(

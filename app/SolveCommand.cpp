@@ -1,6 +1,7 @@
 #include "app/SolveCommand.h"
 
 #include "app/BestKnown.h"
+#include "app/OptionChecks.h"
 #include "app/ProgressLine.h"
 #include "app/Svg.h"
 #include "solver/Ails.h"
@@ -21,16 +22,17 @@ double defaultSeconds(int numNodes) { return std::max(5.0, 0.1 * numNodes); }
 CLI::App* addSolveCommand(CLI::App& app, SolveArgs& a) {
   CLI::App* cmd = app.add_subcommand("solve", "Solve a CVRPLIB instance with AILS");
   cmd->add_option("instance", a.instance, "CVRPLIB .vrp file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--time", a.seconds, "Stop after this many seconds")->check(CLI::PositiveNumber)->group("Stopping");
+  cmd->add_option("--time", a.seconds, "Stop after this many seconds")->check(positiveNumber())->group("Stopping");
   cmd->add_option("--iterations", a.iterations, "Stop after this many iterations (reproducible)")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->group("Stopping");
   cmd->add_option("--target", a.target, "Stop once the cost is at or below this")->group("Stopping");
   cmd->footer(
       "With no --time or --iterations the run lasts n/10 seconds (n nodes), at least 5 s.\n"
       "The same --seed and --iterations give the identical solution.");
   cmd->add_option("--seed", a.seed, "Random seed")->capture_default_str();
-  cmd->add_option("--bks", a.bestKnown, "Best-known cost for gaps (default: bks.csv or a .sol beside the instance)");
+  cmd->add_option("--bks", a.bestKnown, "Best-known cost for gaps (default: bks.csv or a .sol beside the instance)")
+      ->check(positiveNumber());
   cmd->add_option("--out", a.out, "Write the solution as CVRPLIB .sol (default: print it on stdout)")->group("Output");
   cmd->add_option("--trace", a.trace, "Write (seconds, iteration, best cost) at each improvement as CSV")
       ->group("Output");

@@ -4,6 +4,7 @@
 #include "app/CheckSolutionCommand.h"
 #include "app/ErrorReporting.h"
 #include "app/EvolveCommand.h"
+#include "app/OptionChecks.h"
 #include "app/SolveCommand.h"
 #include "solver/InputError.h"
 
@@ -32,8 +33,9 @@ int main(int argc, char** argv) {
   CLI::App* benchCommand = addBenchCommand(app, bench);
   CLI::App* checkCommand = addCheckSolutionCommand(app, check);
   const EvolveCommands evolveCommands = addEvolveCommands(app, evolve);
-  CLI11_PARSE(app, argc, argv);
+  checkNumericOptions(app);
   const int exitCode = runReportingErrors([&] {
+    if (const auto end = parseCommandLine(app, argc, argv)) return *end;
     if (solveCommand->parsed()) return runSolve(solve);
     if (benchCommand->parsed()) return runBench(bench);
     if (checkCommand->parsed()) return runCheckSolution(check);

@@ -27,6 +27,12 @@ add_test(NAME cli.dsl_tool_and_solve_with_rh
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DINSTANCE=${X101}
           -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK} -DHAVE_JIT=${HAVE_JIT}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_dsl.cmake)
+add_test(NAME cli.bad_values_exit_2
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DINSTANCE=${X101}
+          -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_values.cmake)
+add_test(NAME cli.evolve_llm_outage
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve_outage.cmake)
 add_test(NAME cli.evolve_report_export_resume
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
           -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)
@@ -37,6 +43,7 @@ add_executable(bench_harness_tests
   ArmSpecTest.cpp
   BenchPlanTest.cpp
   ChildProcessTest.cpp
+  EvolveResumeTest.cpp
   PairedReportTest.cpp
   RunCsvTest.cpp
   SchedulingTest.cpp
