@@ -53,12 +53,14 @@ const std::vector<Shape> kShapes = {
     {"if statements", [](int n) { return repeat("if x > 0.5 { x = x + 1.0 }", n); }},
     {"array cells", [](int n) { return repeat("a[random_customer()] = a[random_customer()] + 1", n); }},
     {"math calls", [](int n) { return repeat("x = exp(log(x + 1.0)) - atan2(x, 2.0)", n); }},
-    {"offers", [](int n) { return repeat("offer(random_customer(), random_float())", n) + "        i = select_best(0)\n"; }},
+    {"offers",
+     [](int n) { return repeat("offer(random_customer(), random_float())", n) + "        i = select_best(0)\n"; }},
     {"for loops", [](int n) { return repeat("for j in range(0, 3) { i += j }", n); }},
     {"else-if chain",
      [](int n) {
        std::string text = "        if i == 0 { x = 1.0 }";
-       for (int k = 1; k < n; ++k) text += " else if i == " + std::to_string(k) + " { x = " + std::to_string(k) + ".0 }";
+       for (int k = 1; k < n; ++k)
+         text += " else if i == " + std::to_string(k) + " { x = " + std::to_string(k) + ".0 }";
        return text + "\n        i = random_int(0, " + std::to_string(n) + ")\n";
      }},
     {"nested ifs (max depth), repeated",
@@ -119,8 +121,9 @@ int main(int argc, char** argv) {
 
   std::printf("The largest programs within the limits, in `while true`; one call at fuel %lld on X-n1001-k43\n\n",
               static_cast<long long>(dsl::kDefaultFuel));
-  std::printf("| shape | repeats | bytes | nodes | loops | loop depth | tier | compile ms | jit ms/call | "
-              "interp ms/call |\n");
+  std::printf(
+      "| shape | repeats | bytes | nodes | loops | loop depth | tier | compile ms | jit ms/call | "
+      "interp ms/call |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& shape : kShapes) {
     const int n = largest(shape);
@@ -130,9 +133,8 @@ int main(int argc, char** argv) {
     const double compileMs = msToCompile(checked);
     const double jitMs = msPerCall(checked, jit::compileWithJit(checked, std::chrono::hours(1)), state);
     const double interpMs = msPerCall(checked, loader::makeExecutable(checked, loader::Backend::Interpreter), state);
-    std::printf("| %s | %d | %zu | %d | %d | %d | %s | %.0f | %.0f | %.0f |\n", shape.name, n, text.size(),
-                plan.nodes, plan.loops, plan.loopDepth, jit::tierName(plan.tier), compileMs,
-                jitMs, interpMs);
+    std::printf("| %s | %d | %zu | %d | %d | %d | %s | %.0f | %.0f | %.0f |\n", shape.name, n, text.size(), plan.nodes,
+                plan.loops, plan.loopDepth, jit::tierName(plan.tier), compileMs, jitMs, interpMs);
     std::fflush(stdout);
   }
 

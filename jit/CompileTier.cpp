@@ -28,8 +28,7 @@ void measure(const dsl::Block& statements, int depth, CompilePlan& plan) {
 CompilePlan planCompile(const dsl::Program& program) {
   CompilePlan plan;
   measure(program.body, 0, plan);
-  if (plan.nodes <= kMaxOptimisedNodes && plan.loops <= kMaxOptimisedLoops &&
-      plan.loopDepth <= kMaxOptimisedLoopDepth)
+  if (plan.nodes <= kMaxOptimisedNodes && plan.loops <= kMaxOptimisedLoops && plan.loopDepth <= kMaxOptimisedLoopDepth)
     plan.tier = CompileTier::Optimised;
   else
     plan.tier = plan.nodes <= kMaxCompiledNodes ? CompileTier::Fast : CompileTier::Interpreted;

@@ -74,7 +74,8 @@ TEST(FuelCostTest, BothBackEndsChargeAndFaultAlike) {
 
 TEST(FuelCostTest, CodeOutsideLoopsIsNotCharged) {
   static const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
-  const auto program = compileText("ruin straight() {\n    select(random_customer())\n    select(random_customer())\n}\n");
+  const auto program =
+      compileText("ruin straight() {\n    select(random_customer())\n    select(random_customer())\n}\n");
   ASSERT_TRUE(program);
   for (const auto backend : backends()) EXPECT_EQ(runOn(program, backend, state, 10, 1, 5).fuelUsed, 0);
 }
