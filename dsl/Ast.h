@@ -4,6 +4,7 @@
 // type, makes int-to-float promotions explicit (Kind::ToFloat) and numbers the
 // runtime checks (sites), so that both back ends see one fully typed tree.
 
+#include "dsl/ParamValue.h"
 #include "dsl/Source.h"
 #include "dsl/Token.h"
 #include "dsl/Types.h"
@@ -83,7 +84,7 @@ struct Stmt {
 struct Param {
   std::string name;
   Type type = Type::Error;
-  double defaultValue = 0.0;  // ints and bools are stored exactly as doubles
+  ParamValue defaultValue;  // as its type says: ParamValue::ofInt or ofFloat
   SourceRange range;
   int slot = -1;
 };

@@ -8,6 +8,7 @@ add_library(ails_dsl STATIC
   Frontend.cpp
   Interpreter.cpp
   Lexer.cpp
+  ParamLiteral.cpp
   Parser.cpp
   Reference.cpp
   Runtime.cpp

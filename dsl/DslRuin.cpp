@@ -12,7 +12,7 @@ static_assert(kMaxArrays <= static_cast<int>(std::size(RhContext{}.arrays)),
               "the verifier allows more arrays than the runtime context holds");
 
 DslRuin::DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code,
-                 std::vector<double> params, std::int64_t fuel, std::string label)
+                 std::vector<ParamValue> params, std::int64_t fuel, std::string label)
     : program_(std::move(program)),
       code_(std::move(code)),
       params_(std::move(params)),

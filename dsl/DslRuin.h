@@ -27,8 +27,8 @@ struct RunOutcome {
 class DslRuin : public solver::RuinHeuristic {
  public:
   // `params` holds one value per declared parameter, in declaration order.
-  DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code, std::vector<double> params,
-          std::int64_t fuel, std::string label);
+  DslRuin(std::shared_ptr<const CheckedProgram> program, std::unique_ptr<Executable> code,
+          std::vector<ParamValue> params, std::int64_t fuel, std::string label);
 
   std::string name() const override { return label_; }
   int select(const solver::SolutionView& view, int omega, solver::Random& random, std::vector<int>& selected) override;
@@ -43,7 +43,7 @@ class DslRuin : public solver::RuinHeuristic {
 
   std::shared_ptr<const CheckedProgram> program_;
   std::unique_ptr<Executable> code_;
-  std::vector<double> params_;
+  std::vector<ParamValue> params_;
   std::int64_t fuel_;
   std::string label_;
   NativeEntry native_;  // JIT code is called without the virtual hop

@@ -49,8 +49,8 @@ class Formatter {
       const Param& param = p.params[i];
       if (i) out_ += ", ";
       out_ += param.name + ": " + (param.type == Type::Int ? "int" : "float") + " = ";
-      out_ += param.type == Type::Int ? std::to_string(static_cast<long long>(param.defaultValue))
-                                      : floatText(param.defaultValue);
+      out_ += param.type == Type::Int ? std::to_string(param.defaultValue.asInt())
+                                      : floatText(param.defaultValue.asFloat());
     }
     out_ += ") ";
     block(p.body, 0);

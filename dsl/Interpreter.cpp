@@ -32,8 +32,8 @@ class Run {
   Run(const Program& program, RhContext& ctx) : program_(program), ctx_(ctx), slots_(program.slotTypes.size()) {
     slots_[0].i = ctx.omega;
     for (std::size_t p = 0; p < program.params.size(); ++p) {
-      const double v = ctx.params[p];
-      slots_[program.params[p].slot] = program.params[p].type == Type::Int ? ofInt(floatToInt(v)) : ofFloat(v);
+      const ParamValue v = ctx.params[p];
+      slots_[program.params[p].slot] = program.params[p].type == Type::Int ? ofInt(v.asInt()) : ofFloat(v.asFloat());
     }
   }
 

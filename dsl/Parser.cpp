@@ -1,6 +1,7 @@
 #include "dsl/Parser.h"
 
 #include "dsl/Lexer.h"
+#include "dsl/ParamLiteral.h"
 
 #include <algorithm>
 
@@ -86,7 +87,7 @@ class Parser {
   };
 
   // param_list ::= param ( "," param )* ","?
-  // param      ::= IDENT ":" TYPE_NAME "=" "-"? NUMBER
+  // param      ::= IDENT ":" ( "int" "=" "-"? INTEGER | "float" "=" "-"? NUMBER )
   void paramList(std::vector<Param>& params) {
     do {
       if (at(TokenKind::RParen)) break;
@@ -102,13 +103,18 @@ class Parser {
       else
         error(type.range, "a parameter's type is int or float, not '" + type.text + "'");
       expect(TokenKind::Assign, "every parameter needs a default value, as in 'step: float = 2.0'");
+      const std::uint32_t valueBegin = peek().range.begin;
       const bool negative = accept(TokenKind::Minus);
       if (!at(TokenKind::Int) && !at(TokenKind::Float))
         error(peek().range, "expected a number as the parameter's default, found " + found());
       const Token& value = advance();
-      double v = value.kind == TokenKind::Int ? static_cast<double>(value.intValue) : value.floatValue;
-      if (value.kind == TokenKind::Int && value.intValue < 0) v = -v;  // the literal 2^63
-      param.defaultValue = negative ? -v : v;
+      std::string problem;
+      if (const auto v = paramValueOf(param.type, negative, value, problem))
+        param.defaultValue = *v;
+      else
+        diagnostics_.error(
+            "E104", {valueBegin, value.range.end},
+            std::string("the default of ") + typeName(param.type) + " parameter '" + param.name + "' is " + problem);
       param.range = {name.range.begin, value.range.end};
       params.push_back(std::move(param));
     } while (accept(TokenKind::Comma));

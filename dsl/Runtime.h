@@ -7,6 +7,8 @@
 // which JIT code draws inline. Generated code reads RhContext through offsetof
 // (jit/Lowering.cpp), so it must stay a standard-layout struct.
 
+#include "dsl/ParamValue.h"
+
 #include <cstdint>
 
 namespace ails::solver {
@@ -66,7 +68,7 @@ struct RhContext {
   std::int64_t k;
   double capacity;
   std::int64_t omega;
-  const double* params;  // the declared parameters, in order (ints as exact doubles)
+  const ParamValue* params;  // the declared parameters, in order: an int64 or a double each
 
   // The selection: node c is selected when selectedStamp[c] == stamp (a new
   // stamp per call, so nothing is cleared between calls); the chosen

@@ -35,7 +35,7 @@ JobResult TrainingSet::run(const std::shared_ptr<const dsl::CheckedProgram>& pro
   const double cpuStart = threadCpuSeconds();
   try {
     const solver::Instance& instance = *loaded_[job.instance].instance;
-    std::vector<double> params = loader::bindParameters(program->program, {}, program->file.name());
+    std::vector<dsl::ParamValue> params = loader::bindParameters(program->program, {}, program->file.name());
     dsl::DslRuin ruin(program, loader::makeExecutable(program, backend), std::move(params), budget.fuel,
                       program->program.name);
     solver::Ails ails(instance, *loaded_[job.instance].neighbours, params_, {&ruin}, job.seed);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -501,11 +502,17 @@ std::string resampleConstants(const dsl::Program& parent, solver::Random& random
     const double gaussian =
         std::sqrt(-2.0 * std::log(1.0 - random.uniform())) * std::cos(6.283185307179586 * random.uniform());
     if (v == 0.0) return std::round(gaussian * 100) / 100;
-    return std::round(v * std::exp(0.5 * gaussian) * 1000) / 1000;
+    const double moved = std::round(v * std::exp(0.5 * gaussian) * 1000) / 1000;
+    return std::isfinite(moved) ? moved : v;  // a float literal is finite
   };
+  // A quarter of the magnitude up or down, saturating at the ends of the int range.
   auto moveInt = [&](std::int64_t v) -> std::int64_t {
-    const std::int64_t step = std::max<std::int64_t>(1, std::llabs(v) / 4);
-    const std::int64_t moved = v + (random.below(2) == 0 ? -step : step);
+    constexpr std::int64_t lowest = std::numeric_limits<std::int64_t>::min();
+    constexpr std::int64_t highest = std::numeric_limits<std::int64_t>::max();
+    const std::uint64_t magnitude = v < 0 ? 0 - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+    const auto step = std::max<std::int64_t>(1, static_cast<std::int64_t>(magnitude / 4));
+    const std::int64_t moved =
+        random.below(2) == 0 ? (v < lowest + step ? lowest : v - step) : (v > highest - step ? highest : v + step);
     return (v > 0 && moved <= 0) ? 1 : moved;
   };
   bool changed = false;
@@ -520,9 +527,8 @@ std::string resampleConstants(const dsl::Program& parent, solver::Random& random
   for (auto& param : p.params) {
     if (random.uniform() >= rate && changed) continue;
     changed = true;
-    param.defaultValue = param.type == Type::Int
-                             ? static_cast<double>(moveInt(static_cast<std::int64_t>(param.defaultValue)))
-                             : moveFloat(param.defaultValue);
+    param.defaultValue = param.type == Type::Int ? dsl::ParamValue::ofInt(moveInt(param.defaultValue.asInt()))
+                                                 : dsl::ParamValue::ofFloat(moveFloat(param.defaultValue.asFloat()));
   }
   if (!changed && !literals.empty()) {
     Expr* e = literals[random.below(static_cast<int>(literals.size()))];

@@ -18,7 +18,7 @@ ProbeResult ProbeSet::run(const std::shared_ptr<const dsl::CheckedProgram>& prog
                           loader::Backend backend) const {
   ProbeResult result;
   ContentHash hash;  // over every selection, in order
-  std::vector<double> params = loader::bindParameters(program->program, {}, program->file.name());
+  std::vector<dsl::ParamValue> params = loader::bindParameters(program->program, {}, program->file.name());
   dsl::DslRuin ruin(program, loader::makeExecutable(program, backend), params, fuel, program->program.name);
   std::vector<int> selected;
   for (const auto& state : states_) {

@@ -59,9 +59,8 @@ class Lowering {
     b_.CreateStore(field(i64_, offsetof(RhContext, count)), count_);
     b_.CreateStore(omega_, slots_[0]);
     for (std::size_t p = 0; p < program_.params.size(); ++p) {
-      llvm::Value* v = b_.CreateLoad(f64_, b_.CreateConstGEP1_64(f64_, params_, p));
-      if (program_.params[p].type == Type::Int) v = b_.CreateIntrinsic(llvm::Intrinsic::fptosi_sat, {i64_, f64_}, {v});
-      b_.CreateStore(v, slots_[program_.params[p].slot]);
+      llvm::Type* type = program_.params[p].type == Type::Int ? i64_ : f64_;  // 8-byte ParamValue slots
+      b_.CreateStore(b_.CreateLoad(type, b_.CreateConstGEP1_64(type, params_, p)), slots_[program_.params[p].slot]);
     }
     block(program_.body);
     if (!b_.GetInsertBlock()->getTerminator()) b_.CreateBr(exit_);

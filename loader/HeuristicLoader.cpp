@@ -21,7 +21,7 @@ std::unique_ptr<dsl::Executable> makeExecutable(std::shared_ptr<const dsl::Check
 std::unique_ptr<dsl::DslRuin> loadDslRuin(const std::string& value, Backend backend, std::int64_t fuel) {
   const RuinSpec spec = parseRuinSpec(value);
   auto program = loadProgram(spec.path);
-  std::vector<double> params = bindParameters(program->program, spec.assignments, "--ruin " + value);
+  std::vector<dsl::ParamValue> params = bindParameters(program->program, spec.assignments, "--ruin " + value);
   std::string label = program->program.name;
   for (const auto& a : spec.assignments) label += (label.size() == program->program.name.size() ? ":" : ",") + a;
   auto code = makeExecutable(program, backend);

@@ -1,15 +1,13 @@
 #include "loader/ParameterBinding.h"
 
+#include "dsl/ParamLiteral.h"
 #include "solver/InputError.h"
-
-#include <cmath>
-#include <cstdlib>
 
 namespace ails::loader {
 
-std::vector<double> bindParameters(const dsl::Program& program, const std::vector<std::string>& assignments,
-                                   const std::string& context) {
-  std::vector<double> values;
+std::vector<dsl::ParamValue> bindParameters(const dsl::Program& program, const std::vector<std::string>& assignments,
+                                            const std::string& context) {
+  std::vector<dsl::ParamValue> values;
   for (const auto& p : program.params) values.push_back(p.defaultValue);
   for (const auto& assignment : assignments) {
     const auto eq = assignment.find('=');
@@ -25,13 +23,13 @@ std::vector<double> bindParameters(const dsl::Program& program, const std::vecto
       throw solver::InputError(context + ": '" + program.name + "' has no parameter '" + name +
                                "' (it has: " + (known.empty() ? "none" : known) + ")");
     }
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v))
-      throw solver::InputError(context + ": parameter " + name + " = '" + text + "' is not a number");
-    if (program.params[index].type == dsl::Type::Int && (v != std::floor(v) || std::fabs(v) > 9.0e15))
-      throw solver::InputError(context + ": parameter " + name + " is an int, not '" + text + "'");
-    values[index] = v;
+    const dsl::Type type = program.params[index].type;
+    std::string problem;
+    const auto value = dsl::parseParamValue(text, type, problem);
+    if (!value)
+      throw solver::InputError(context + ": parameter " + name + " is " + dsl::withArticle(type) + ": '" + text +
+                               "' is " + problem);
+    values[index] = *value;
   }
   return values;
 }

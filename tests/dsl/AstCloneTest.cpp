@@ -151,8 +151,8 @@ TEST(AstClone, CopiesEveryFieldOfAHandSetTree) {
   Program p;
   p.name = "hand_set";
   p.nameRange = {5, 13};
-  p.params.push_back({"step", Type::Float, 2.5, {14, 32}, 1});
-  p.params.push_back({"rounds", Type::Int, 7.0, {34, 50}, 2});
+  p.params.push_back({"step", Type::Float, ParamValue::ofFloat(2.5), {14, 32}, 1});
+  p.params.push_back({"rounds", Type::Int, ParamValue::ofInt(7), {34, 50}, 2});
   p.body.push_back(handSetStmt(2));
   p.body.push_back(handSetStmt(0));
   p.slotTypes = {Type::Int, Type::Float, Type::Int, Type::FloatArray};

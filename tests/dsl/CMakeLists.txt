@@ -6,10 +6,12 @@ target_compile_definitions(ails_dsl_test_support PUBLIC AILS_SOURCE_DIR="${PROJE
 add_executable(dsl_tests
   AstCloneTest.cpp
   BuiltinEquivalenceTest.cpp
+  CanonicalFormTest.cpp
   FormatterTest.cpp
   GoldenTest.cpp
   GrammarTest.cpp
   HostileTest.cpp
+  ParamLiteralTest.cpp
   SolverIntegrationTest.cpp
 )
 target_link_libraries(dsl_tests PRIVATE ails_dsl_test_support GTest::gtest GTest::gtest_main)

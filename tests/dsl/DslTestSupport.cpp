@@ -26,7 +26,7 @@ std::string describe(const RunRecord& r) {
 
 RunRecord runOn(const std::shared_ptr<const dsl::CheckedProgram>& program, loader::Backend backend,
                 const solver::StartingState& state, int omega, std::uint64_t seed, std::int64_t fuel,
-                std::vector<double> params) {
+                std::vector<dsl::ParamValue> params) {
   if (params.empty()) params = loader::bindParameters(program->program, {}, "test");
   dsl::DslRuin ruin(program, loader::makeExecutable(program, backend), params, fuel, program->program.name);
   solver::Random random(seed);

@@ -31,7 +31,7 @@ std::string describe(const RunRecord& r);
 
 RunRecord runOn(const std::shared_ptr<const dsl::CheckedProgram>& program, loader::Backend backend,
                 const solver::StartingState& state, int omega, std::uint64_t seed, std::int64_t fuel,
-                std::vector<double> params = {});
+                std::vector<dsl::ParamValue> params = {});
 
 // The checked program, or null with the diagnostics in brief form in `errors`.
 std::shared_ptr<const dsl::CheckedProgram> compileText(const std::string& text, std::string* errors = nullptr,

@@ -78,6 +78,8 @@ TEST(GrammarTest, BothRejectTheSameSyntaxErrors) {
       "ruin x(a: float) { }",
       "ruin x(a: float = x) { }",
       "ruin x(a = 1.0) { }",
+      "ruin x(a: int = 2.5) { }",
+      "ruin x(a: int = -1e3) { }",
       "ruin x() { return 3 }",
       "ruin x() { let y = a[1][2] }",
       "ruin x() { 3 }",
@@ -90,12 +92,14 @@ TEST(GrammarTest, BothRejectTheSameSyntaxErrors) {
   }
 }
 
-// GBNF has no negation, so it cannot keep keywords out of names; the parser
-// does, with a diagnostic that says so. This is the one known difference.
-TEST(GrammarTest, KeywordsAsNamesAreTheKnownDifference) {
-  const std::string text = "ruin x() { let = 3 }";
-  EXPECT_FALSE(parses(text));
-  EXPECT_TRUE(grammar().accepts(text));
+// GBNF has no negation, so it cannot keep keywords out of names, nor bound an
+// int default's magnitude; the parser does, with a diagnostic that says so.
+// These are the known differences.
+TEST(GrammarTest, KeywordsAsNamesAndIntRangesAreTheKnownDifferences) {
+  for (const std::string text : {"ruin x() { let = 3 }", "ruin x(a: int = 9223372036854775808) { }"}) {
+    EXPECT_FALSE(parses(text)) << text;
+    EXPECT_TRUE(grammar().accepts(text)) << text;
+  }
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) {
       const int omega = 1 + static_cast<int>((seed * 7 + run * 13) % 60);
       const std::uint64_t randomSeed = seed * 100 + run;
       const std::int64_t fuel = run % 2 ? 20'000 : 300;
-      const std::vector<double> params = {run * 0.75, static_cast<double>(run - 2)};
+      const std::vector<ParamValue> params = {ParamValue::ofFloat(run * 0.75), ParamValue::ofInt(run - 2)};
       const RunRecord reference = runOn(program, loader::Backend::Interpreter, state, omega, randomSeed, fuel, params);
       const RunRecord jit = runOn(program, loader::Backend::Jit, state, omega, randomSeed, fuel, params);
       ASSERT_EQ(reference, jit) << "program " << seed << " run " << run << "\ninterpreter: " << describe(reference)
