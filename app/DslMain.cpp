@@ -30,14 +30,14 @@ int runCheck(const std::vector<std::string>& files, const std::string& format) {
   bool clean = true;
   nlohmann::json all = nlohmann::json::array();
   for (const auto& path : files) {
-    const dsl::SourceFile file(path, loader::readHeuristicFile(path));
+    const dsl::SourceFile file = loader::readHeuristicSource(path);
     dsl::Diagnostics diagnostics;
     dsl::compileFrontEnd(file, diagnostics);
     clean &= diagnostics.empty();
     if (format == "json") {
-      for (auto& d : nlohmann::json::parse(dsl::renderJson(file, diagnostics.list()))) all.push_back(d);
+      for (auto& d : nlohmann::json::parse(dsl::renderJson(file, diagnostics))) all.push_back(d);
     } else {
-      std::cerr << dsl::renderText(file, diagnostics.list());
+      std::cerr << dsl::renderText(file, diagnostics);
       if (diagnostics.empty()) std::cout << path << ": ok\n";
     }
   }
@@ -104,12 +104,11 @@ int runIr(const std::string& path) {
 // fmt: the canonical form on stdout, or in place with --write. Needs only a
 // syntactically valid file.
 int runFormat(const std::string& path, bool write) {
-  const dsl::SourceFile file(path, loader::readHeuristicFile(path));
+  const dsl::SourceFile file = loader::readHeuristicSource(path);
   dsl::Diagnostics diagnostics;
-  const auto program = file.text().size() > dsl::kMaxSourceBytes ? std::nullopt : dsl::parse(file, diagnostics);
+  const auto program = dsl::checkSize(file, diagnostics) ? dsl::parse(file, diagnostics) : std::nullopt;
   if (!program) {
-    if (diagnostics.empty()) diagnostics.error("E101", {0, 0}, "file larger than the heuristic size limit");
-    std::cerr << dsl::renderText(file, diagnostics.list());
+    std::cerr << dsl::renderText(file, diagnostics);
     return 1;
   }
   const std::string canonical = dsl::format(*program);

@@ -8,8 +8,11 @@ namespace ails::dsl {
 
 void Diagnostics::error(std::string code, SourceRange range, std::string message) {
   // Nested constructs that fail at one place (an unclosed '{' in an unclosed '{') say it once.
-  if (!list_.empty() && list_.back().range.begin == range.begin && list_.back().message == message) return;
-  list_.push_back({std::move(code), std::move(message), range});
+  if (count_ > 0 && lastRange_.begin == range.begin && lastMessage_ == message) return;
+  ++count_;
+  lastRange_ = range;
+  lastMessage_ = message;
+  if (list_.size() < kMaxKeptDiagnostics) list_.push_back({std::move(code), std::move(message), range});
 }
 
 namespace {
@@ -21,6 +24,31 @@ std::string printable(std::string_view text) {
   for (char& c : out)
     if (c != '\t' && (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)) c = '?';
   return out;
+}
+
+std::string notShown(std::size_t count) {
+  return std::to_string(count) + " more error" + (count == 1 ? "" : "s") + " not shown";
+}
+
+nlohmann::json jsonList(const SourceFile& file, const std::vector<Diagnostic>& diagnostics) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& d : diagnostics) {
+    const LineColumn begin = file.locate(d.range.begin);
+    const LineColumn end = file.locate(d.range.end);
+    list.push_back({{"file", file.name()},
+                    {"line", begin.line},
+                    {"column", begin.column},
+                    {"end_line", end.line},
+                    {"end_column", end.column},
+                    {"code", d.code},
+                    {"severity", "error"},
+                    {"message", d.message}});
+  }
+  return list;
+}
+
+std::string dump(const nlohmann::json& list) {
+  return list.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace
@@ -44,29 +72,33 @@ std::string renderText(const SourceFile& file, const std::vector<Diagnostic>& di
   return out;
 }
 
-std::string renderJson(const SourceFile& file, const std::vector<Diagnostic>& diagnostics) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& d : diagnostics) {
-    const LineColumn begin = file.locate(d.range.begin);
-    const LineColumn end = file.locate(d.range.end);
-    list.push_back({{"file", file.name()},
-                    {"line", begin.line},
-                    {"column", begin.column},
-                    {"end_line", end.line},
-                    {"end_column", end.column},
-                    {"code", d.code},
-                    {"severity", "error"},
-                    {"message", d.message}});
-  }
-  return list.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+std::string renderText(const SourceFile& file, const Diagnostics& diagnostics) {
+  std::string out = renderText(file, diagnostics.list());
+  if (diagnostics.notKept() > 0) out += file.name() + ": " + notShown(diagnostics.notKept()) + "\n";
+  return out;
 }
 
-std::string renderBrief(const SourceFile& file, const std::vector<Diagnostic>& diagnostics) {
+std::string renderJson(const SourceFile& file, const std::vector<Diagnostic>& diagnostics) {
+  return dump(jsonList(file, diagnostics));
+}
+
+std::string renderJson(const SourceFile& file, const Diagnostics& diagnostics) {
+  nlohmann::json list = jsonList(file, diagnostics.list());
+  if (diagnostics.notKept() > 0)
+    list.push_back({{"file", file.name()},
+                    {"severity", "note"},
+                    {"message", notShown(diagnostics.notKept())},
+                    {"count", diagnostics.notKept()}});
+  return dump(list);
+}
+
+std::string renderBrief(const SourceFile& file, const Diagnostics& diagnostics) {
   std::string out;
-  for (const auto& d : diagnostics) {
+  for (const auto& d : diagnostics.list()) {
     const LineColumn at = file.locate(d.range.begin);
     out += std::to_string(at.line) + ":" + std::to_string(at.column) + ": error[" + d.code + "]: " + d.message + "\n";
   }
+  if (diagnostics.notKept() > 0) out += notShown(diagnostics.notKept()) + "\n";
   return out;
 }
 

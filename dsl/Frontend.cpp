@@ -7,13 +7,16 @@
 
 namespace ails::dsl {
 
+bool checkSize(const SourceFile& file, Diagnostics& diagnostics) {
+  if (file.size() <= kMaxSourceBytes) return true;
+  diagnostics.error("E101", {0, 0},
+                    "file is " + std::to_string(file.size()) + " bytes; a heuristic may have at most " +
+                        std::to_string(kMaxSourceBytes));
+  return false;
+}
+
 std::shared_ptr<const CheckedProgram> compileFrontEnd(const SourceFile& file, Diagnostics& diagnostics) {
-  if (file.text().size() > kMaxSourceBytes) {
-    diagnostics.error("E101", {0, 0},
-                      "file is " + std::to_string(file.text().size()) + " bytes; a heuristic may have at most " +
-                          std::to_string(kMaxSourceBytes));
-    return nullptr;
-  }
+  if (!checkSize(file, diagnostics)) return nullptr;
   std::optional<Program> program = parse(file, diagnostics);
   if (!program) return nullptr;
   if (!check(*program, diagnostics)) return nullptr;

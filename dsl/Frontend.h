@@ -20,6 +20,9 @@ struct CheckedProgram {
   std::string canonical;  // Formatter output: the identity of the heuristic
 };
 
+// E101 in `diagnostics` and false when the file is larger than kMaxSourceBytes.
+bool checkSize(const SourceFile& file, Diagnostics& diagnostics);
+
 // Null when the source has errors; they are all in `diagnostics`, for `file`.
 std::shared_ptr<const CheckedProgram> compileFrontEnd(const SourceFile& file, Diagnostics& diagnostics);
 

@@ -4,7 +4,10 @@
 
 namespace ails::dsl {
 
-SourceFile::SourceFile(std::string name, std::string text) : name_(std::move(name)), text_(std::move(text)) {
+SourceFile::SourceFile(std::string name, std::string text) : SourceFile(std::move(name), std::move(text), 0) {}
+
+SourceFile::SourceFile(std::string name, std::string text, std::uint64_t size)
+    : name_(std::move(name)), text_(std::move(text)), size_(std::max<std::uint64_t>(size, text_.size())) {
   lineStarts_.push_back(0);
   for (std::uint32_t i = 0; i < text_.size(); ++i)
     if (text_[i] == '\n') lineStarts_.push_back(i + 1);

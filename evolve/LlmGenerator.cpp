@@ -78,7 +78,7 @@ GeneratedCandidate LlmGenerator::generate(const GenerationRequest& request) {
         result.diagnostics.clear();
         return result;
       }
-      result.diagnostics = dsl::renderText(file, diagnostics.list());
+      result.diagnostics = dsl::renderText(file, diagnostics);
     }
     messages.push_back({"assistant", answer});
     messages.push_back({"user", repairPrompt(result.diagnostics)});

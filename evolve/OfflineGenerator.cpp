@@ -727,7 +727,7 @@ GeneratedCandidate OfflineGenerator::generate(const GenerationRequest& request) 
     const dsl::SourceFile file("offline.rh", text);
     auto checked = dsl::compileFrontEnd(file, diagnostics);
     if (!checked) {
-      result.diagnostics = dsl::renderText(file, diagnostics.list());
+      result.diagnostics = dsl::renderText(file, diagnostics);
       continue;
     }
     if (parentTexts.count(checked->canonical)) continue;  // the edit changed nothing

@@ -7,7 +7,7 @@
 
 namespace ails::loader {
 
-std::string readHeuristicFile(const std::string& path) {
+dsl::SourceFile readHeuristicSource(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
     throw solver::InputError(path + ": " +
@@ -18,14 +18,22 @@ std::string readHeuristicFile(const std::string& path) {
   text.resize(dsl::kMaxSourceBytes + 1);
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
-  return text;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  return dsl::SourceFile(path, std::move(text), error ? 0 : size);
+}
+
+std::string readHeuristicFile(const std::string& path) {
+  dsl::SourceFile file = readHeuristicSource(path);
+  dsl::Diagnostics diagnostics;
+  if (!dsl::checkSize(file, diagnostics)) throw solver::InputError(path + ": " + diagnostics.list().front().message);
+  return file.text();
 }
 
 std::shared_ptr<const dsl::CheckedProgram> checkProgram(const dsl::SourceFile& file) {
   dsl::Diagnostics diagnostics;
   auto program = dsl::compileFrontEnd(file, diagnostics);
   if (!program) {
-    std::string rendered = dsl::renderText(file, diagnostics.list());
+    std::string rendered = dsl::renderText(file, diagnostics);
     if (!rendered.empty() && rendered.back() == '\n') rendered.pop_back();
     throw solver::InputError(std::to_string(diagnostics.size()) + " error(s) in " + file.name() + "\n" + rendered);
   }
@@ -37,7 +45,7 @@ std::shared_ptr<const dsl::CheckedProgram> checkSource(const std::string& source
 }
 
 std::shared_ptr<const dsl::CheckedProgram> loadProgram(const std::string& path) {
-  return checkProgram(dsl::SourceFile(path, readHeuristicFile(path)));
+  return checkProgram(readHeuristicSource(path));
 }
 
 }  // namespace ails::loader

@@ -10,9 +10,12 @@
 
 namespace ails::loader {
 
-// The text of a .rh file, read up to one byte past the size limit so that the
-// front end can say the file is too large. Throws solver::InputError when the
-// file cannot be read.
+// A .rh file, read up to one byte past the size limit, with the size of the
+// whole file so that the front end can say how large it is (E101). Throws
+// solver::InputError when the file cannot be read.
+dsl::SourceFile readHeuristicSource(const std::string& path);
+// The text of a .rh file; also throws solver::InputError, giving the size,
+// when the file is larger than a heuristic may be.
 std::string readHeuristicFile(const std::string& path);
 
 // Runs the front end; throws solver::InputError carrying every rendered

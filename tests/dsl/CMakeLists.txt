@@ -7,6 +7,7 @@ add_executable(dsl_tests
   AstCloneTest.cpp
   BuiltinEquivalenceTest.cpp
   CanonicalFormTest.cpp
+  DiagnosticsTest.cpp
   FormatterTest.cpp
   GoldenTest.cpp
   GrammarTest.cpp
@@ -14,5 +15,5 @@ add_executable(dsl_tests
   ParamLiteralTest.cpp
   SolverIntegrationTest.cpp
 )
-target_link_libraries(dsl_tests PRIVATE ails_dsl_test_support GTest::gtest GTest::gtest_main)
+target_link_libraries(dsl_tests PRIVATE ails_dsl_test_support GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(dsl_tests DISCOVERY_TIMEOUT 60)

@@ -21,7 +21,7 @@ using namespace dsl;
 std::string fmt(const std::string& text) {
   Diagnostics diagnostics;
   const auto program = parse(SourceFile("x.rh", text), diagnostics);
-  EXPECT_TRUE(program) << renderBrief(SourceFile("x.rh", text), diagnostics.list()) << text;
+  EXPECT_TRUE(program) << renderBrief(SourceFile("x.rh", text), diagnostics) << text;
   return program ? format(*program) : "";
 }
 

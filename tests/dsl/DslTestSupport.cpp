@@ -41,7 +41,7 @@ std::shared_ptr<const dsl::CheckedProgram> compileText(const std::string& text, 
   const dsl::SourceFile file(name, text);
   dsl::Diagnostics diagnostics;
   auto program = dsl::compileFrontEnd(file, diagnostics);
-  if (errors) *errors = dsl::renderBrief(file, diagnostics.list());
+  if (errors) *errors = dsl::renderBrief(file, diagnostics);
   return program;
 }
 

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 namespace ails::test {
 namespace {
@@ -39,14 +40,30 @@ TEST(ProgramLoaderTest, MissingFilesAndFoldersAreInputErrors) {
   EXPECT_THROW(loader::readHeuristicFile(folder.string()), solver::InputError);
 }
 
-TEST(ProgramLoaderTest, ReadsAFileOnlyUpToOneBytePastTheLimit) {
+std::string inputErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const solver::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ProgramLoaderTest, ReadsAFileOnlyUpToOneBytePastTheLimitAndTellsItsRealSize) {
   const auto path = std::filesystem::temp_directory_path() / "ails-loader-test-large.rh";
+  const std::size_t size = 40 * dsl::kMaxSourceBytes;
   {
     std::ofstream out(path, std::ios::binary);
-    out << std::string(dsl::kMaxSourceBytes + 100, '#');
+    out << std::string(size, '#');
   }
-  EXPECT_EQ(loader::readHeuristicFile(path.string()).size(), dsl::kMaxSourceBytes + 1);
-  EXPECT_THROW(loader::loadProgram(path.string()), solver::InputError);
+  const dsl::SourceFile file = loader::readHeuristicSource(path.string());
+  EXPECT_EQ(file.text().size(), dsl::kMaxSourceBytes + 1);
+  EXPECT_EQ(file.size(), size);
+  const std::string message = "file is " + std::to_string(size) + " bytes; a heuristic may have at most " +
+                              std::to_string(dsl::kMaxSourceBytes);
+  EXPECT_NE(inputErrorOf([&] { loader::loadProgram(path.string()); }).find("error[E101]: " + message),
+            std::string::npos);
+  EXPECT_EQ(inputErrorOf([&] { loader::readHeuristicFile(path.string()); }), path.string() + ": " + message);
   std::filesystem::remove(path);
 }
 
