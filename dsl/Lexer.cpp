@@ -109,12 +109,14 @@ class Lexer {
   std::vector<Token> run() {
     std::vector<Token> tokens;
     while (true) {
-      skipSpaceAndComments();
+      const bool lineBreak = skipSpaceAndComments();
       if (pos_ >= src_.size()) break;
       Token t;
+      t.afterLineBreak = lineBreak || tokens.empty();
       if (scan(t)) tokens.push_back(std::move(t));
     }
     Token end;
+    end.afterLineBreak = true;
     end.range = {static_cast<std::uint32_t>(src_.size()), static_cast<std::uint32_t>(src_.size())};
     tokens.push_back(end);
     return tokens;
@@ -125,14 +127,17 @@ class Lexer {
     return {static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(pos_)};
   }
 
-  void skipSpaceAndComments() {
+  // Whether a line ended on the way: LF, CR LF and a lone CR each end a line.
+  bool skipSpaceAndComments() {
+    bool lineBreak = false;
     while (pos_ < src_.size()) {
       const char c = src_[pos_];
       if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+        lineBreak |= c != ' ' && c != '\t';
         ++pos_;
       } else if (c == '#' || (c == '/' && pos_ + 1 < src_.size() && src_[pos_ + 1] == '/')) {
-        // Comments may hold any valid UTF-8.
-        while (pos_ < src_.size() && src_[pos_] != '\n') {
+        // Comments may hold any valid UTF-8 and run to the end of the line.
+        while (pos_ < src_.size() && src_[pos_] != '\n' && src_[pos_] != '\r') {
           const std::size_t n = utf8Length(src_, pos_);
           if (n == 0) {
             diagnostics_.error("E102", {static_cast<std::uint32_t>(pos_), static_cast<std::uint32_t>(pos_ + 1)},
@@ -143,9 +148,10 @@ class Lexer {
           }
         }
       } else {
-        return;
+        return lineBreak;
       }
     }
+    return lineBreak;
   }
 
   bool scan(Token& t) {

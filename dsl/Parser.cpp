@@ -176,7 +176,8 @@ class Parser {
   std::uint32_t previousEnd() const { return pos_ == 0 ? 0 : tokens_[pos_ - 1].range.end; }
 
   // statement ::= ( let | assign_or_call | if | while | for
-  //               | "break" | "continue" | "return" ) ";"?
+  //               | "break" | "continue" | return ) ";"?
+  // return    ::= "return"  (the last token of its line, or followed by ";" or "}")
   StmtPtr statement() {
     StmtPtr s;
     const SourceRange start = peek().range;
@@ -194,10 +195,10 @@ class Parser {
         s = make(Stmt::Kind::Continue, start);
         break;
       case TokenKind::Return:
+        // A line end ends 'return', so that nothing after it on its line is taken for a value.
         advance();
         s = make(Stmt::Kind::Return, start);
-        if (at(TokenKind::Int) || at(TokenKind::Float) || at(TokenKind::Ident) || at(TokenKind::True) ||
-            at(TokenKind::False))
+        if (!peek().afterLineBreak && !at(TokenKind::Semicolon) && !at(TokenKind::RBrace))
           error(peek().range, "'return' takes no value: the selection is the result");
         break;
       case TokenKind::Ident: s = assignOrCall(); break;

@@ -60,7 +60,8 @@ enum class TokenKind {
 struct Token {
   TokenKind kind = TokenKind::End;
   SourceRange range;
-  std::string text;  // identifiers
+  std::string text;             // identifiers
+  bool afterLineBreak = false;  // a line ends between the previous token and this one
   std::int64_t intValue = 0;
   double floatValue = 0.0;
 };

@@ -12,6 +12,7 @@ add_executable(dsl_tests
   GoldenTest.cpp
   GrammarTest.cpp
   HostileTest.cpp
+  LineEndTest.cpp
   ParamLiteralTest.cpp
   SolverIntegrationTest.cpp
 )

@@ -59,6 +59,27 @@ TEST(GrammarTest, GbnfAcceptsEveryProgramTheParserAccepts) {
   }
 }
 
+TEST(GrammarTest, BothEndAReturnAtItsLineEnd) {
+  for (const std::string text : {
+           "ruin x() {\n    return\n    select(random_customer())\n}\n",
+           "ruin x() {\r    return # done\r    select(random_customer())\r}\r",
+           "ruin x() {\r\n    return\r\n}\r\n",
+           "ruin x() { return; select(random_customer()) }",
+           "ruin x() { if true { return } }",
+       }) {
+    EXPECT_TRUE(parses(text)) << text;
+    EXPECT_TRUE(grammar().accepts(text)) << text;
+  }
+  for (const std::string text : {
+           "ruin x() { return select(random_customer()) }",
+           "ruin x() { return if true { } }",
+           "ruin x() { return -1 }",
+       }) {
+    EXPECT_FALSE(parses(text)) << text;
+    EXPECT_FALSE(grammar().accepts(text)) << text;
+  }
+}
+
 TEST(GrammarTest, BothRejectTheSameSyntaxErrors) {
   const std::vector<std::string> invalid = {
       "",
