@@ -8,8 +8,6 @@
 namespace ails::dsl {
 namespace {
 
-constexpr int kMaxHeight = 256;  // of an expression tree: the back ends recurse along it
-
 // Thrown after a syntax error has been reported, caught where the parser resynchronises.
 struct SyntaxError {};
 // Thrown when the nesting limit is hit: the whole parse stops.
@@ -74,17 +72,28 @@ class Parser {
     return advance();
   }
 
-  struct DepthGuard {
-    explicit DepthGuard(Parser& p) : parser(p) {
-      if (++parser.depth_ > kMaxDepth) {
+  // One level of a nesting count for its lifetime; past the limit, E202 at
+  // the current token ends the parse.
+  class Level {
+   public:
+    Level(Parser& parser, int& count, int limit, const std::string& what) : count_(count) {
+      if (++count_ > limit) {
+        --count_;
         parser.diagnostics_.error("E202", parser.peek().range,
-                                  "nested too deeply (the limit is " + std::to_string(kMaxDepth) + " levels)");
+                                  "nested too deeply (the limit is " + std::to_string(limit) + " " + what + ")");
         throw TooDeep{};
       }
     }
-    ~DepthGuard() { --parser.depth_; }
-    Parser& parser;
+    Level(const Level&) = delete;
+    Level& operator=(const Level&) = delete;
+    ~Level() { --count_; }
+
+   private:
+    int& count_;
   };
+  Level bracket() { return Level(*this, brackets_, kMaxBracketDepth, kBrackets); }
+  static constexpr const char* kBrackets = "parentheses, brackets and argument lists inside one another";
+  static constexpr const char* kStatements = "'else if' branches and blocks around a statement";
 
   // param_list ::= param ( "," param )* ","?
   // param      ::= IDENT ":" ( "int" "=" "-"? INTEGER | "float" "=" "-"? NUMBER )
@@ -122,7 +131,8 @@ class Parser {
 
   // block ::= "{" statement* "}"
   Block block() {
-    DepthGuard guard(*this);
+    const Level nested(*this, blocks_, kMaxBlockDepth, "blocks inside one another");
+    const Level depth(*this, statementDepth_, kMaxStatementDepth, kStatements);
     expect(TokenKind::LBrace, nullptr);
     Block statements;
     while (!at(TokenKind::RBrace) && !at(TokenKind::End)) {
@@ -256,15 +266,16 @@ class Parser {
 
   // if ::= "if" expr block ( "else" ( if | block ) )?
   StmtPtr ifStatement() {
-    DepthGuard guard(*this);
     auto s = make(Stmt::Kind::If, advance().range);
     s->value = expr();
     s->body = block();
     if (accept(TokenKind::Else)) {
-      if (at(TokenKind::If))
+      if (at(TokenKind::If)) {
+        const Level link(*this, statementDepth_, kMaxStatementDepth, kStatements);
         s->elseBody.push_back(ifStatement());
-      else
+      } else {
         s->elseBody = block();
+      }
     }
     finish(*s);
     return s;
@@ -305,23 +316,41 @@ class Parser {
     e->range = range;
     return e;
   }
-  ExprPtr combine(Expr::Kind kind, TokenKind op, ExprPtr left, ExprPtr right) {
-    auto e = makeExpr(kind, {left->range.begin, right->range.end});
-    e->op = op;
-    e->height = std::max(left->height, right->height) + 1;
-    if (e->height > kMaxHeight) {
+  // A new node over `operands`, whose height is bounded: the passes recurse along it.
+  ExprPtr node(Expr::Kind kind, SourceRange range, std::vector<ExprPtr> operands) {
+    auto e = makeExpr(kind, range);
+    for (const auto& a : operands) e->height = std::max(e->height, a->height + 1);
+    if (e->height > kMaxExpressionHeight) {
       diagnostics_.error("E202", e->range,
-                         "expression nested too deeply (the limit is " + std::to_string(kMaxHeight) + " levels)");
+                         "expression nested too deeply (the limit is " + std::to_string(kMaxExpressionHeight) +
+                             " operations inside one another; in a + b + c the first '+' is inside the second)");
       throw TooDeep{};
     }
-    e->args.push_back(std::move(left));
-    e->args.push_back(std::move(right));
+    e->args = std::move(operands);
     return e;
+  }
+  ExprPtr combine(Expr::Kind kind, TokenKind op, ExprPtr left, ExprPtr right) {
+    const SourceRange range{left->range.begin, right->range.end};
+    std::vector<ExprPtr> operands;
+    operands.push_back(std::move(left));
+    operands.push_back(std::move(right));
+    auto e = node(kind, range, std::move(operands));
+    e->op = op;
+    return e;
+  }
+  // `operand` under the prefix operators (innermost last), without recursion.
+  ExprPtr prefixed(Expr::Kind kind, const std::vector<SourceRange>& operators, ExprPtr operand) {
+    for (auto op = operators.rbegin(); op != operators.rend(); ++op) {
+      const SourceRange range{op->begin, operand->range.end};
+      std::vector<ExprPtr> operands;
+      operands.push_back(std::move(operand));
+      operand = node(kind, range, std::move(operands));
+    }
+    return operand;
   }
 
   // expr ::= and_expr ( "or" and_expr )*
   ExprPtr expr() {
-    DepthGuard guard(*this);
     ExprPtr left = andExpr();
     while (accept(TokenKind::Or)) left = combine(Expr::Kind::Or, TokenKind::Or, std::move(left), andExpr());
     return left;
@@ -336,16 +365,9 @@ class Parser {
 
   // not_expr ::= "not" not_expr | comparison
   ExprPtr notExpr() {
-    if (at(TokenKind::Not)) {
-      DepthGuard guard(*this);
-      const SourceRange start = advance().range;
-      ExprPtr operand = notExpr();
-      auto e = makeExpr(Expr::Kind::Not, {start.begin, operand->range.end});
-      e->height = operand->height + 1;
-      e->args.push_back(std::move(operand));
-      return e;
-    }
-    return comparison();
+    std::vector<SourceRange> nots;
+    while (at(TokenKind::Not)) nots.push_back(advance().range);
+    return prefixed(Expr::Kind::Not, nots, comparison());
   }
 
   static bool isCompare(TokenKind k) {
@@ -386,35 +408,33 @@ class Parser {
 
   // unary ::= "-" unary | postfix
   ExprPtr unary() {
-    if (!at(TokenKind::Minus)) return postfix();
-    DepthGuard guard(*this);
-    const SourceRange start = advance().range;
+    std::vector<SourceRange> minuses;
+    while (at(TokenKind::Minus)) minuses.push_back(advance().range);
+    if (minuses.empty() || (!at(TokenKind::Int) && !at(TokenKind::Float)))
+      return prefixed(Expr::Kind::Negate, minuses, postfix());
     // A negative literal is one literal, so that the most negative int is expressible.
-    if (at(TokenKind::Int) || at(TokenKind::Float)) {
-      const Token& value = advance();
-      const SourceRange range{start.begin, value.range.end};
-      auto e = makeExpr(value.kind == TokenKind::Int ? Expr::Kind::IntLiteral : Expr::Kind::FloatLiteral, range);
-      e->intValue = static_cast<std::int64_t>(0ULL - static_cast<std::uint64_t>(value.intValue));
-      e->floatValue = -value.floatValue;
-      return postfixRest(std::move(e));
-    }
-    ExprPtr operand = unary();
-    auto e = makeExpr(Expr::Kind::Negate, {start.begin, operand->range.end});
-    e->height = operand->height + 1;
-    e->args.push_back(std::move(operand));
-    return e;
+    const Token& value = advance();
+    const SourceRange range{minuses.back().begin, value.range.end};
+    minuses.pop_back();
+    auto e = makeExpr(value.kind == TokenKind::Int ? Expr::Kind::IntLiteral : Expr::Kind::FloatLiteral, range);
+    e->intValue = static_cast<std::int64_t>(0ULL - static_cast<std::uint64_t>(value.intValue));
+    e->floatValue = -value.floatValue;
+    return prefixed(Expr::Kind::Negate, minuses, postfixRest(std::move(e)));
   }
 
   // postfix ::= primary ( "[" expr "]" )?
   ExprPtr postfix() { return postfixRest(primary()); }
   ExprPtr postfixRest(ExprPtr base) {
-    if (!accept(TokenKind::LBracket)) return base;
+    if (!at(TokenKind::LBracket)) return base;
+    const Level nested = bracket();
+    advance();
     ExprPtr index = expr();
     const Token& close = expect(TokenKind::RBracket, nullptr);
-    auto e = makeExpr(Expr::Kind::Index, {base->range.begin, close.range.end});
-    e->height = std::max(base->height, index->height) + 1;
-    e->args.push_back(std::move(base));
-    e->args.push_back(std::move(index));
+    const SourceRange range{base->range.begin, close.range.end};
+    std::vector<ExprPtr> operands;
+    operands.push_back(std::move(base));
+    operands.push_back(std::move(index));
+    auto e = node(Expr::Kind::Index, range, std::move(operands));
     if (at(TokenKind::LBracket)) error(peek().range, "arrays have one dimension");
     return e;
   }
@@ -454,7 +474,7 @@ class Parser {
         return e;
       }
       case TokenKind::LParen: {
-        DepthGuard guard(*this);
+        const Level nested = bracket();
         advance();
         ExprPtr inner = expr();
         expect(TokenKind::RParen, "unclosed '('");
@@ -466,16 +486,14 @@ class Parser {
 
   ExprPtr callRest(const Token& name) {
     std::vector<ExprPtr> args = callArgs();
-    auto e = makeExpr(Expr::Kind::Call, {name.range.begin, previousEnd()});
+    auto e = node(Expr::Kind::Call, {name.range.begin, previousEnd()}, std::move(args));
     e->name = name.text;
-    for (const auto& a : args) e->height = std::max(e->height, a->height + 1);
-    e->args = std::move(args);
     return e;
   }
 
   // call_args ::= "(" ( expr ( "," expr )* )? ")"
   std::vector<ExprPtr> callArgs() {
-    DepthGuard guard(*this);
+    const Level nested = bracket();
     expect(TokenKind::LParen, nullptr);
     std::vector<ExprPtr> args;
     if (!at(TokenKind::RParen)) {
@@ -491,7 +509,10 @@ class Parser {
   std::vector<Token> tokens_;
   Diagnostics& diagnostics_;
   std::size_t pos_ = 0;
-  int depth_ = 0;
+  // Both start below zero: the heuristic's own block is not counted.
+  int blocks_ = -1;
+  int statementDepth_ = -1;
+  int brackets_ = 0;
 };
 
 }  // namespace
