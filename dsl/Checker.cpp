@@ -3,32 +3,53 @@
 #include "dsl/Builtins.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 
 namespace ails::dsl {
 namespace {
 
-// Levenshtein distance, for "did you mean" hints.
-int editDistance(std::string_view a, std::string_view b) {
-  std::vector<int> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    int diagonal = row[0];
-    row[0] = static_cast<int>(i);
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const int above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
+// "Did you mean" hints name a candidate within this edit distance. Their
+// cost is bounded: only names whose length is within the distance are
+// compared, each in O(length x distance), at most kMaxHintCandidates of them
+// per hint, and only for errors that are kept (Diagnostics).
+constexpr int kHintDistance = 2;
+constexpr int kMaxHintCandidates = 1000;
+
+// The Levenshtein distance of a and b when it is at most `limit`, else limit + 1:
+// only the cells within `limit` of the diagonal can be that close.
+int boundedEditDistance(std::string_view a, std::string_view b, int limit) {
+  const int n = static_cast<int>(a.size());
+  const int m = static_cast<int>(b.size());
+  if (std::abs(n - m) > limit) return limit + 1;
+  const int far = limit + 1;
+  std::vector<int> previous(m + 2, far), current(m + 2, far);
+  for (int j = 0; j <= std::min(m, limit); ++j) previous[j] = j;
+  for (int i = 1; i <= n; ++i) {
+    const int lo = std::max(1, i - limit);
+    const int hi = std::min(m, i + limit);
+    current[lo - 1] = lo == 1 ? std::min(i, far) : far;
+    int best = current[lo - 1];
+    for (int j = lo; j <= hi; ++j) {
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      current[j] = std::min(current[j], far);
+      best = std::min(best, current[j]);
     }
+    current[hi + 1] = far;
+    if (best >= far) return far;
+    std::swap(previous, current);
   }
-  return row[b.size()];
+  return previous[m];
 }
 
 std::string suggestion(std::string_view name, const std::vector<std::string_view>& candidates) {
   std::string_view best;
-  int bestDistance = 3;
+  int bestDistance = kHintDistance + 1;
+  int compared = 0;
   for (const auto c : candidates) {
-    const int d = editDistance(name, c);
+    if (std::abs(static_cast<int>(c.size()) - static_cast<int>(name.size())) > kHintDistance) continue;
+    if (++compared > kMaxHintCandidates) break;
+    const int d = boundedEditDistance(name, c, kHintDistance);
     if (d < bestDistance) {
       bestDistance = d;
       best = c;
@@ -79,12 +100,16 @@ class Checker {
     return nullptr;
   }
 
+  // Innermost scope first, so that the hint's candidate cap keeps the nearest names.
   std::vector<std::string_view> visibleNames() const {
     std::vector<std::string_view> names;
-    for (const auto& scope : scopes_)
-      for (const auto& [name, v] : scope) names.push_back(name);
+    for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope)
+      for (const auto& [name, v] : *scope) names.push_back(name);
     return names;
   }
+
+  // A hint is worked out only for an error that Diagnostics will keep.
+  bool hintWanted() const { return diagnostics_.size() < kMaxKeptDiagnostics; }
 
   int newSite(SourceRange range) {
     program_.sites.push_back(range);
@@ -245,7 +270,7 @@ class Checker {
             "a loop cannot run over '" + s.loopFunction +
                 "(...)'; it runs over neighbours(c), customers(), "
                 "route_customers(r) or range(lo, hi)" +
-                suggestion(s.loopFunction, names));
+                (hintWanted() ? suggestion(s.loopFunction, names) : ""));
     } else {
       s.loopSource = static_cast<LoopSource>(source - sources.begin());
       element = source->element;
@@ -321,7 +346,8 @@ class Checker {
       if (findBuiltin(e.name))
         error("E301", e.range, "'" + e.name + "' is a function: write " + e.name + "(...)");
       else
-        error("E301", e.range, "unknown name '" + e.name + "'" + suggestion(e.name, visibleNames()));
+        error("E301", e.range,
+              "unknown name '" + e.name + "'" + (hintWanted() ? suggestion(e.name, visibleNames()) : ""));
       return Type::Error;
     }
     e.slot = v->slot;
@@ -343,7 +369,8 @@ class Checker {
     }
     const Variable* v = lookup(base.name);
     if (!v) {
-      error("E301", base.range, "unknown array '" + base.name + "'" + suggestion(base.name, visibleNames()));
+      error("E301", base.range,
+            "unknown array '" + base.name + "'" + (hintWanted() ? suggestion(base.name, visibleNames()) : ""));
       return Type::Error;
     }
     base.slot = v->slot;
@@ -403,7 +430,7 @@ class Checker {
       }
       std::vector<std::string_view> names;
       for (const auto& x : builtins()) names.push_back(x.name);
-      error("E302", e.range, "unknown function '" + e.name + "'" + suggestion(e.name, names));
+      error("E302", e.range, "unknown function '" + e.name + "'" + (hintWanted() ? suggestion(e.name, names) : ""));
       return Type::Error;
     }
     e.builtin = b->id;

@@ -7,6 +7,7 @@ add_executable(dsl_tests
   AstCloneTest.cpp
   BuiltinEquivalenceTest.cpp
   CanonicalFormTest.cpp
+  CheckerHintTest.cpp
   DiagnosticsTest.cpp
   FormatterTest.cpp
   GoldenTest.cpp
