@@ -1,7 +1,9 @@
 #include "dsl/Reference.h"
 
 #include "dsl/Builtins.h"
+#include "dsl/Diagnostics.h"
 #include "dsl/DslRuin.h"
+#include "dsl/Parser.h"
 #include "dsl/Runtime.h"
 #include "dsl/Verifier.h"
 
@@ -11,11 +13,15 @@ std::string languageReference() {
   std::string out =
       "# The .rh ruin-heuristic language\n\n"
       "A heuristic is one function: `ruin NAME(PARAM: int|float = DEFAULT, ...) { STATEMENTS }`. It selects\n"
-      "`omega` customers (a read-only int) to remove from the current solution; the selection is the result.\n\n"
+      "`omega` customers (a read-only int) to remove from the current solution; the selection is the result.\n"
+      "An int default is a whole number from -9223372036854775808 to 9223372036854775807, a float default\n"
+      "any number; a setting (`--param step=3`, `--ruin h.rh:step=3`) is written as a default is, and both\n"
+      "are exact.\n\n"
       "Statements: `let x = value` (the type comes from the value), `x = value`, `x += value` (also -= *= /=),\n"
       "`a[i] = value`, `if cond { } else if cond { } else { }`, `while cond { }`, `for x in SOURCE(...) { }`,\n"
       "`break`, `continue`, `return`, and calls such as `select(c)`. One statement per line; `;` is optional.\n"
-      "Comments start with `#` or `//`.\n\n"
+      "`return` ends the heuristic and takes no value: what follows it on its line is `;` or `}`.\n"
+      "Comments start with `#` or `//` and run to the end of the line (LF, CR LF or CR).\n\n"
       "Types: int (64-bit, wrapping), float, bool, customer (a node id; the depot is node 0), route.\n"
       "An int is accepted where a float is wanted; nothing else converts implicitly: `int(c)` is a\n"
       "customer's id, `customer(i)` and `route(i)` check their argument. Operators: `+ - * / %` (`/` on ints\n"
@@ -37,6 +43,12 @@ std::string languageReference() {
     const auto status = static_cast<RuntimeStatus>(s);
     out += "- " + std::string(statusCode(status)) + ": " + statusMessage(status) + "\n";
   }
+  out += "\nBlocks nest at most " + std::to_string(kMaxBlockDepth) +
+         " deep (the branches of an `else if` chain are side by side, not nested), with at most\n" +
+         std::to_string(kMaxStatementDepth) + " `else if` branches and blocks around a statement; at most " +
+         std::to_string(kMaxBracketDepth) + " parentheses, brackets and\nargument lists inside one another, and " +
+         std::to_string(kMaxExpressionHeight) + " operations inside one another in an expression. The first " +
+         std::to_string(kMaxKeptDiagnostics) + " errors\nare shown, then how many more there were.\n";
   out +=
       "\n## Example\n\n```\n"
       "ruin concentric() {\n"
