@@ -6,12 +6,18 @@ target_compile_definitions(ails_dsl_test_support PUBLIC AILS_SOURCE_DIR="${PROJE
 add_executable(dsl_tests
   AstCloneTest.cpp
   BuiltinEquivalenceTest.cpp
+  CanonicalFormTest.cpp
+  CheckerHintTest.cpp
+  DiagnosticsTest.cpp
   FormatterTest.cpp
   FuelCostTest.cpp
   GoldenTest.cpp
   GrammarTest.cpp
   HostileTest.cpp
+  LineEndTest.cpp
+  ParamLiteralTest.cpp
+  ParserTest.cpp
   SolverIntegrationTest.cpp
 )
-target_link_libraries(dsl_tests PRIVATE ails_dsl_test_support GTest::gtest GTest::gtest_main)
+target_link_libraries(dsl_tests PRIVATE ails_dsl_test_support GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(dsl_tests DISCOVERY_TIMEOUT 60)
