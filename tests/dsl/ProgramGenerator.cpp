@@ -20,9 +20,18 @@ struct ArrayVar {
   T element;
 };
 
+class SeededChoices : public GeneratorChoices {
+ public:
+  explicit SeededChoices(std::uint64_t seed) : random_(seed) {}
+  int below(int bound) override { return random_.below(bound); }
+
+ private:
+  solver::Random random_;
+};
+
 class Generator {
  public:
-  explicit Generator(std::uint64_t seed) : random_(seed) {}
+  explicit Generator(GeneratorChoices& choices) : random_(choices) {}
 
   std::string run() {
     out_ = "ruin generated(p_float: float = 1.5, p_int: int = 3) {\n";
@@ -262,7 +271,7 @@ class Generator {
     vars_.resize(before);
   }
 
-  solver::Random random_;
+  GeneratorChoices& random_;
   std::string out_;
   std::vector<Var> vars_;
   std::vector<ArrayVar> arrays_;
@@ -272,6 +281,11 @@ class Generator {
 
 }  // namespace
 
-std::string generateProgram(std::uint64_t seed) { return Generator(seed).run(); }
+std::string generateProgram(std::uint64_t seed) {
+  SeededChoices choices(seed);
+  return generateProgram(choices);
+}
+
+std::string generateProgram(GeneratorChoices& choices) { return Generator(choices).run(); }
 
 }  // namespace ails::test
