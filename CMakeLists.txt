@@ -11,7 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(AILS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AILS_BUILD_TESTS "Build the tests" ON)
-option(AILS_FUZZ "Build the libFuzzer target (clang only; see tests/fuzz/run-fuzzer.sh)" OFF)
+option(AILS_FUZZ "Build the libFuzzer targets (clang only; see tests/fuzz/run-fuzzer.sh)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(AILS_SANITIZE)
@@ -63,11 +63,10 @@ add_subdirectory(app)
 if(AILS_BUILD_TESTS)
   add_subdirectory(bench)
 endif()
-if(AILS_FUZZ)
-  add_subdirectory(tests/fuzz)
-endif()
-
+# tests/ adds tests/fuzz, the fuzz targets among its tests; a fuzz-only build adds it alone.
 if(AILS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(AILS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -11,6 +11,6 @@ if(AILS_WITH_JIT)
 endif()
 add_subdirectory(evolve)
 add_subdirectory(app)
-
-# The libFuzzer run (tests/fuzz/run-fuzzer.sh) has a build of its own and is a step of
-# .ci/run, not a ctest test.
+# The dictionary and generator input tests; the libFuzzer runs themselves
+# (tests/fuzz/run-fuzzer.sh) have a build of their own and are steps of .ci/run, not ctest tests.
+add_subdirectory(fuzz)
