@@ -148,6 +148,18 @@ class Formatter {
     return precedence(e) < context ? "(" + s + ")" : s;
   }
 
+  // `- -x`, not `-(-x)`, so that a chain of minuses costs no bracket depth
+  // when read back; a minus before a literal keeps the literal in brackets,
+  // or reading it back would fold the two into one negative literal.
+  std::string negation(const Expr& operand) {
+    // The checker's int-to-float promotion is not written: look through it.
+    const Expr& written = operand.kind == Expr::Kind::ToFloat ? *operand.args[0] : operand;
+    const bool literal = written.kind == Expr::Kind::IntLiteral || written.kind == Expr::Kind::FloatLiteral;
+    if (written.kind == Expr::Kind::Negate || (literal && precedence(written) == 7)) return "- " + expr(operand, 7);
+    if (literal) return "-(" + expr(operand, 0) + ")";
+    return "-" + expr(operand, 8);
+  }
+
   std::string bare(const Expr& e) {
     const int p = precedence(e);
     switch (e.kind) {
@@ -157,7 +169,7 @@ class Formatter {
       case Expr::Kind::Variable: return e.name;
       case Expr::Kind::Call: return e.name + "(" + list(e.args) + ")";
       case Expr::Kind::Index: return expr(*e.args[0], 9) + "[" + expr(*e.args[1], 0) + "]";
-      case Expr::Kind::Negate: return std::string(1, '-').append(expr(*e.args[0], 8));
+      case Expr::Kind::Negate: return negation(*e.args[0]);
       case Expr::Kind::Not: return "not " + expr(*e.args[0], 3);
       case Expr::Kind::ToFloat: return "";  // handled in expr()
       case Expr::Kind::And: return expr(*e.args[0], p) + " and " + expr(*e.args[1], p + 1);

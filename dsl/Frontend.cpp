@@ -24,6 +24,13 @@ std::shared_ptr<const CheckedProgram> compileFrontEnd(const SourceFile& file, Di
   if (!verify(*program, diagnostics)) return nullptr;
   assignFuelCosts(*program);
   std::string canonical = format(*program);
+  // Formatting indents and spaces the text; what checks must still check once formatted.
+  if (canonical.size() > kMaxSourceBytes) {
+    diagnostics.error("E101", {0, 0},
+                      "formatted, the heuristic is " + std::to_string(canonical.size()) +
+                          " bytes; a heuristic may have at most " + std::to_string(kMaxSourceBytes));
+    return nullptr;
+  }
   return std::make_shared<const CheckedProgram>(file, std::move(*program), std::move(canonical));
 }
 

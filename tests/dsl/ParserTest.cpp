@@ -73,7 +73,11 @@ std::string elseIfChain(int branches, int nestedIn = 0) {
 TEST(ParserTest, AnElseIfChainIsNotNesting) {
   accepted(elseIfChain(70));
   accepted(elseIfChain(500));
-  accepted(elseIfChain(500, kMaxBlockDepth - 1));
+  accepted(elseIfChain(100, kMaxBlockDepth - 1));
+  // Deep inside blocks, a long chain's canonical form (indented) outgrows the
+  // size limit: refused, so that whatever checks still checks once formatted.
+  EXPECT_NE(errorsOf(elseIfChain(500, kMaxBlockDepth - 1)).find("error[E101]: formatted, the heuristic is"),
+            std::string::npos);
   accepted(elseIfChain(kMaxStatementDepth));
   const std::string errors = errorsOf(elseIfChain(kMaxStatementDepth + 1));
   EXPECT_NE(errors.find("error[E202]: nested too deeply (the limit is 1000 'else if' branches and blocks around a "

@@ -80,15 +80,15 @@ const std::deque<solver::StartingState>& states() {
   return all;
 }
 
-std::vector<double> parameters(const dsl::Program& program, const RunPlan& plan) {
-  std::vector<double> values;
+std::vector<dsl::ParamValue> parameters(const dsl::Program& program, const RunPlan& plan) {
+  std::vector<dsl::ParamValue> values;
   for (const auto& p : program.params) {
     if (!plan.overrideParameters)
       values.push_back(p.defaultValue);
     else if (p.type == dsl::Type::Int)
-      values.push_back(plan.parameterByte % 9 - 4);
+      values.push_back(dsl::ParamValue::ofInt(plan.parameterByte % 9 - 4));
     else
-      values.push_back((plan.parameterByte % 17 - 8) * 0.75);
+      values.push_back(dsl::ParamValue::ofFloat((plan.parameterByte % 17 - 8) * 0.75));
   }
   return values;
 }

@@ -38,7 +38,7 @@ void checkDiagnostics(const dsl::SourceFile& file, const dsl::Diagnostics& diagn
                   std::to_string(d.range.end) + ") " + d.message,
               file.text());
   }
-  (void)dsl::renderBrief(file, diagnostics.list());
+  (void)dsl::renderBrief(file, diagnostics);
   // A binary input has thousands of lexical errors; rendering them all with source lines and
   // as JSON would take most of the time without reaching other code.
   const auto& all = diagnostics.list();
