@@ -16,8 +16,9 @@ namespace ails::dsl {
 // Fuel per call by default (dsl/FuelCost.h): ample for the paper's heuristics
 // on the AGS instances (DDD sweeps all customers per radius step: 174 M on
 // Flanders2 at omega 100), small enough that the worst program within the
-// limits takes about a second per call (bench/FuelBenchmark.cpp, at most
-// about 5 ns per unit in the interpreter, 2.5 in the JIT).
+// limits takes about a second per call (bench/FuelBenchmark.cpp: at most
+// 3.2 ns per unit in the interpreter and 1.8 in the JIT on a quiet core, 5.9
+// in the interpreter with the other core busy).
 constexpr std::int64_t kDefaultFuel = 200'000'000;
 
 struct RunOutcome {

@@ -7,7 +7,8 @@
 // only, FastISel (CodeGenOpt::None) and random draws as runtime calls
 // (LoweringStyle::Compact). Programs too large for even that within the
 // compile time limit run in the interpreter, which computes the same
-// selections. Figures: docs/RESULTS.md, "Compile time of the largest programs".
+// selections. Figures: docs/RESULTS.md, "Fuel per unit of work, and the largest programs
+// within the limits" (`limits_benchmark`).
 
 #include "dsl/Ast.h"
 

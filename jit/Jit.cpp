@@ -113,7 +113,7 @@ class Engine {
 
   // The program's code, compiled now or found in the cache; null when the
   // compile did not finish within `deadline` (it goes on in the background).
-  std::shared_ptr<CompiledCode> get(const std::shared_ptr<const dsl::CheckedProgram>& program,
+  std::shared_ptr<CompiledCode> get(const std::shared_ptr<const dsl::CheckedProgram>& program, CompileTier tier,
                                     std::chrono::milliseconds deadline);
 
   // Waits for the compiles still running in the background: they use the engine.
@@ -179,8 +179,9 @@ class Engine {
   }
 
   // Under mutex_: lowers, optimises, links and caches one program.
-  std::shared_ptr<CompiledCode> compile(const std::shared_ptr<const dsl::CheckedProgram>& program);
-  void compileInBackground(std::shared_ptr<const dsl::CheckedProgram> program, std::shared_ptr<PendingCompile> pending);
+  std::shared_ptr<CompiledCode> compile(const std::shared_ptr<const dsl::CheckedProgram>& program, CompileTier tier);
+  void compileInBackground(std::shared_ptr<const dsl::CheckedProgram> program, CompileTier tier,
+                           std::shared_ptr<PendingCompile> pending);
 
   Engine() {
     llvm::InitializeNativeTarget();
@@ -235,7 +236,7 @@ class CompiledCode {
   dsl::NativeEntry entry_;
 };
 
-std::shared_ptr<CompiledCode> Engine::get(const std::shared_ptr<const dsl::CheckedProgram>& program,
+std::shared_ptr<CompiledCode> Engine::get(const std::shared_ptr<const dsl::CheckedProgram>& program, CompileTier tier,
                                           std::chrono::milliseconds deadline) {
   std::shared_ptr<PendingCompile> pending;
   {
@@ -253,7 +254,7 @@ std::shared_ptr<CompiledCode> Engine::get(const std::shared_ptr<const dsl::Check
     if (!slot) {
       slot = std::make_shared<PendingCompile>();
       ++running_;
-      std::thread(&Engine::compileInBackground, this, program, slot).detach();
+      std::thread(&Engine::compileInBackground, this, program, tier, slot).detach();
     }
     pending = slot;
   }
@@ -268,17 +269,17 @@ std::shared_ptr<CompiledCode> Engine::get(const std::shared_ptr<const dsl::Check
   // waiter for the same program finds it in the cache, or compiles it again.
   if (auto code = std::move(pending->code)) return code;
   wait.unlock();
-  return get(program, deadline);
+  return get(program, tier, deadline);
 }
 
-void Engine::compileInBackground(std::shared_ptr<const dsl::CheckedProgram> program,
+void Engine::compileInBackground(std::shared_ptr<const dsl::CheckedProgram> program, CompileTier tier,
                                  std::shared_ptr<PendingCompile> pending) {
   std::shared_ptr<CompiledCode> code;
   std::exception_ptr error;
   {
     std::lock_guard lock(mutex_);
     try {
-      code = compile(program);
+      code = compile(program, tier);
     } catch (...) {
       error = std::current_exception();
     }
@@ -297,11 +298,12 @@ void Engine::compileInBackground(std::shared_ptr<const dsl::CheckedProgram> prog
   compilesDone_.notify_all();
 }
 
-std::shared_ptr<CompiledCode> Engine::compile(const std::shared_ptr<const dsl::CheckedProgram>& program) {
+std::shared_ptr<CompiledCode> Engine::compile(const std::shared_ptr<const dsl::CheckedProgram>& program,
+                                              CompileTier tier) {
   const std::string name = "ails_rh_heuristic_" + std::to_string(counter_++);
   auto context = std::make_unique<llvm::LLVMContext>();
   context->setDiscardValueNames(true);  // names cost compile time and only `ails-dsl ir` shows them
-  auto module = lowerAndOptimise(*program, name, *context, planCompile(program->program).tier);
+  auto module = lowerAndOptimise(*program, name, *context, tier);
   llvm::orc::JITDylib& dylib = jit_->getMainJITDylib();
   auto tracker = dylib.createResourceTracker();
   if (auto error = jit_->addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context))))
@@ -342,11 +344,12 @@ class JitHeuristic : public dsl::Executable {
 
 std::unique_ptr<dsl::Executable> compileWithJit(std::shared_ptr<const dsl::CheckedProgram> program,
                                                 std::chrono::milliseconds deadline) {
-  if (planCompile(program->program).tier == CompileTier::Interpreted) {
+  const CompileTier tier = planCompile(program->program).tier;
+  if (tier == CompileTier::Interpreted) {
     Engine::instance().countInterpreted();
     return dsl::makeInterpreter(std::move(program));
   }
-  auto code = Engine::instance().get(program, deadline);
+  auto code = Engine::instance().get(program, tier, deadline);
   if (!code) return dsl::makeInterpreter(std::move(program));
   return std::make_unique<JitHeuristic>(std::move(program), std::move(code));
 }
