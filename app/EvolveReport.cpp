@@ -140,6 +140,29 @@ std::string evolutionReport(const evolve::Archive& archive) {
         << " | " << evaluated << " | " << percent(better, withParents) << " | " << percent(joined, evaluated) << " |\n";
   }
 
+  // How often the generator's first program checks, and what the repair turns
+  // (the checker's diagnostics sent back) recover.
+  out << "\n## Answers per operator\n\n"
+         "| operator | prompts | checked first try | checked after repair | never checked | repair turns |\n"
+      << "|---|---:|---:|---:|---:|---:|\n";
+  for (const std::string op : {"O1", "O2", "O3", "O4"}) {
+    int prompts = 0, firstTry = 0, repaired = 0, never = 0, repairTurns = 0;
+    for (const auto& c : f.candidates) {
+      if (c.op != op) continue;
+      ++prompts;
+      repairTurns += std::max(c.attempts - 1, 0);
+      if (c.status == evolve::CandidateStatus::Invalid)
+        ++never;
+      else if (c.attempts > 1)
+        ++repaired;
+      else
+        ++firstTry;
+    }
+    if (prompts == 0) continue;
+    out << "| " << op << " | " << prompts << " | " << firstTry << " (" << percent(firstTry, prompts) << ") | "
+        << repaired << " | " << never << " | " << repairTurns << " |\n";
+  }
+
   const double hours = f.cpu / 3600.0;
   const int evaluated = countStatus(f, evolve::CandidateStatus::Evaluated);
   const int early = countStatus(f, evolve::CandidateStatus::EarlyStopped);

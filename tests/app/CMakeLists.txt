@@ -35,7 +35,8 @@ add_test(NAME cli.evolve_llm_outage
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve_outage.cmake)
 add_test(NAME cli.evolve_report_export_resume
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
-          -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)
+          -DDIR=${PROJECT_SOURCE_DIR}/instances -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)
 
 # The side-by-side harness (app/ArmBench.h and its parts).
 add_executable(bench_harness_tests

@@ -155,3 +155,14 @@ if(NOT other EQUAL 0)
 endif()
 file(REMOVE ${OVERRIDE} ${OVERRIDE}-wal ${OVERRIDE}-shm)
 expect_error("keeps the recorded run's --population" ${AILS} evolve --replay ${ARCHIVE} --archive ${OVERRIDE} --population 6)
+
+# Answers per operator, from a committed offline run (a copy: the report must not touch the original):
+# O2's generator made 221 programs for 200 candidates, 21 of them after a rejected one.
+file(COPY_FILE ${SRC}/docs/evolve-train10/train.sqlite ${WORK}/train-copy.sqlite)
+expect_ok(${AILS} evolve report ${WORK}/train-copy.sqlite)
+foreach(part "## Answers per operator" "\\| O1 \\| 207 \\| 207 \\(100 %\\) \\| 0 \\| 0 \\| 0 \\|"
+             "\\| O2 \\| 200 \\| 179 \\(90 %\\) \\| 21 \\| 0 \\| 21 \\|")
+  if(NOT out MATCHES "${part}")
+    message(FATAL_ERROR "report lacks '${part}': ${out}")
+  endif()
+endforeach()

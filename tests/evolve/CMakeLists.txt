@@ -17,6 +17,7 @@ add_executable(evolve_tests
   ProgramCacheTest.cpp
   PromptsTest.cpp
   RaceTest.cpp
+  RecordedAnswersTest.cpp
   RunQueueTest.cpp
   StopRuleSimulationTest.cpp
   ValidationTest.cpp
