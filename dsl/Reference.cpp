@@ -8,6 +8,53 @@
 #include "dsl/Verifier.h"
 
 namespace ails::dsl {
+namespace {
+
+// The variables the precedence examples use: a, b, c are bools, x, y, z ints.
+const char* const kPrecedenceVariables = "a, b, c are bools and x, y, z ints";
+
+std::string precedenceSection() {
+  std::string out =
+      "## Operators, from the tightest to the loosest\n\n"
+      "| level | operators | groups |\n|---|---|---|\n"
+      "| 1 | calls `f(...)`, indexing `a[i]`, parentheses | |\n"
+      "| 2 | unary `-` | right to left |\n"
+      "| 3 | `*` `/` `%` | left to right |\n"
+      "| 4 | `+` `-` | left to right |\n"
+      "| 5 | `==` `!=` `<` `<=` `>` `>=` | not at all: `x < y < z` is an error, write `x < y and y < z` |\n"
+      "| 6 | `not` | right to left |\n"
+      "| 7 | `and` | left to right, short-circuit |\n"
+      "| 8 | `or` | left to right, short-circuit |\n\n"
+      "So (where ";
+  out += kPrecedenceVariables;
+  out += "):\n";
+  for (const auto& e : precedenceExamples()) out += "- `" + std::string(e.written) + "` means `" + e.means + "`\n";
+  return out;
+}
+
+std::string faultsSection() {
+  std::string out;
+  for (int s = 1; s <= static_cast<int>(RuntimeStatus::PoolFull); ++s) {
+    const auto status = static_cast<RuntimeStatus>(s);
+    out += "- " + std::string(statusCode(status)) + ": " + statusMessage(status) + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+const std::vector<PrecedenceExample>& precedenceExamples() {
+  static const std::vector<PrecedenceExample> examples = {
+      {"not a == b and c", "(not (a == b)) and c"},
+      {"a or b and c", "a or (b and c)"},
+      {"not a or b", "(not a) or b"},
+      {"x + y * z == z", "(x + (y * z)) == z"},
+      {"-x * y", "(-x) * y"},
+      {"x - y - z", "(x - y) - z"},
+      {"x / y * z", "(x / y) * z"},
+  };
+  return examples;
+}
 
 std::string languageReference() {
   std::string out =
@@ -17,18 +64,50 @@ std::string languageReference() {
       "An int default is a whole number from -9223372036854775808 to 9223372036854775807, a float default\n"
       "any number; a setting (`--param step=3`, `--ruin h.rh:step=3`) is written as a default is, and both\n"
       "are exact.\n\n"
-      "Statements: `let x = value` (the type comes from the value), `x = value`, `x += value` (also -= *= /=),\n"
-      "`a[i] = value`, `if cond { } else if cond { } else { }`, `while cond { }`, `for x in SOURCE(...) { }`,\n"
-      "`break`, `continue`, `return`, and calls such as `select(c)`. One statement per line; `;` is optional.\n"
-      "`return` ends the heuristic and takes no value: what follows it on its line is `;` or `}`.\n"
-      "Comments start with `#` or `//` and run to the end of the line (LF, CR LF or CR).\n\n"
-      "Types: int (64-bit, wrapping), float, bool, customer (a node id; the depot is node 0), route.\n"
-      "An int is accepted where a float is wanted; nothing else converts implicitly: `int(c)` is a\n"
-      "customer's id, `customer(i)` and `route(i)` check their argument. Operators: `+ - * / %` (`/` on ints\n"
-      "truncates, `x / 0` and `x % 0` are 0), `== != < <= > >=`, `and or not` (short-circuit).\n\n"
+      "## Statements\n\n"
+      "- `let x = value` declares a variable; its type is the value's. A name can be declared once per block;\n"
+      "  an inner block may declare the same name again, which hides the outer one until the block ends.\n"
+      "- `x = value` and `x += value` (also `-=`, `*=`, `/=`) assign. `omega`, the parameters and loop variables\n"
+      "  are read-only (error E305): copy one into a `let` to change it.\n"
+      "- `a[i] = value` and `a[i] += value` (also `-=`, `*=`, `/=` on number arrays) assign an element.\n"
+      "- `if cond { } else if cond { } else { }`, `while cond { }`, `for x in SOURCE(...) { }`, `break`,\n"
+      "  `continue`, `return` (ends the heuristic; it takes no value), and calls such as `select(c)`.\n"
+      "- Statements are separated by line ends or `;`, and a block may stand on one line:\n"
+      "  `if selected(c) { continue }` and `let i = 0; let j = 1` are fine. After `return` the line must end\n"
+      "  or `;` or `}` follow.\n"
+      "- Comments start with `#` or `//` and run to the end of the line (LF, CR LF or CR).\n\n"
+      "## Types and values\n\n"
+      "int (64-bit; overflow wraps), float (IEEE double), bool, customer (a node id: customers are 1..n, the\n"
+      "depot is node 0), route. An int is accepted where a float is wanted; nothing else converts implicitly:\n"
+      "`int(c)` is a customer's id, `customer(i)` and `route(i)` check their argument, `float(i)` converts.\n"
+      "`+ - * / %` work on numbers (an int and a float give a float; `%` needs two ints; `/` on ints\n"
+      "truncates toward zero; an int `x / 0` and `x % 0` are 0; a float divided by 0 is inf or NaN).\n"
+      "`==` and `!=` compare two numbers (an int with a float as floats), two bools, two customers (the same\n"
+      "node) or two routes (the same route); `< <= > >=` compare numbers only; arrays are not compared.\n"
+      "`and`, `or`, `not` take bools; `and` and `or` do not evaluate their right side when the left decides.\n\n" +
+      precedenceSection() +
+      "\n## The solution during a call\n\n"
+      "The heuristic sees the current solution read-only: selecting a customer does not remove it, so\n"
+      "`route_of`, `next`, `prev`, `route_size` and the loops keep describing the solution as it was when the\n"
+      "call began. The routes are `route(0)` .. `route(num_routes() - 1)`, each with at least one customer;\n"
+      "their numbering is fixed for the whole call (it may differ from one call to the next). Customer ids\n"
+      "(1..n) and distances never change.\n\n"
+      "## The selection\n\n"
+      "- `select(c)` adds c once: selecting a selected customer (or the depot) does nothing and returns false.\n"
+      "  `count()` is the number selected so far.\n"
+      "- Select exactly omega. Customers selected beyond the first omega are ignored. When a heuristic returns\n"
+      "  (or faults) with fewer than omega, the solver adds customers at random and counts the call as underfilled;\n"
+      "  `ails evolve` discards a candidate that underfills or faults on its probe states.\n"
+      "- `offer(c, p)` puts c in a pool with priority p; the pool keeps every offer, a customer offered twice\n"
+      "  included. `select_best(k)` goes through the pool from the highest priority down (equal priorities in\n"
+      "  the order offered, NaN last) and selects each customer not selected yet until k were selected: a\n"
+      "  customer offered twice is selected once, at its best priority, and counts once. It then empties the\n"
+      "  pool and returns how many it selected (fewer than k when the pool ran out).\n\n"
       "## Loops\n\n";
   for (const auto& l : loopSources()) out += "- `" + std::string(l.signature) + "`: " + std::string(l.doc) + "\n";
-  out += "\n## Built-in functions\n\n";
+  out +=
+      "\nA loop's source is evaluated once, when the loop starts; `break` and `continue` act on the innermost\n"
+      "loop.\n\n## Built-in functions\n\n";
   for (const auto& b : builtins()) out += "- `" + std::string(b.signature) + "`: " + std::string(b.doc) + "\n";
   out +=
       "\n## Limits and runtime faults\n\n"
@@ -40,11 +119,8 @@ std::string languageReference() {
       "At most " +
       std::to_string(kMaxArrays) +
       " arrays, declared at the top level. A fault ends the call; "
-      "what was selected stands and the solver completes the selection at random, counting the event.\n\n";
-  for (int s = 1; s <= static_cast<int>(RuntimeStatus::PoolFull); ++s) {
-    const auto status = static_cast<RuntimeStatus>(s);
-    out += "- " + std::string(statusCode(status)) + ": " + statusMessage(status) + "\n";
-  }
+      "what was selected stands and the solver completes the selection at random, counting the event.\n\n" +
+      faultsSection();
   out += "\nBlocks nest at most " + std::to_string(kMaxBlockDepth) +
          " deep (the branches of an `else if` chain are side by side, not nested), with at most\n" +
          std::to_string(kMaxStatementDepth) + " `else if` branches and blocks around a statement; at most " +
@@ -52,16 +128,28 @@ std::string languageReference() {
          std::to_string(kMaxExpressionHeight) + " operations inside one another in an expression. The first " +
          std::to_string(kMaxKeptDiagnostics) + " errors\nare shown, then how many more there were.\n";
   out +=
-      "\n## Example\n\n```\n"
+      "\n## Examples\n\n"
+      "A random customer and its nearest neighbours:\n\n```rh\n"
       "ruin concentric() {\n"
       "    let centre = random_customer()\n"
       "    select(centre)\n"
       "    for c in neighbours(centre) {\n"
-      "        if count() >= omega {\n"
-      "            break\n"
-      "        }\n"
+      "        if count() >= omega { break }\n"
       "        select(c)\n"
       "    }\n"
+      "}\n```\n\n"
+      "The omega customers nearest to a random one, by priority, with an array and compound assignment:\n\n"
+      "```rh\n"
+      "ruin nearest_by_pool(spread: float = 0.5) {\n"
+      "    let seen = array(0)\n"
+      "    let centre = random_customer()\n"
+      "    offer(centre, 1.0)\n"
+      "    for c in neighbours(centre) {\n"
+      "        seen[c] += 1\n"
+      "        offer(c, -dist(centre, c) * (1.0 + spread * random_float()))\n"
+      "    }\n"
+      "    select_best(omega)\n"
+      "    while count() < omega { select(random_customer()) }\n"
       "}\n```\n";
   return out;
 }

@@ -22,6 +22,7 @@ add_library(ails_evolve STATIC
   Evaluator.cpp
   EvolveConfig.cpp
   Evolution.cpp
+  InstanceFacts.cpp
   LlmClient.cpp
   LlmOutage.cpp
   LlmGenerator.cpp

@@ -1,5 +1,6 @@
 #include "evolve/LlmGenerator.h"
 
+#include "evolve/InstanceFacts.h"
 #include "evolve/Prompts.h"
 #include "solver/InputError.h"
 
@@ -10,7 +11,7 @@
 namespace ails::evolve {
 
 LlmGenerator::LlmGenerator(const EvolveConfig& config, Archive& archive, OutagePolicy outage)
-    : config_(config), archive_(archive) {
+    : config_(config), archive_(archive), system_(systemPrompt(describeInstances(factsOf(config.instances)))) {
   auto index = [](const std::vector<LlmCallRecord>& calls, std::map<Key, LlmCallRecord>& into) {
     for (const auto& c : calls)
       if (c.error.empty()) into[{c.generation, c.slot, c.purpose, c.turn}] = c;
@@ -60,7 +61,7 @@ std::string LlmGenerator::exchange(const Key& key, const std::vector<ChatMessage
 }
 
 GeneratedCandidate LlmGenerator::generate(const GenerationRequest& request) {
-  std::vector<ChatMessage> messages{{"system", systemPrompt()}, {"user", generationPrompt(request)}};
+  std::vector<ChatMessage> messages{{"system", system_}, {"user", generationPrompt(request)}};
   const bool constrained = config_.llm.grammar != "none";
   GeneratedCandidate result;
   for (int turn = 0; turn <= config_.llm.repairTurns; ++turn) {
@@ -89,7 +90,7 @@ GeneratedCandidate LlmGenerator::generate(const GenerationRequest& request) {
 
 int LlmGenerator::votesFor(const GenerationRequest& request, const std::string& candidate, const ParentInfo& worst,
                            int votes) {
-  const std::vector<ChatMessage> messages{{"system", systemPrompt()}, {"user", votePrompt(candidate, worst)}};
+  const std::vector<ChatMessage> messages{{"system", system_}, {"user", votePrompt(candidate, worst)}};
   std::vector<std::string> answers(votes);
   std::vector<std::thread> judges;
   std::exception_ptr failure;

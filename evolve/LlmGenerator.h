@@ -47,6 +47,7 @@ class LlmGenerator : public Generator, public Prescreener {
 
   EvolveConfig config_;
   Archive& archive_;
+  std::string system_;  // the system prompt, with the training instances' facts
   std::optional<LlmClient> client_;
   std::map<Key, LlmCallRecord> replay_;    // answers of the run being replayed
   std::map<Key, LlmCallRecord> recorded_;  // answers this archive already holds

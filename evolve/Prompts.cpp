@@ -35,7 +35,9 @@ std::string fitnessText(std::optional<double> f) {
 
 }  // namespace
 
-std::string systemPrompt() { return fill(text("task"), {{"reference", dsl::languageReference()}}); }
+std::string systemPrompt(const std::string& instances) {
+  return fill(text("task"), {{"reference", dsl::languageReference()}, {"instances", instances}});
+}
 
 std::string generationPrompt(const GenerationRequest& request) {
   std::string out;

@@ -13,7 +13,9 @@ namespace ails::evolve {
 
 const std::map<std::string, std::string>& promptTexts();  // by file stem, plus "gbnf"
 
-std::string systemPrompt();  // the task with the language reference
+// The task with the language reference, then `instances` (InstanceFacts.h: what the training
+// instances are like; empty for none).
+std::string systemPrompt(const std::string& instances = {});
 std::string generationPrompt(const GenerationRequest& request);
 std::string repairPrompt(const std::string& diagnostics);
 std::string votePrompt(const std::string& candidate, const ParentInfo& worst);

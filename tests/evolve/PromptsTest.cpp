@@ -1,5 +1,6 @@
 // Prompt construction and answer parsing.
 
+#include "evolve/InstanceFacts.h"
 #include "evolve/Prompts.h"
 #include "tests/dsl/DslTestSupport.h"
 #include "tests/dsl/GbnfRecognizer.h"
@@ -59,6 +60,25 @@ TEST(Prompts, TheAnswerGrammarAcceptsAnAnswerInTheAskedForm) {
   const std::string answer = "{Takes one customer.}\n```rh\nruin a() {\n    select(random_customer())\n}\n```";
   EXPECT_TRUE(GbnfGrammar(grammar).accepts(answer)) << grammar.substr(0, 200);
   EXPECT_FALSE(GbnfGrammar(grammar).accepts("ruin a() {\n}\n"));
+}
+
+}  // namespace
+}  // namespace ails::test
+
+namespace ails::test {
+namespace {
+
+TEST(Prompts, TheSystemPromptDescribesTheTrainingInstances) {
+  const std::vector<evolve::TrainingInstance> training = {{"X-n101-k25", instancePath("X-n101-k25.vrp"), 27591}};
+  const auto facts = evolve::factsOf(training);
+  ASSERT_EQ(facts.size(), 1u);
+  EXPECT_EQ(facts[0].customers, 100);
+  EXPECT_EQ(facts[0].neighbours, 99);  // the lists keep 100, but there are only 99 other customers
+  EXPECT_EQ(facts[0].fewestRoutes, 25);
+  const std::string system = evolve::systemPrompt(evolve::describeInstances(facts));
+  EXPECT_NE(system.find("| X-n101-k25 | 100 | 99 | 25 |"), std::string::npos) << system;
+  EXPECT_NE(system.find("omega is at least 1 and at most n - 2"), std::string::npos);
+  EXPECT_EQ(system.find("{{"), std::string::npos);
 }
 
 }  // namespace
