@@ -26,9 +26,12 @@ enum class BuiltinId : std::uint8_t {
   Next,
   Prev,
   First,
+  Position,
   RouteLoad,
   RouteSize,
   AvgRouteSize,
+  RouteCentroidX,
+  RouteCentroidY,
   Neighbour,
   NumNeighbours,
   // the solver's random stream
@@ -36,6 +39,7 @@ enum class BuiltinId : std::uint8_t {
   RandomInt,
   RandomFloat,
   RandomRoute,
+  RandomUnselected,
   // the selection
   Select,
   Selected,
@@ -53,12 +57,18 @@ enum class BuiltinId : std::uint8_t {
   Floor,
   Ceil,
   Atan2,
+  Sin,
+  Cos,
+  Tan,
+  Pi,
   ToInt,
   ToFloat,
   ToCustomer,
   ToRoute,
   // storage
   Array,
+  RouteArray,
+  Fill,
 };
 
 // Parameter kinds beyond plain types.
@@ -67,6 +77,7 @@ enum class ParamKind : std::uint8_t {
   Number,   // int or float; min/max/abs return int when every argument is int
   Scalar,   // int, float, bool, customer or route (int(x))
   Element,  // int, float or bool (array(init))
+  Array,    // an array variable, node or route (fill(a, value))
 };
 
 struct BuiltinParam {

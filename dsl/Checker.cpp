@@ -240,14 +240,24 @@ class Checker {
       error("E310", s.nameRange, "'" + s.name + "' is " + withArticle(target) + ", not an array");
       return;
     }
-    checkIndex(*s.index, index);
+    checkIndex(*s.index, index, s.name, target);
     s.site = newSite({s.nameRange.begin, s.index->range.end + 1});
     compoundOrPlain(s, elementType(target), value);
   }
 
-  void checkIndex(const Expr& e, Type t) {
-    if (t != Type::Error && t != Type::Int && t != Type::Customer)
-      error("E307", e.range, "an array index is an int or a customer, not " + withArticle(t));
+  // A node array is indexed by a customer or an int, a route array by a route or an int.
+  void checkIndex(const Expr& e, Type t, const std::string& name, Type array) {
+    if (t == Type::Error || t == Type::Int) return;
+    if (isRouteArray(array) && t != Type::Route)
+      error("E307", e.range,
+            "'" + name + "' is " + withArticle(array) + " (one element per route), indexed by a route or an int, not " +
+                withArticle(t));
+    else if (!isRouteArray(array) && t != Type::Customer)
+      error("E307", e.range,
+            t == Type::Route ? "'" + name + "' is " + withArticle(array) +
+                                   " (one element per node), indexed by a customer or an int, not a route "
+                                   "(a route_array(init) is indexed by route)"
+                             : "an array index is an int or a customer, not " + withArticle(t));
   }
 
   void condition(Expr& e, const char* where) {
@@ -362,7 +372,6 @@ class Checker {
   Type index(Expr& e) {
     Expr& base = *e.args[0];
     const Type indexType = expr(*e.args[1]);
-    checkIndex(*e.args[1], indexType);
     if (base.kind != Expr::Kind::Variable) {
       error("E310", base.range, "only an array variable can be indexed");
       return Type::Error;
@@ -381,8 +390,20 @@ class Checker {
       error("E310", base.range, "'" + base.name + "' is " + withArticle(t) + ", not an array");
       return Type::Error;
     }
+    checkIndex(*e.args[1], indexType, base.name, t);
     e.site = newSite(e.range);
     return elementType(t);
+  }
+
+  // fill's array: a variable holding an array, resolved without the
+  // "used through its elements" error that an array as a value gets.
+  Type arrayArgument(Expr& e) {
+    if (e.kind != Expr::Kind::Variable) return expr(e);
+    const Variable* v = lookup(e.name);
+    if (!v) return expr(e);
+    e.slot = v->slot;
+    e.type = program_.slotTypes[v->slot];
+    return e.type;
   }
 
   Type binary(Expr& e) {
@@ -421,7 +442,10 @@ class Checker {
   Type call(Expr& e) {
     const Builtin* b = findBuiltin(e.name);
     std::vector<Type> argTypes;
-    for (auto& a : e.args) argTypes.push_back(expr(*a));
+    for (std::size_t i = 0; i < e.args.size(); ++i) {
+      const bool arrayWanted = b && i < b->params.size() && b->params[i].kind == ParamKind::Array;
+      argTypes.push_back(arrayWanted ? arrayArgument(*e.args[i]) : expr(*e.args[i]));
+    }
     if (!b) {
       const auto& sources = loopSources();
       if (std::any_of(sources.begin(), sources.end(), [&](const LoopSourceInfo& l) { return l.name == e.name; })) {
@@ -458,10 +482,12 @@ class Checker {
           break;
         case ParamKind::Scalar: fits = have != Type::Void && !isArray(have); break;
         case ParamKind::Element: fits = have == Type::Int || have == Type::Float || have == Type::Bool; break;
+        case ParamKind::Array: fits = isArray(have); break;
       }
       if (!fits) {
         const std::string want = p.kind == ParamKind::Exact    ? withArticle(p.type)
                                  : p.kind == ParamKind::Number ? "a number"
+                                 : p.kind == ParamKind::Array  ? "an array variable"
                                                                : "an int, float or bool";
         std::string hint;
         if (have == Type::Int && p.type == Type::Customer) hint = " (customer(i) converts an id)";
@@ -484,6 +510,26 @@ class Checker {
         if (argTypes[0] == Type::Int) promote(e.args[0]);
         return Type::Float;
       case BuiltinId::Array: return arrayOf(argTypes[0]);
+      case BuiltinId::RouteArray: return routeArrayOf(argTypes[0]);
+      case BuiltinId::Fill: {
+        if (e.args[0]->kind != Expr::Kind::Variable) {
+          error("E304", e.args[0]->range, "argument 1 of fill(a: array, value) must name an array variable");
+          return Type::Error;
+        }
+        const Type element = elementType(argTypes[0]);
+        if (!convertible(e.args[1], argTypes[1], element)) {
+          error("E304", e.args[1]->range,
+                "argument 2 of fill(a: array, value) is " + withArticle(argTypes[1]) + ", but '" + e.args[0]->name +
+                    "' is " + withArticle(argTypes[0]) + ": the value must be " + withArticle(element));
+          return Type::Error;
+        }
+        e.site = newSite(e.range);
+        return Type::Void;
+      }
+      case BuiltinId::Position:
+      case BuiltinId::RandomUnselected:
+      case BuiltinId::RouteCentroidX:
+      case BuiltinId::RouteCentroidY:
       case BuiltinId::RouteOf:
       case BuiltinId::Next:
       case BuiltinId::Prev:

@@ -31,7 +31,6 @@ void DslRuin::bind(const solver::SolutionView& view) {
   stamp_ = 0;
   selection_.assign(numNodes, 0);
   pool_.resize(4 * numNodes);
-  arrayStorage_.assign(static_cast<std::size_t>(program_->program.numArrays) * numNodes, 0);
   RhContext& ctx = ctx_;
   ctx.dist = instance.denseDistances();
   ctx.neighbours = view.neighbours->of(0);
@@ -47,8 +46,19 @@ void DslRuin::bind(const solver::SolutionView& view) {
   ctx.selection = selection_.data();
   ctx.pool = pool_.data();
   ctx.poolCapacity = static_cast<std::int64_t>(pool_.size());
-  for (int a = 0; a < program_->program.numArrays; ++a) ctx.arrays[a] = arrayStorage_.data() + a * numNodes;
+  allocateArrays(numNodes);
   ctx.host = &host_;
+}
+
+// Room for `stride` elements per array (node arrays use numNodes of them,
+// route arrays numRoutes) and `stride` route centroids.
+void DslRuin::allocateArrays(std::int64_t stride) {
+  arrayStorage_.assign(static_cast<std::size_t>(program_->program.numArrays * stride), 0);
+  for (int a = 0; a < program_->program.numArrays; ++a) ctx_.arrays[a] = arrayStorage_.data() + a * stride;
+  centroids_.assign(static_cast<std::size_t>(2 * stride), 0.0);
+  ctx_.centroids = centroids_.data();
+  ctx_.centroidStamp = 0;
+  ctx_.arrayStride = stride;
 }
 
 int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random& random, std::vector<int>& selected) {
@@ -57,7 +67,9 @@ int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random&
   if (++stamp_ == 0) {
     std::fill(stamps_.begin(), stamps_.end(), 0);
     stamp_ = 1;
+    ctx_.centroidStamp = 0;
   }
+  if (view.numRoutes > ctx_.arrayStride) allocateArrays(view.numRoutes);
   host_ = {&random, view.instance};
   RhContext& ctx = ctx_;
   ctx.succ = view.succ;
@@ -67,6 +79,7 @@ int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random&
   ctx.routeSize = view.routeSize;
   ctx.routeFirst = view.routeFirst;
   ctx.numRoutes = view.numRoutes;
+  ctx.position = view.position;
   ctx.omega = omega;
   ctx.stamp = stamp_;
   ctx.count = 0;

@@ -43,6 +43,7 @@ class DslRuin : public solver::RuinHeuristic {
 
  private:
   void bind(const solver::SolutionView& view);
+  void allocateArrays(std::int64_t stride);
 
   std::shared_ptr<const CheckedProgram> program_;
   std::unique_ptr<Executable> code_;
@@ -61,6 +62,7 @@ class DslRuin : public solver::RuinHeuristic {
   std::vector<std::int32_t> selection_;
   std::vector<RhOffer> pool_;
   std::vector<std::uint64_t> arrayStorage_;
+  std::vector<double> centroids_;
 };
 
 }  // namespace ails::dsl

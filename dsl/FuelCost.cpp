@@ -12,17 +12,31 @@ std::int64_t builtinFuelCost(BuiltinId id) {
     case BuiltinId::Exp:
     case BuiltinId::Log:
     case BuiltinId::Pow:
-    case BuiltinId::Atan2: return 12;  // libm calls
+    case BuiltinId::Atan2:
+    case BuiltinId::Sin:
+    case BuiltinId::Cos:
+    case BuiltinId::Tan: return 12;  // libm calls
     case BuiltinId::RandomCustomer:
     case BuiltinId::RandomInt:
     case BuiltinId::RandomFloat:
     case BuiltinId::RandomRoute: return 2;
+    // Up to 4 draws; the scan after them is charged where it happens (chargesWork).
+    case BuiltinId::RandomUnselected: return 8;
+    // A runtime call; the work is charged where it happens (chargesWork).
+    case BuiltinId::RouteCentroidX:
+    case BuiltinId::RouteCentroidY:
+    case BuiltinId::Fill: return 4;
     // The pool is sorted by select_best: an offer pays for its share of the
     // sort (log2 of the 4(n+1) pool entries, for n up to about 250,000).
     case BuiltinId::Offer: return 24;
     case BuiltinId::SelectBest: return 4;
     default: return 1;
   }
+}
+
+bool chargesWork(BuiltinId id) {
+  return id == BuiltinId::Fill || id == BuiltinId::RandomUnselected || id == BuiltinId::RouteCentroidX ||
+         id == BuiltinId::RouteCentroidY;
 }
 
 namespace {

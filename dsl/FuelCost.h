@@ -7,7 +7,10 @@
 // upper bound, so that both back ends charge identical amounts at identical
 // points and a fault leaves the same fuel in each. Code outside every loop runs
 // once per call and is bounded by the program size limit (Verifier.h), so it
-// is not charged.
+// is not charged. The built-ins whose work grows with the instance (fill,
+// random_unselected's fallback scan, the first route centroid of a call) also
+// charge that work where they do it, in the runtime function both back ends
+// call (dsl/Runtime.cpp): the same amount at the same point in each.
 
 #include "dsl/Ast.h"
 
@@ -17,6 +20,8 @@ namespace ails::dsl {
 
 // What one call of a built-in costs, in fuel units (1 is a plain operation).
 std::int64_t builtinFuelCost(BuiltinId id);
+// Whether a call of the built-in may also charge work that depends on the instance (above).
+bool chargesWork(BuiltinId id);
 
 // Sets Stmt::fuelCost of every loop in the program.
 void assignFuelCosts(Program& program);

@@ -79,7 +79,11 @@ class Run {
         if (s.kind == Stmt::Kind::Let && isArray(program_.slotTypes[s.slot])) {
           const Value init = eval(*s.value->args[0]);
           if (failed()) return Flow::Fault;
-          ails_rh_fill(&ctx_, program_.arrayIndexOfSlot[s.slot], std::bit_cast<std::uint64_t>(init.i));
+          const auto bits = std::bit_cast<std::uint64_t>(init.i);
+          if (isRouteArray(program_.slotTypes[s.slot]))
+            ails_rh_fill_routes(&ctx_, program_.arrayIndexOfSlot[s.slot], bits);
+          else
+            ails_rh_fill(&ctx_, program_.arrayIndexOfSlot[s.slot], bits);
           return Flow::Normal;
         }
         const Value v = eval(*s.value);
@@ -92,7 +96,7 @@ class Run {
         if (failed()) return Flow::Fault;
         const Value v = eval(*s.value);
         if (failed()) return Flow::Fault;
-        if (index.i < 0 || index.i >= ctx_.numNodes) {
+        if (index.i < 0 || index.i >= indexBound(program_.slotTypes[s.slot])) {
           raise(RuntimeStatus::IndexOutOfRange, s.site);
           return Flow::Fault;
         }
@@ -262,7 +266,7 @@ class Run {
       case Expr::Kind::Index: {
         const Value index = eval(*e.args[1]);
         if (failed()) return index;
-        if (index.i < 0 || index.i >= ctx_.numNodes) {
+        if (index.i < 0 || index.i >= indexBound(e.args[0]->type)) {
           raise(RuntimeStatus::IndexOutOfRange, e.site);
           return ofInt(0);
         }
@@ -273,7 +277,17 @@ class Run {
     return ofInt(0);
   }
 
+  std::int64_t indexBound(Type array) const { return isRouteArray(array) ? ctx_.numRoutes : ctx_.numNodes; }
+
   Value call(const Expr& e) {
+    if (e.builtin == BuiltinId::Fill) {
+      const Value v = eval(*e.args[1]);
+      if (failed()) return v;
+      const Expr& array = *e.args[0];
+      ails_rh_fill_array(&ctx_, program_.arrayIndexOfSlot[array.slot], std::bit_cast<std::uint64_t>(v.i),
+                         isRouteArray(array.type), e.site);
+      return ofInt(0);
+    }
     Value a{}, b{};
     if (!e.args.empty()) {
       a = eval(*e.args[0]);
@@ -306,6 +320,16 @@ class Run {
                      : e.builtin == BuiltinId::Next  ? c.succ[a.i]
                                                      : c.pred[a.i]);
       case BuiltinId::First: return ofInt(c.routeFirst[a.i]);
+      case BuiltinId::Position:
+        if (a.i == 0) {
+          raise(RuntimeStatus::DepotHasNoRoute, e.site);
+          return ofInt(0);
+        }
+        return ofInt(c.position[a.i]);
+      case BuiltinId::RouteCentroidX:
+      case BuiltinId::RouteCentroidY:
+        return ofFloat(ails_rh_route_centroid(&c, a.i, e.builtin == BuiltinId::RouteCentroidY, e.site));
+      case BuiltinId::RandomUnselected: return ofInt(ails_rh_random_unselected(&c, e.site));
       case BuiltinId::RouteLoad: return ofFloat(c.routeLoad[a.i]);
       case BuiltinId::RouteSize: return ofInt(c.routeSize[a.i]);
       case BuiltinId::AvgRouteSize:
@@ -339,6 +363,10 @@ class Run {
       case BuiltinId::Floor: return ofFloat(ails_rh_floor(a.f));
       case BuiltinId::Ceil: return ofFloat(ails_rh_ceil(a.f));
       case BuiltinId::Atan2: return ofFloat(ails_rh_atan2(a.f, b.f));
+      case BuiltinId::Sin: return ofFloat(ails_rh_sin(a.f));
+      case BuiltinId::Cos: return ofFloat(ails_rh_cos(a.f));
+      case BuiltinId::Tan: return ofFloat(ails_rh_tan(a.f));
+      case BuiltinId::Pi: return ofFloat(kPi);
       case BuiltinId::ToInt: return e.args[0]->type == Type::Float ? ofInt(floatToInt(a.f)) : a;
       case BuiltinId::ToFloat: return a;  // the checker made the int operand a float already
       case BuiltinId::ToCustomer:
@@ -353,7 +381,9 @@ class Run {
           return ofInt(0);
         }
         return a;
-      case BuiltinId::Array: return a;  // handled by the let
+      case BuiltinId::Array:
+      case BuiltinId::RouteArray: return a;  // handled by the let
+      case BuiltinId::Fill: return a;        // handled above
     }
     return ofInt(0);
   }

@@ -21,7 +21,7 @@ namespace ails::dsl {
 enum class RuntimeStatus : std::int32_t {
   Ok = 0,
   FuelExhausted = 1,      // R1: the fuel ran out (dsl/FuelCost.h)
-  IndexOutOfRange = 2,    // R2: an array index outside 0..n
+  IndexOutOfRange = 2,    // R2: an array index outside 0..n (a route array: 0..numRoutes-1)
   BadCustomer = 3,        // R3: customer(i) with i outside 0..n
   BadRoute = 4,           // R4: route(i) with i outside 0..num_routes()-1
   DepotHasNoRoute = 5,    // R5: route_of, next or prev of the depot
@@ -92,6 +92,13 @@ struct RhContext {
   std::int32_t site;    // Program::sites index of the fault
   RhHost* host;
   std::uint64_t* randomState;  // the host stream's xoshiro256** words, drawn inline by JIT code
+
+  // Array storage holds arrayStride >= max(numNodes, numRoutes) elements per array.
+  std::int64_t arrayStride;
+  const std::int32_t* position;  // 0-based place of each customer in its route
+  // Two per route (x, y), computed on first use in a call: valid when centroidStamp == stamp.
+  double* centroids;
+  std::uint32_t centroidStamp;
 };
 
 std::int64_t ails_rh_random_below(RhContext* ctx, std::int64_t bound);
@@ -101,15 +108,27 @@ double ails_rh_dist_computed(RhContext* ctx, std::int64_t a, std::int64_t b);
 void ails_rh_offer(RhContext* ctx, std::int64_t customer, double priority, std::int32_t site);
 std::int64_t ails_rh_select_best(RhContext* ctx, std::int64_t k);
 void ails_rh_fill(RhContext* ctx, std::int32_t array, std::uint64_t bits);
+void ails_rh_fill_routes(RhContext* ctx, std::int32_t array, std::uint64_t bits);
+// The work-sized built-ins: each charges its work to ctx->fuel where it does it
+// (fault R1 at `site` when the fuel runs out), and so must be called with the fuel,
+// the count and the random stream's state in the context.
+void ails_rh_fill_array(RhContext* ctx, std::int32_t array, std::uint64_t bits, std::int32_t routeArray,
+                        std::int32_t site);
+std::int64_t ails_rh_random_unselected(RhContext* ctx, std::int32_t site);
+double ails_rh_route_centroid(RhContext* ctx, std::int64_t route, std::int32_t axis, std::int32_t site);
 double ails_rh_exp(double a);
 double ails_rh_log(double a);
 double ails_rh_pow(double a, double b);
 double ails_rh_atan2(double y, double x);
 double ails_rh_floor(double a);
 double ails_rh_ceil(double a);
+double ails_rh_sin(double a);
+double ails_rh_cos(double a);
+double ails_rh_tan(double a);
 }
 
 // The operations both back ends must compute identically.
+constexpr double kPi = 3.141592653589793;
 std::int64_t floatToInt(double v);  // truncation; NaN is 0; out of range saturates
 inline std::int64_t wrappingDiv(std::int64_t a, std::int64_t b) {
   if (b == 0) return 0;

@@ -14,6 +14,9 @@ const char* typeName(Type type) {
     case Type::IntArray: return "int array";
     case Type::FloatArray: return "float array";
     case Type::BoolArray: return "bool array";
+    case Type::RouteIntArray: return "route int array";
+    case Type::RouteFloatArray: return "route float array";
+    case Type::RouteBoolArray: return "route bool array";
   }
   return "?";
 }
@@ -25,9 +28,12 @@ std::string withArticle(Type type) {
 
 Type elementType(Type array) {
   switch (array) {
-    case Type::IntArray: return Type::Int;
-    case Type::FloatArray: return Type::Float;
-    case Type::BoolArray: return Type::Bool;
+    case Type::IntArray:
+    case Type::RouteIntArray: return Type::Int;
+    case Type::FloatArray:
+    case Type::RouteFloatArray: return Type::Float;
+    case Type::BoolArray:
+    case Type::RouteBoolArray: return Type::Bool;
     default: return Type::Error;
   }
 }
@@ -37,6 +43,15 @@ Type arrayOf(Type element) {
     case Type::Int: return Type::IntArray;
     case Type::Float: return Type::FloatArray;
     case Type::Bool: return Type::BoolArray;
+    default: return Type::Error;
+  }
+}
+
+Type routeArrayOf(Type element) {
+  switch (element) {
+    case Type::Int: return Type::RouteIntArray;
+    case Type::Float: return Type::RouteFloatArray;
+    case Type::Bool: return Type::RouteBoolArray;
     default: return Type::Error;
   }
 }

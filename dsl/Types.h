@@ -17,14 +17,23 @@ enum class Type : std::uint8_t {
   IntArray,
   FloatArray,
   BoolArray,  // instance-sized, indexed by customer or int
+  RouteIntArray,
+  RouteFloatArray,
+  RouteBoolArray,  // one element per route of the call, indexed by route or int
 };
 
 const char* typeName(Type type);
 // "an int", "a float": for messages.
 std::string withArticle(Type type);
-inline bool isArray(Type t) { return t == Type::IntArray || t == Type::FloatArray || t == Type::BoolArray; }
+inline bool isRouteArray(Type t) {
+  return t == Type::RouteIntArray || t == Type::RouteFloatArray || t == Type::RouteBoolArray;
+}
+inline bool isArray(Type t) {
+  return t == Type::IntArray || t == Type::FloatArray || t == Type::BoolArray || isRouteArray(t);
+}
 inline bool isNumeric(Type t) { return t == Type::Int || t == Type::Float; }
 Type elementType(Type array);
-Type arrayOf(Type element);
+Type arrayOf(Type element);       // the node array of that element type
+Type routeArrayOf(Type element);  // the route array of that element type
 
 }  // namespace ails::dsl

@@ -5,6 +5,10 @@
 namespace ails::dsl {
 namespace {
 
+bool isArrayDeclaration(const Expr& e) {
+  return e.kind == Expr::Kind::Call && (e.name == "array" || e.name == "route_array");
+}
+
 class Verifier {
  public:
   Verifier(const Program& program, Diagnostics& diagnostics) : program_(program), diagnostics_(diagnostics) {}
@@ -30,8 +34,7 @@ class Verifier {
 
   void statement(const Stmt& s, bool topLevel) {
     ++nodes_;
-    const bool declaresArray =
-        s.kind == Stmt::Kind::Let && s.value->kind == Expr::Kind::Call && s.value->name == "array";
+    const bool declaresArray = s.kind == Stmt::Kind::Let && isArrayDeclaration(*s.value);
     if (declaresArray && !topLevel)
       diagnostics_.error("E401", s.range,
                          "arrays are declared at the top level of the heuristic, not inside a loop or 'if'");
@@ -44,8 +47,8 @@ class Verifier {
 
   void expr(const Expr& e, bool arrayAllowed) {
     ++nodes_;
-    if (e.kind == Expr::Kind::Call && e.name == "array" && !arrayAllowed)
-      diagnostics_.error("E401", e.range, "array(...) is only used as 'let name = array(init)'");
+    if (isArrayDeclaration(e) && !arrayAllowed)
+      diagnostics_.error("E401", e.range, e.name + "(...) is only used as 'let name = " + e.name + "(init)'");
     for (const auto& a : e.args) expr(*a, false);
   }
 

@@ -60,6 +60,13 @@ llvm::orc::SymbolMap runtimeSymbols(llvm::orc::LLJIT& jit) {
   add("ails_rh_atan2", &dsl::ails_rh_atan2);
   add("ails_rh_floor", &dsl::ails_rh_floor);
   add("ails_rh_ceil", &dsl::ails_rh_ceil);
+  add("ails_rh_sin", &dsl::ails_rh_sin);
+  add("ails_rh_cos", &dsl::ails_rh_cos);
+  add("ails_rh_tan", &dsl::ails_rh_tan);
+  add("ails_rh_fill_routes", &dsl::ails_rh_fill_routes);
+  add("ails_rh_fill_array", &dsl::ails_rh_fill_array);
+  add("ails_rh_random_unselected", &dsl::ails_rh_random_unselected);
+  add("ails_rh_route_centroid", &dsl::ails_rh_route_centroid);
   add("memset", &std::memset);
   add("memcpy", &std::memcpy);
   add("memmove", &std::memmove);

@@ -1,6 +1,7 @@
 #include "jit/Lowering.h"
 
 #include "dsl/Builtins.h"
+#include "dsl/FuelCost.h"
 #include "dsl/Runtime.h"
 
 #include <llvm/IR/IRBuilder.h>
@@ -114,6 +115,7 @@ class Lowering {
     stamp_ = field(i32_, offsetof(RhContext, stamp));
     selection_ = field(ptr_, offsetof(RhContext, selection));
     randomState_ = field(ptr_, offsetof(RhContext, randomState));
+    position_ = field(ptr_, offsetof(RhContext, position));
     for (int a = 0; a < program_.numArrays; ++a)
       arrays_.push_back(field(ptr_, offsetof(RhContext, arrays) + a * sizeof(void*)));
   }
@@ -185,7 +187,8 @@ class Lowering {
         if (dsl::isArray(program_.slotTypes[s.slot])) {
           llvm::Value* init = expr(*s.value->args[0]);
           llvm::Value* bits = toBits(init, s.value->args[0]->type);
-          b_.CreateCall(runtime("ails_rh_fill", b_.getVoidTy(), {ptr_, i32_, i64_}),
+          const bool routes = dsl::isRouteArray(program_.slotTypes[s.slot]);
+          b_.CreateCall(runtime(routes ? "ails_rh_fill_routes" : "ails_rh_fill", b_.getVoidTy(), {ptr_, i32_, i64_}),
                         {ctx_, b_.getInt32(program_.arrayIndexOfSlot[s.slot]), bits});
           return;
         }
@@ -201,7 +204,7 @@ class Lowering {
       case Stmt::Kind::IndexAssign: {
         llvm::Value* index = expr(*s.index);
         llvm::Value* v = expr(*s.value);
-        check(b_.CreateICmpUGE(index, numNodes_), RuntimeStatus::IndexOutOfRange, s.site);
+        check(b_.CreateICmpUGE(index, indexBound(program_.slotTypes[s.slot])), RuntimeStatus::IndexOutOfRange, s.site);
         llvm::Value* cell = b_.CreateGEP(i64_, arrays_[program_.arrayIndexOfSlot[s.slot]], index);
         const Type element = dsl::elementType(program_.slotTypes[s.slot]);
         if (s.op != TokenKind::Assign) v = compound(s.op, element, fromBits(b_.CreateLoad(i64_, cell), element), v);
@@ -256,11 +259,20 @@ class Lowering {
     b_.SetInsertPoint(latch);
   }
 
-  static bool containsLoop(const dsl::Block& statements) {
-    for (const auto& s : statements)
-      if (s->kind == Stmt::Kind::While || s->kind == Stmt::Kind::For || containsLoop(s->body) ||
-          containsLoop(s->elseBody))
+  static bool chargesWork(const Expr& e) {
+    if (e.kind == Expr::Kind::Call && dsl::chargesWork(e.builtin)) return true;
+    for (const auto& a : e.args)
+      if (chargesWork(*a)) return true;
+    return false;
+  }
+
+  // Whether running `statements` may spend fuel: a loop, or a built-in that charges its work.
+  static bool spendsFuel(const dsl::Block& statements) {
+    for (const auto& s : statements) {
+      if (s->kind == Stmt::Kind::While || s->kind == Stmt::Kind::For || spendsFuel(s->body) || spendsFuel(s->elseBody))
         return true;
+      if ((s->value && chargesWork(*s->value)) || (s->index && chargesWork(*s->index))) return true;
+    }
     return false;
   }
 
@@ -274,11 +286,12 @@ class Lowering {
   // most min(last - first, F / w + 1) times, charging unconditionally, and
   // faults after the loop if that cut it short. That is exactly the
   // interpreter's behaviour (the fault comes at the back edge of iteration
-  // F / w + 1) because the body, having no loop of its own, cannot spend fuel.
+  // F / w + 1) because the body, having no loop of its own and no built-in
+  // that charges its work, cannot spend fuel.
   template <class More, class Element, class Step>
   void countedLoop(const Stmt& s, llvm::Value* first, More more, Element element, Step step,
                    llvm::Value* last = nullptr) {
-    const bool bulkFuel = last && !containsLoop(s.body);
+    const bool bulkFuel = last && !spendsFuel(s.body);
     llvm::Value* limit = nullptr;
     if (bulkFuel) {
       // In unsigned arithmetic, so that no range bound can overflow:
@@ -353,6 +366,8 @@ class Lowering {
   }
 
   // ---- values ----
+  llvm::Value* indexBound(Type array) { return dsl::isRouteArray(array) ? numRoutes_ : numNodes_; }
+
   llvm::Value* load32(llvm::Value* base, llvm::Value* index) {
     return b_.CreateSExt(b_.CreateLoad(i32_, b_.CreateGEP(i32_, base, index)), i64_);
   }
@@ -467,7 +482,7 @@ class Lowering {
       }
       case Expr::Kind::Index: {
         llvm::Value* index = expr(*e.args[1]);
-        check(b_.CreateICmpUGE(index, numNodes_), RuntimeStatus::IndexOutOfRange, e.site);
+        check(b_.CreateICmpUGE(index, indexBound(e.args[0]->type)), RuntimeStatus::IndexOutOfRange, e.site);
         llvm::Value* cell = b_.CreateGEP(i64_, arrays_[program_.arrayIndexOfSlot[e.args[0]->slot]], index);
         return fromBits(b_.CreateLoad(i64_, cell), e.type);
       }
@@ -566,7 +581,29 @@ class Lowering {
     return b_.CreateCall(runtime(name, f64_, types), args);
   }
 
+  // A runtime function that charges its work (dsl/Runtime.h): the fuel, the
+  // count and the random stream go to the context before it and come back after.
+  llvm::Value* chargingCall(const char* name, llvm::Type* result, std::vector<llvm::Type*> params,
+                            std::vector<llvm::Value*> args) {
+    b_.CreateStore(b_.CreateLoad(i64_, fuel_), fieldAddress(offsetof(RhContext, fuel)));
+    b_.CreateStore(b_.CreateLoad(i64_, count_), fieldAddress(offsetof(RhContext, count)));
+    storeRandomState();
+    llvm::Value* v = b_.CreateCall(runtime(name, result, std::move(params)), args);
+    loadRandomState();
+    b_.CreateStore(field(i64_, offsetof(RhContext, fuel)), fuel_);
+    leaveIfFaulted();
+    return v;
+  }
+
   llvm::Value* call(const Expr& e) {
+    if (e.builtin == BuiltinId::Fill) {
+      const Type arrayType = e.args[0]->type;
+      llvm::Value* bits = toBits(expr(*e.args[1]), dsl::elementType(arrayType));
+      chargingCall("ails_rh_fill_array", b_.getVoidTy(), {ptr_, i32_, i64_, i32_, i32_},
+                   {ctx_, b_.getInt32(program_.arrayIndexOfSlot[e.args[0]->slot]), bits,
+                    b_.getInt32(dsl::isRouteArray(arrayType)), b_.getInt32(e.site)});
+      return nullptr;
+    }
     std::vector<llvm::Value*> a;
     for (const auto& arg : e.args) a.push_back(expr(*arg));
     switch (e.builtin) {
@@ -588,6 +625,15 @@ class Lowering {
         check(b_.CreateICmpEQ(a[0], b_.getInt64(0)), RuntimeStatus::DepotHasNoRoute, e.site);
         return load32(e.builtin == BuiltinId::RouteOf ? routeOf_ : e.builtin == BuiltinId::Next ? succ_ : pred_, a[0]);
       case BuiltinId::First: return load32(routeFirst_, a[0]);
+      case BuiltinId::Position:
+        check(b_.CreateICmpEQ(a[0], b_.getInt64(0)), RuntimeStatus::DepotHasNoRoute, e.site);
+        return load32(position_, a[0]);
+      case BuiltinId::RouteCentroidX:
+      case BuiltinId::RouteCentroidY:
+        return chargingCall("ails_rh_route_centroid", f64_, {ptr_, i64_, i32_, i32_},
+                            {ctx_, a[0], b_.getInt32(e.builtin == BuiltinId::RouteCentroidY), b_.getInt32(e.site)});
+      case BuiltinId::RandomUnselected:
+        return chargingCall("ails_rh_random_unselected", i64_, {ptr_, i32_}, {ctx_, b_.getInt32(e.site)});
       case BuiltinId::RouteLoad: return b_.CreateSIToFP(load32(routeLoad_, a[0]), f64_);
       case BuiltinId::RouteSize: return load32(routeSize_, a[0]);
       case BuiltinId::AvgRouteSize:
@@ -646,6 +692,10 @@ class Lowering {
       case BuiltinId::Floor: return mathCall("ails_rh_floor", a);
       case BuiltinId::Ceil: return mathCall("ails_rh_ceil", a);
       case BuiltinId::Atan2: return mathCall("ails_rh_atan2", a);
+      case BuiltinId::Sin: return mathCall("ails_rh_sin", a);
+      case BuiltinId::Cos: return mathCall("ails_rh_cos", a);
+      case BuiltinId::Tan: return mathCall("ails_rh_tan", a);
+      case BuiltinId::Pi: return llvm::ConstantFP::get(f64_, dsl::kPi);
       case BuiltinId::ToInt:
         switch (e.args[0]->type) {
           case Type::Float: return b_.CreateIntrinsic(llvm::Intrinsic::fptosi_sat, {i64_, f64_}, {a[0]});
@@ -657,7 +707,9 @@ class Lowering {
         check(b_.CreateICmpUGT(a[0], numCustomers_), RuntimeStatus::BadCustomer, e.site);
         return a[0];
       case BuiltinId::ToRoute: check(b_.CreateICmpUGE(a[0], numRoutes_), RuntimeStatus::BadRoute, e.site); return a[0];
-      case BuiltinId::Array: break;  // lowered by the let
+      case BuiltinId::Array:
+      case BuiltinId::RouteArray:   // lowered by the let
+      case BuiltinId::Fill: break;  // lowered above
     }
     throw std::logic_error("JIT lowering: built-in without a lowering");
   }
@@ -677,7 +729,7 @@ class Lowering {
   std::vector<LoopTargets> loops_;
   llvm::Value *dist_, *neighbours_, *succ_, *pred_, *routeOf_, *routeLoad_, *routeSize_, *routeFirst_, *demand_;
   llvm::Value *xs_, *ys_, *numNodes_, *numCustomers_, *numRoutes_, *k_, *capacity_, *omega_, *params_;
-  llvm::Value *stamps_, *stamp_, *selection_, *randomState_;
+  llvm::Value *stamps_, *stamp_, *selection_, *randomState_, *position_;
   llvm::AllocaInst* randomWords_[4] = {};
   std::vector<llvm::Value*> arrays_;
 };

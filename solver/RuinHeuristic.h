@@ -26,6 +26,7 @@ struct SolutionView {
   const int* routeFirst;
   int numRoutes;
   int numCustomers;
+  const int* position;  // 0-based place of each routed customer in its route
 };
 
 class RuinHeuristic {

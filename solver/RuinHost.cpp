@@ -9,7 +9,8 @@ SolutionView makeSolutionView(const WorkingSolution& solution, const NeighbourLi
           solution.predArray(),      solution.succArray(),
           solution.routeOfArray(),   solution.routeLoadArray(),
           solution.routeSizeArray(), solution.routeFirstArray(),
-          solution.numRoutes(),      solution.instance().numCustomers()};
+          solution.numRoutes(),      solution.instance().numCustomers(),
+          solution.positionArray()};
 }
 
 RuinHost::RuinHost(const NeighbourLists& neighbours) : neighbours_(&neighbours) {}

@@ -38,6 +38,7 @@ class WorkingSolution {
   const int* routeLoadArray() const { return routeLoad_.data(); }
   const int* routeSizeArray() const { return routeSize_.data(); }
   const int* routeFirstArray() const { return routeFirst_.data(); }
+  const int* positionArray() const { return position_.data(); }
 
   double cost() const;
   // Total load over capacity, summed over routes.

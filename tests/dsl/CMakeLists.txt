@@ -17,6 +17,7 @@ add_executable(dsl_tests
   LineEndTest.cpp
   ParamLiteralTest.cpp
   ParserTest.cpp
+  SolutionBuiltinsTest.cpp
   SolverIntegrationTest.cpp
 )
 target_link_libraries(dsl_tests PRIVATE ails_dsl_test_support GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)

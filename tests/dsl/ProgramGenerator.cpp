@@ -18,6 +18,7 @@ struct Var {
 struct ArrayVar {
   std::string name;
   T element;
+  bool perRoute;  // route_array(init)
 };
 
 class SeededChoices : public GeneratorChoices {
@@ -43,7 +44,14 @@ class Generator {
       const T element = static_cast<T>(random_.below(3));
       const std::string name = "arr" + std::to_string(a);
       line(1, "let " + name + " = array(" + literal(element) + ")");
-      arrays_.push_back({name, element});
+      arrays_.push_back({name, element, false});
+    }
+    const int routeArrays = random_.below(2);
+    for (int a = 0; a < routeArrays; ++a) {
+      const T element = static_cast<T>(random_.below(3));
+      const std::string name = "per_route" + std::to_string(a);
+      line(1, "let " + name + " = route_array(" + literal(element) + ")");
+      arrays_.push_back({name, element, true});
     }
     const int statements = 2 + random_.below(6);
     for (int i = 0; i < statements; ++i) statement(1);
@@ -82,7 +90,10 @@ class Generator {
     return options[random_.below(static_cast<int>(options.size()))];
   }
 
-  std::string index() { return chance(70) ? expr(T::Customer, 1) : expr(T::Int, 1); }
+  std::string index(const ArrayVar& a) {
+    return chance(70) ? expr(a.perRoute ? T::Route : T::Customer, 1) : expr(T::Int, 1);
+  }
+  std::string element(const ArrayVar& a) { return a.name + "[" + index(a) + "]"; }
 
   std::string expr(T type, int depth) {
     if (depth > 3) return leaf(type);
@@ -105,10 +116,12 @@ class Generator {
         if (r < 75) return "-" + expr(T::Int, depth + 1);
         if (r < 80) {
           for (const auto& a : arrays_)
-            if (a.element == T::Int) return a.name + "[" + index() + "]";
+            if (a.element == T::Int) return element(a);
         }
         if (r < 85) return chance(50) ? "num_customers()" : "num_routes()";
-        if (r < 88) return "int(" + expr(T::Route, depth + 1) + ")";
+        if (r < 88)
+          return chance(50) ? "int(" + expr(T::Route, depth + 1) + ")"
+                            : "position(" + expr(T::Customer, depth + 1) + ")";
         if (r < 90) return "num_neighbours()";
         return leaf(type);
       case T::Float:
@@ -120,8 +133,9 @@ class Generator {
         if (r < 50) return "demand(" + expr(T::Customer, depth + 1) + ")";
         if (r < 55) return "random_float()";
         if (r < 65) {
-          static const char* const unary[] = {"sqrt", "exp", "log", "floor", "ceil", "abs", "float"};
-          const char* f = unary[random_.below(7)];
+          static const char* const unary[] = {"sqrt", "exp",   "log", "floor", "ceil",
+                                              "abs",  "float", "sin", "cos",   "tan"};
+          const char* f = unary[random_.below(10)];
           return std::string(f) + "(" + expr(std::string(f) == "float" ? T::Int : T::Float, depth + 1) + ")";
         }
         if (r < 70)
@@ -131,11 +145,17 @@ class Generator {
           return std::string(chance(50) ? "min(" : "max(") + expr(T::Float, depth + 1) + ", " +
                  expr(T::Int, depth + 1) + ")";
         if (r < 78) return std::string(chance(50) ? "x(" : "y(") + expr(T::Customer, depth + 1) + ")";
-        if (r < 82) return chance(50) ? "capacity()" : "avg_route_size()";
-        if (r < 86) return "route_load(" + expr(T::Route, depth + 1) + ")";
+        if (r < 82) {
+          static const char* const constants[] = {"capacity()", "avg_route_size()", "pi()"};
+          return constants[random_.below(3)];
+        }
+        if (r < 86) {
+          static const char* const ofRoute[] = {"route_load(", "route_centroid_x(", "route_centroid_y("};
+          return ofRoute[random_.below(3)] + expr(T::Route, depth + 1) + ")";
+        }
         if (r < 92) {
           for (const auto& a : arrays_)
-            if (a.element == T::Float) return a.name + "[" + index() + "]";
+            if (a.element == T::Float) return element(a);
         }
         return "-" + expr(T::Float, depth + 1);
       case T::Bool:
@@ -155,12 +175,12 @@ class Generator {
         if (r < 85) return "select(" + expr(T::Customer, depth + 1) + ")";
         if (r < 92) {
           for (const auto& a : arrays_)
-            if (a.element == T::Bool) return a.name + "[" + index() + "]";
+            if (a.element == T::Bool) return element(a);
         }
         return leaf(type);
       case T::Customer:
         if (r < 25) return leaf(type);
-        if (r < 40) return "random_customer()";
+        if (r < 40) return chance(75) ? "random_customer()" : "random_unselected()";
         if (r < 50) return std::string(chance(50) ? "next(" : "prev(") + expr(T::Customer, depth + 1) + ")";
         if (r < 60) return "neighbour(" + expr(T::Customer, depth + 1) + ", " + expr(T::Int, depth + 1) + ")";
         if (r < 70) return "customer(" + expr(T::Int, depth + 1) + ")";
@@ -205,7 +225,10 @@ class Generator {
     }
     if (r < 40 && !arrays_.empty()) {
       const ArrayVar& a = arrays_[random_.below(static_cast<int>(arrays_.size()))];
-      line(depth, a.name + "[" + index() + "] = " + expr(a.element, 1));
+      if (chance(20))
+        line(depth, "fill(" + a.name + ", " + expr(a.element, 1) + ")");
+      else
+        line(depth, element(a) + " = " + expr(a.element, 1));
       return;
     }
     if (r < 50) {

@@ -62,6 +62,53 @@ void expectAgreement(int programs, bool fastTier) {
   EXPECT_GT(selected, programs * 6 * 5);
 }
 
+// Each built-in that charges its work, or reads state the generator rarely
+// reaches (the fallback scan of random_unselected), over a sweep of fuel
+// budgets that ends some runs inside the charged call and some at a back edge.
+TEST(DifferentialTest, InterpreterAndJitAgreeOnTheWorkSizedBuiltins) {
+  const std::vector<std::string> programs = {
+      "ruin a() {\n    while count() < omega { select(random_unselected()) }\n"
+      "    let c = random_unselected()\n    if is_depot(c) { select(customer(1)) }\n}\n",
+      "ruin b() {\n    let m = array(0.0)\n    let r = route_array(0)\n"
+      "    for i in range(0, 40) {\n        fill(m, float(i))\n        fill(r, i)\n"
+      "        let c = random_customer()\n        r[route_of(c)] += position(c)\n"
+      "        if m[c] + float(r[route_of(c)]) > 30.0 { select(c) }\n    }\n}\n",
+      "ruin c() {\n    for c in customers() {\n        let r = route_of(c)\n"
+      "        let d = abs(x(c) - route_centroid_x(r)) + abs(y(c) - route_centroid_y(r))\n"
+      "        offer(c, d * sin(pi() * float(position(c)) / 7.0) + cos(d) - tan(0.1 * d))\n    }\n"
+      "    select_best(omega)\n}\n",
+      "ruin d() {\n    for i in range(0, 3 * omega) {\n        let c = random_unselected()\n"
+      "        if position(c) % 2 == 0 { select(c) }\n    }\n}\n",
+  };
+  std::deque<solver::StartingState> states;
+  states.emplace_back(readInstance("X-n101-k25.vrp"), 1, true);
+  states.emplace_back(readInstance("X-n148-k46.vrp"), 2, false);
+  std::map<RuntimeStatus, int> outcomes;
+  for (std::size_t p = 0; p < programs.size(); ++p) {
+    for (const bool fast : {false, true}) {
+      const std::string source = fast ? padded(programs[p]) : programs[p];
+      std::string errors;
+      const auto program = compileText(source, &errors);
+      ASSERT_TRUE(program) << errors << source;
+      for (const auto& state : states) {
+        for (const int omega : {5, 40, 100}) {
+          for (const std::int64_t fuel : {1, 20, 60, 150, 400, 2'000, 100'000}) {
+            const RunRecord reference = runOn(program, loader::Backend::Interpreter, state, omega, p + 7, fuel);
+            const RunRecord jit = runOn(program, loader::Backend::Jit, state, omega, p + 7, fuel);
+            ASSERT_EQ(reference, jit) << "omega " << omega << " fuel " << fuel
+                                      << "\ninterpreter: " << describe(reference) << "\njit:         " << describe(jit)
+                                      << "\n"
+                                      << source;
+            ++outcomes[reference.status];
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(outcomes[RuntimeStatus::Ok], 0);
+  EXPECT_GT(outcomes[RuntimeStatus::FuelExhausted], 0);
+}
+
 TEST(DifferentialTest, InterpreterAndJitAgreeOnGeneratedPrograms) { expectAgreement(250, false); }
 
 TEST(DifferentialTest, InterpreterAndTheFastTierAgreeOnGeneratedPrograms) { expectAgreement(100, true); }
