@@ -78,7 +78,9 @@ std::string languageReference() {
       "- Comments start with `#` or `//` and run to the end of the line (LF, CR LF or CR).\n\n"
       "## Types and values\n\n"
       "int (64-bit; overflow wraps), float (IEEE double), bool, customer (a node id: customers are 1..n, the\n"
-      "depot is node 0), route. An int is accepted where a float is wanted; nothing else converts implicitly:\n"
+      "depot is node 0), route; and arrays: `array(init)` has an element per node (indexed by a customer or an\n"
+      "int 0..n), `route_array(init)` one per route (indexed by a route or an int 0..num_routes()-1). An int is "
+      "accepted where a float is wanted; nothing else converts implicitly:\n"
       "`int(c)` is a customer's id, `customer(i)` and `route(i)` check their argument, `float(i)` converts.\n"
       "`+ - * / %` work on numbers (an int and a float give a float; `%` needs two ints; `/` on ints\n"
       "truncates toward zero; an int `x / 0` and `x % 0` are 0; a float divided by 0 is inf or NaN).\n"
@@ -115,10 +117,11 @@ std::string languageReference() {
       std::to_string(kDefaultFuel) +
       " per call by default): every loop iteration costs the size of its body, one unit per\n"
       "statement and operation, more for costly built-ins (`exp`, `log`, `pow`, `atan2`, `dist`, `offer`),\n"
-      "whichever branches it takes. Code outside loops is free.\n"
+      "whichever branches it takes. Code outside loops is free, except the built-ins whose work grows with\n"
+      "the instance (`fill`, the route centroids, the scan of `random_unselected`): they charge it where called.\n"
       "At most " +
       std::to_string(kMaxArrays) +
-      " arrays, declared at the top level. A fault ends the call; "
+      " arrays (node and route arrays together), declared at the top level. A fault ends the call; "
       "what was selected stands and the solver completes the selection at random, counting the event.\n\n" +
       faultsSection();
   out += "\nBlocks nest at most " + std::to_string(kMaxBlockDepth) +
@@ -149,7 +152,7 @@ std::string languageReference() {
       "        offer(c, -dist(centre, c) * (1.0 + spread * random_float()))\n"
       "    }\n"
       "    select_best(omega)\n"
-      "    while count() < omega { select(random_customer()) }\n"
+      "    while count() < omega { select(random_unselected()) }\n"
       "}\n```\n";
   return out;
 }

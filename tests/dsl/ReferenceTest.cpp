@@ -28,9 +28,10 @@ std::vector<std::string> fencedPrograms(const std::string& text) {
 
 // The canonical text of `let v = EXPR` among the precedence examples' variables.
 std::string canonicalExpression(const std::string& expression) {
-  const std::string text = "ruin p() {\n    let a = true; let b = false; let c = true\n"
-                           "    let x = 1; let y = 2; let z = 3\n    let v = " +
-                           expression + "\n}\n";
+  const std::string text =
+      "ruin p() {\n    let a = true; let b = false; let c = true\n"
+      "    let x = 1; let y = 2; let z = 3\n    let v = " +
+      expression + "\n}\n";
   std::string errors;
   const auto program = compileText(text, &errors);
   EXPECT_TRUE(program) << expression << ": " << errors;
