@@ -45,7 +45,7 @@ Block cloneBlock(const Block& block) {
 
 }  // namespace
 
-static_assert(aggregateFieldCount<Expr>() == 14,
+static_assert(aggregateFieldCount<Expr>() == 15,
               "Expr gained a field: clone it in cloneExpr and compare it in AstCloneTest");
 
 ExprPtr cloneExpr(const Expr& e) {
@@ -63,12 +63,35 @@ ExprPtr cloneExpr(const Expr& e) {
   copy->operandType = e.operandType;
   copy->slot = e.slot;
   copy->builtin = e.builtin;
+  copy->helper = e.helper;
   copy->site = e.site;
   return copy;
 }
 
 // Param is copyable, so its copy cannot miss a field; AstCloneTest compares it.
-static_assert(aggregateFieldCount<Program>() == 8,
+static_assert(aggregateFieldCount<Helper>() == 10,
+              "Helper gained a field: clone it in cloneHelper and compare it in AstCloneTest");
+
+namespace {
+
+Helper cloneHelper(const Helper& h) {
+  Helper copy;
+  copy.name = h.name;
+  copy.nameRange = h.nameRange;
+  copy.params = h.params;
+  copy.result = h.result;
+  copy.resultRange = h.resultRange;
+  copy.body = cloneBlock(h.body);
+  copy.endRange = h.endRange;
+  copy.resultSlot = h.resultSlot;
+  copy.fuelCost = h.fuelCost;
+  copy.containsLoop = h.containsLoop;
+  return copy;
+}
+
+}  // namespace
+
+static_assert(aggregateFieldCount<Program>() == 9,
               "Program gained a field: clone it in cloneProgram and compare it in AstCloneTest");
 
 Program cloneProgram(const Program& program) {
@@ -76,6 +99,7 @@ Program cloneProgram(const Program& program) {
   copy.name = program.name;
   copy.nameRange = program.nameRange;
   copy.params = program.params;
+  for (const Helper& h : program.helpers) copy.helpers.push_back(cloneHelper(h));
   copy.body = cloneBlock(program.body);
   copy.slotTypes = program.slotTypes;
   copy.sites = program.sites;

@@ -66,22 +66,149 @@ struct Variable {
 
 class Checker {
  public:
-  Checker(Program& program, Diagnostics& diagnostics) : program_(program), diagnostics_(diagnostics) {}
+  Checker(Program& program, Diagnostics& diagnostics, const SourceFile* file)
+      : program_(program), diagnostics_(diagnostics), file_(file) {}
 
   void run() {
     scopes_.emplace_back();
     declare("omega", Type::Int, true, "omega, the number of customers to select,");
+    // Helpers see omega, not the heuristic's parameters (declared after them).
+    const auto globals = scopes_;
     for (auto& param : program_.params) {
       if (scopes_.back().count(param.name))
         error("E308", param.range, "parameter '" + param.name + "' is declared twice");
       param.slot = declare(param.name, param.type, true, "a parameter");
     }
+    auto ruinScopes = std::move(scopes_);
+    for (std::size_t h = 0; h < program_.helpers.size(); ++h)
+      if (!findBuiltin(program_.helpers[h].name)) helperIndex_.emplace(program_.helpers[h].name, static_cast<int>(h));
+    for (std::size_t h = 0; h < program_.helpers.size(); ++h) {
+      scopes_ = globals;
+      helper(static_cast<int>(h));
+    }
+    scopes_ = std::move(ruinScopes);
+    current_ = -1;
     block(program_.body);
   }
 
  private:
   void error(const char* code, SourceRange range, std::string message) {
     diagnostics_.error(code, range, std::move(message));
+  }
+
+  // "2:5" where a file is known, for messages that name a second place.
+  std::string place(SourceRange range) const {
+    if (!file_) return "";
+    const LineColumn at = file_->locate(range.begin);
+    return " (at " + std::to_string(at.line) + ":" + std::to_string(at.column) + ")";
+  }
+
+  void helper(int index) {
+    Helper& h = program_.helpers[index];
+    const auto first = helperIndex_.find(h.name);
+    if (findBuiltin(h.name) || isLoopSource(h.name))
+      error("E308", h.nameRange, "'" + h.name + "' is a built-in; give the helper another name");
+    else if (first != helperIndex_.end() && first->second != index)
+      error("E308", h.nameRange,
+            "helper '" + h.name + "' is already defined" + place(program_.helpers[first->second].nameRange) +
+                "; give this one another name");
+    current_ = index;
+    scopes_.emplace_back();
+    for (auto& param : h.params) {
+      if (scopes_.back().count(param.name))
+        error("E308", param.range, "parameter '" + param.name + "' is declared twice");
+      const int slot = static_cast<int>(program_.slotTypes.size());
+      program_.slotTypes.push_back(param.type);
+      program_.arrayIndexOfSlot.push_back(-1);  // an array parameter names the caller's array
+      scopes_.back()[param.name] = {slot, false, ""};
+      param.slot = slot;
+    }
+    if (h.result != Type::Void) {
+      h.resultSlot = static_cast<int>(program_.slotTypes.size());
+      program_.slotTypes.push_back(h.result);
+      program_.arrayIndexOfSlot.push_back(-1);
+    }
+    block(h.body);
+    scopes_.pop_back();
+    if (h.result != Type::Void && !alwaysReturns(h.body))
+      error("E311", h.endRange,
+            "helper '" + h.name + "' can reach its end without returning " + withArticle(h.result) +
+                ": end every path with 'return VALUE' (a loop is not a path that returns)");
+  }
+
+  static bool alwaysReturns(const Block& statements) {
+    for (const auto& s : statements) {
+      if (s->kind == Stmt::Kind::Return) return true;
+      if (s->kind == Stmt::Kind::If && !s->elseBody.empty() && alwaysReturns(s->body) && alwaysReturns(s->elseBody))
+        return true;
+    }
+    return false;
+  }
+
+  static bool isLoopSource(const std::string& name) {
+    const auto& sources = loopSources();
+    return std::any_of(sources.begin(), sources.end(), [&](const LoopSourceInfo& l) { return l.name == name; });
+  }
+
+  // Helpers the code being checked may call: those defined before it.
+  int callableHelpers() const { return current_ < 0 ? static_cast<int>(program_.helpers.size()) : current_; }
+
+  static std::string signature(const Helper& h) {
+    std::string s = h.name + "(";
+    for (std::size_t i = 0; i < h.params.size(); ++i)
+      s += (i ? ", " : "") + h.params[i].name + ": " + typeSpelling(h.params[i].type);
+    s += ")";
+    if (h.result != Type::Void) s += std::string(" -> ") + typeName(h.result);
+    return s;
+  }
+
+  // An argument for an array parameter: the caller's array variable itself.
+  Type arrayArgument(Expr& a) {
+    if (a.kind == Expr::Kind::Variable)
+      if (const Variable* v = lookup(a.name); v && isArray(program_.slotTypes[v->slot])) {
+        a.slot = v->slot;
+        a.type = program_.slotTypes[v->slot];
+        return a.type;
+      }
+    return expr(a);
+  }
+
+  Type helperCall(Expr& e, int index) {
+    const Helper& h = program_.helpers[index];
+    std::vector<Type> argTypes;
+    for (std::size_t i = 0; i < e.args.size(); ++i)
+      argTypes.push_back(i < h.params.size() && isArray(h.params[i].type) ? arrayArgument(*e.args[i])
+                                                                          : expr(*e.args[i]));
+    if (index >= callableHelpers()) {
+      const Helper& caller = program_.helpers[current_];
+      error("E312", e.range,
+            index == current_
+                ? "helper '" + h.name + "' calls itself; helpers cannot recurse (loop instead)"
+                : "helper '" + h.name + "'" + place(h.nameRange) + " is defined after helper '" + caller.name + "'" +
+                      place(caller.nameRange) + ", which calls it; a helper calls only helpers defined above it");
+      return Type::Error;
+    }
+    e.kind = Expr::Kind::HelperCall;
+    e.helper = index;
+    if (argTypes.size() != h.params.size()) {
+      error("E303", e.range,
+            signature(h) + " takes " + std::to_string(h.params.size()) + " argument(s), not " +
+                std::to_string(argTypes.size()));
+      return Type::Error;
+    }
+    bool ok = true;
+    for (std::size_t i = 0; i < argTypes.size(); ++i) {
+      const Type want = h.params[i].type;
+      if (argTypes[i] == Type::Error) {
+        ok = false;
+      } else if (isArray(want) ? argTypes[i] != want : !convertible(e.args[i], argTypes[i], want)) {
+        error("E304", e.args[i]->range,
+              "argument " + std::to_string(i + 1) + " of " + signature(h) + " is " + withArticle(argTypes[i]) +
+                  ", not " + (isArray(want) ? "an array variable of type " + typeSpelling(want) : withArticle(want)));
+        ok = false;
+      }
+    }
+    return ok ? h.result : Type::Error;
   }
 
   int declare(const std::string& name, Type type, bool readOnly, const char* role) {
@@ -156,7 +283,16 @@ class Checker {
                 std::string(s.kind == Stmt::Kind::Break ? "'break'" : "'continue'") +
                     " outside a loop (use 'return' to end the heuristic)");
         break;
-      case Stmt::Kind::Return: break;
+      case Stmt::Kind::Return:
+        if (s.value) {
+          const Helper& h = program_.helpers[current_];
+          const Type t = expr(*s.value);
+          s.slot = h.resultSlot;
+          if (!convertible(s.value, t, h.result))
+            error("E307", s.value->range,
+                  "helper '" + h.name + "' returns " + withArticle(h.result) + ", not " + withArticle(t));
+        }
+        break;
     }
   }
 
@@ -306,8 +442,9 @@ class Checker {
       case Expr::Kind::FloatLiteral: return Type::Float;
       case Expr::Kind::BoolLiteral: return Type::Bool;
       case Expr::Kind::ToFloat: return Type::Float;
-      case Expr::Kind::Variable: return variable(e);
+      case Expr::Kind::HelperCall:  // resolved from a Call by the checker itself
       case Expr::Kind::Call: return call(e);
+      case Expr::Kind::Variable: return variable(e);
       case Expr::Kind::Index: return index(e);
       case Expr::Kind::Negate: {
         const Type t = expr(*e.args[0]);
@@ -343,7 +480,7 @@ class Checker {
   Type variable(Expr& e) {
     const Variable* v = lookup(e.name);
     if (!v) {
-      if (findBuiltin(e.name))
+      if (findBuiltin(e.name) || helperIndex_.count(e.name))
         error("E301", e.range, "'" + e.name + "' is a function: write " + e.name + "(...)");
       else
         error("E301", e.range,
@@ -420,6 +557,8 @@ class Checker {
 
   Type call(Expr& e) {
     const Builtin* b = findBuiltin(e.name);
+    if (!b)
+      if (const auto h = helperIndex_.find(e.name); h != helperIndex_.end()) return helperCall(e, h->second);
     std::vector<Type> argTypes;
     for (auto& a : e.args) argTypes.push_back(expr(*a));
     if (!b) {
@@ -429,6 +568,7 @@ class Checker {
         return Type::Error;
       }
       std::vector<std::string_view> names;
+      for (int h = 0; h < callableHelpers(); ++h) names.push_back(program_.helpers[h].name);
       for (const auto& x : builtins()) names.push_back(x.name);
       error("E302", e.range, "unknown function '" + e.name + "'" + (hintWanted() ? suggestion(e.name, names) : ""));
       return Type::Error;
@@ -498,15 +638,18 @@ class Checker {
 
   Program& program_;
   Diagnostics& diagnostics_;
+  const SourceFile* file_;
   std::vector<std::map<std::string, Variable>> scopes_;
   int loopDepth_ = 0;
+  int current_ = -1;                        // the helper being checked, -1 in the ruin block
+  std::map<std::string, int> helperIndex_;  // each helper's first definition
 };
 
 }  // namespace
 
-bool check(Program& program, Diagnostics& diagnostics) {
+bool check(Program& program, Diagnostics& diagnostics, const SourceFile* file) {
   const std::size_t before = diagnostics.size();
-  Checker(program, diagnostics).run();
+  Checker(program, diagnostics, file).run();
   return diagnostics.size() == before;
 }
 

@@ -10,7 +10,8 @@
 
 namespace ails::dsl {
 
-// True when the program is well typed.
-bool check(Program& program, Diagnostics& diagnostics);
+// True when the program is well typed. With `file`, messages that name a
+// second place (where a helper is defined) give its line:col.
+bool check(Program& program, Diagnostics& diagnostics, const SourceFile* file = nullptr);
 
 }  // namespace ails::dsl

@@ -44,7 +44,8 @@ int precedence(const Expr& e) {
 class Formatter {
  public:
   std::string run(const Program& p, const std::string& name) {
-    out_ = "ruin " + name + "(";
+    for (const Helper& h : p.helpers) helper(h);
+    out_ += "ruin " + name + "(";
     for (std::size_t i = 0; i < p.params.size(); ++i) {
       const Param& param = p.params[i];
       if (i) out_ += ", ";
@@ -59,6 +60,16 @@ class Formatter {
   }
 
  private:
+  void helper(const Helper& h) {
+    out_ += "fn " + h.name + "(";
+    for (std::size_t i = 0; i < h.params.size(); ++i)
+      out_ += (i ? ", " : "") + h.params[i].name + ": " + typeSpelling(h.params[i].type);
+    out_ += ") ";
+    if (h.result != Type::Void) out_ += "-> " + typeSpelling(h.result) + " ";
+    block(h.body, 0);
+    out_ += "\n\n";
+  }
+
   void indent(int level) { out_.append(static_cast<std::size_t>(level) * 4, ' '); }
 
   void block(const Block& statements, int level) {
@@ -91,7 +102,7 @@ class Formatter {
         break;
       case Stmt::Kind::Break: out_ += "break"; break;
       case Stmt::Kind::Continue: out_ += "continue"; break;
-      case Stmt::Kind::Return: out_ += "return"; break;
+      case Stmt::Kind::Return: out_ += s.value ? "return " + expr(*s.value, 0) : "return"; break;
     }
   }
 
@@ -167,7 +178,8 @@ class Formatter {
       case Expr::Kind::FloatLiteral: return floatText(e.floatValue);
       case Expr::Kind::BoolLiteral: return e.boolValue ? "true" : "false";
       case Expr::Kind::Variable: return e.name;
-      case Expr::Kind::Call: return e.name + "(" + list(e.args) + ")";
+      case Expr::Kind::Call:
+      case Expr::Kind::HelperCall: return e.name + "(" + list(e.args) + ")";
       case Expr::Kind::Index: return expr(*e.args[0], 9) + "[" + expr(*e.args[1], 0) + "]";
       case Expr::Kind::Negate: return negation(*e.args[0]);
       case Expr::Kind::Not: return "not " + expr(*e.args[0], 3);

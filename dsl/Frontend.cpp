@@ -20,7 +20,7 @@ std::shared_ptr<const CheckedProgram> compileFrontEnd(const SourceFile& file, Di
   if (!checkSize(file, diagnostics)) return nullptr;
   std::optional<Program> program = parse(file, diagnostics);
   if (!program) return nullptr;
-  if (!check(*program, diagnostics)) return nullptr;
+  if (!check(*program, diagnostics, &file)) return nullptr;
   if (!verify(*program, diagnostics)) return nullptr;
   assignFuelCosts(*program);
   std::string canonical = format(*program);

@@ -27,41 +27,76 @@ std::int64_t builtinFuelCost(BuiltinId id) {
 
 namespace {
 
-std::int64_t exprCost(const Expr& e) {
-  std::int64_t cost = e.kind == Expr::Kind::Call ? builtinFuelCost(e.builtin) : 1;
-  for (const auto& a : e.args) cost += exprCost(*a);
-  return cost;
-}
+class Costing {
+ public:
+  explicit Costing(const std::vector<Helper>& helpers) : helpers_(helpers) {}
 
-std::int64_t blockCost(Block& statements);
-
-// The cost of running `s` once, without the iterations of a loop `s` is
-// (they are charged by the loop itself); sets the loop's own charge.
-std::int64_t statementCost(Stmt& s) {
-  std::int64_t cost = 1;
-  if (s.index) cost += exprCost(*s.index);
-  for (const auto& a : s.loopArgs) cost += exprCost(*a);
-  switch (s.kind) {
-    case Stmt::Kind::While: {
-      const std::int64_t condition = exprCost(*s.value);
-      s.fuelCost = 1 + condition + blockCost(s.body);  // the next test of the condition included
-      return cost + condition;
-    }
-    case Stmt::Kind::For: s.fuelCost = 1 + blockCost(s.body); return cost;
-    default:
-      if (s.value) cost += exprCost(*s.value);
-      return cost + blockCost(s.body) + blockCost(s.elseBody);
+  // A helper's call costs its straight-line body too: where the call sits in
+  // a loop, the loop's charge pays for it; its loops charge their own iterations.
+  std::int64_t exprCost(const Expr& e) const {
+    std::int64_t cost = e.kind == Expr::Kind::Call         ? builtinFuelCost(e.builtin)
+                        : e.kind == Expr::Kind::HelperCall ? 1 + helpers_[e.helper].fuelCost
+                                                           : 1;
+    for (const auto& a : e.args) cost += exprCost(*a);
+    return cost;
   }
-}
 
-std::int64_t blockCost(Block& statements) {
-  std::int64_t cost = 0;
-  for (auto& s : statements) cost += statementCost(*s);
-  return cost;
+  // The cost of running `s` once, without the iterations of a loop `s` is
+  // (they are charged by the loop itself); sets the loop's own charge.
+  std::int64_t statementCost(Stmt& s) const {
+    std::int64_t cost = 1;
+    if (s.index) cost += exprCost(*s.index);
+    for (const auto& a : s.loopArgs) cost += exprCost(*a);
+    switch (s.kind) {
+      case Stmt::Kind::While: {
+        const std::int64_t condition = exprCost(*s.value);
+        s.fuelCost = 1 + condition + blockCost(s.body);  // the next test of the condition included
+        return cost + condition;
+      }
+      case Stmt::Kind::For: s.fuelCost = 1 + blockCost(s.body); return cost;
+      default:
+        if (s.value) cost += exprCost(*s.value);
+        return cost + blockCost(s.body) + blockCost(s.elseBody);
+    }
+  }
+
+  std::int64_t blockCost(Block& statements) const {
+    std::int64_t cost = 0;
+    for (auto& s : statements) cost += statementCost(*s);
+    return cost;
+  }
+
+ private:
+  const std::vector<Helper>& helpers_;
+};
+
+bool callsLoopingHelper(const Expr& e, const std::vector<Helper>& helpers) {
+  if (e.kind == Expr::Kind::HelperCall && helpers[e.helper].containsLoop) return true;
+  for (const auto& a : e.args)
+    if (callsLoopingHelper(*a, helpers)) return true;
+  return false;
 }
 
 }  // namespace
 
-void assignFuelCosts(Program& program) { blockCost(program.body); }
+bool containsLoop(const Block& statements, const std::vector<Helper>& helpers) {
+  for (const auto& s : statements) {
+    if (s->kind == Stmt::Kind::While || s->kind == Stmt::Kind::For || containsLoop(s->body, helpers) ||
+        containsLoop(s->elseBody, helpers))
+      return true;
+    if ((s->value && callsLoopingHelper(*s->value, helpers)) || (s->index && callsLoopingHelper(*s->index, helpers)))
+      return true;
+  }
+  return false;
+}
+
+void assignFuelCosts(Program& program) {
+  const Costing costing(program.helpers);
+  for (Helper& h : program.helpers) {
+    h.fuelCost = costing.blockCost(h.body);
+    h.containsLoop = containsLoop(h.body, program.helpers);
+  }
+  costing.blockCost(program.body);
+}
 
 }  // namespace ails::dsl

@@ -7,18 +7,26 @@
 // upper bound, so that both back ends charge identical amounts at identical
 // points and a fault leaves the same fuel in each. Code outside every loop runs
 // once per call and is bounded by the program size limit (Verifier.h), so it
-// is not charged.
+// is not charged. A helper call costs its arguments plus the helper's body
+// run once (its own loops charge their iterations), so that a helper called
+// in a loop is paid for by that loop.
 
 #include "dsl/Ast.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace ails::dsl {
 
 // What one call of a built-in costs, in fuel units (1 is a plain operation).
 std::int64_t builtinFuelCost(BuiltinId id);
 
-// Sets Stmt::fuelCost of every loop in the program.
+// Sets Stmt::fuelCost of every loop in the program, and each helper's
+// fuelCost and containsLoop.
 void assignFuelCosts(Program& program);
+
+// Whether running `statements` may charge fuel: a loop in them, or a call of
+// a helper that has one (set by assignFuelCosts, so only after it).
+bool containsLoop(const Block& statements, const std::vector<Helper>& helpers);
 
 }  // namespace ails::dsl

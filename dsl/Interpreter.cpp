@@ -1,7 +1,9 @@
 #include "dsl/Interpreter.h"
 
 #include "dsl/Builtins.h"
+#include "dsl/Verifier.h"
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <vector>
@@ -96,7 +98,7 @@ class Run {
           raise(RuntimeStatus::IndexOutOfRange, s.site);
           return Flow::Fault;
         }
-        std::uint64_t* cell = ctx_.arrays[program_.arrayIndexOfSlot[s.slot]] + index.i;
+        std::uint64_t* cell = ctx_.arrays[arrayIndex(s.slot)] + index.i;
         const Type element = elementType(program_.slotTypes[s.slot]);
         Value old;
         old.i = static_cast<std::int64_t>(*cell);
@@ -124,7 +126,13 @@ class Run {
       case Stmt::Kind::For: return forLoop(s);
       case Stmt::Kind::Break: return Flow::Break;
       case Stmt::Kind::Continue: return Flow::Continue;
-      case Stmt::Kind::Return: return Flow::Return;
+      case Stmt::Kind::Return:
+        if (s.value) {
+          const Value v = eval(*s.value);
+          if (failed()) return Flow::Fault;
+          slots_[s.slot] = v;
+        }
+        return Flow::Return;
     }
     return Flow::Normal;
   }
@@ -266,11 +274,36 @@ class Run {
           raise(RuntimeStatus::IndexOutOfRange, e.site);
           return ofInt(0);
         }
-        return ofInt(static_cast<std::int64_t>(ctx_.arrays[program_.arrayIndexOfSlot[e.args[0]->slot]][index.i]));
+        return ofInt(static_cast<std::int64_t>(ctx_.arrays[arrayIndex(e.args[0]->slot)][index.i]));
       }
       case Expr::Kind::Call: return call(e);
+      case Expr::Kind::HelperCall: return helperCall(e);
     }
     return ofInt(0);
+  }
+
+  // A declared array's index, or for a helper's array parameter the index of
+  // the array it names in this call.
+  int arrayIndex(int slot) const {
+    const int declared = program_.arrayIndexOfSlot[slot];
+    return declared >= 0 ? declared : static_cast<int>(slots_[slot].i);
+  }
+
+  // Every argument is evaluated before any is bound: one may call the same helper.
+  Value helperCall(const Expr& e) {
+    const Helper& h = program_.helpers[e.helper];
+    std::array<Value, kMaxHelperParams> values{};
+    for (std::size_t i = 0; i < h.params.size(); ++i) {
+      if (isArray(h.params[i].type)) {
+        values[i] = ofInt(arrayIndex(e.args[i]->slot));
+        continue;
+      }
+      values[i] = eval(*e.args[i]);
+      if (failed()) return ofInt(0);
+    }
+    for (std::size_t i = 0; i < h.params.size(); ++i) slots_[h.params[i].slot] = values[i];
+    if (block(h.body) == Flow::Fault) return ofInt(0);
+    return h.resultSlot >= 0 ? slots_[h.resultSlot] : ofInt(0);
   }
 
   Value call(const Expr& e) {

@@ -16,6 +16,7 @@ const char* spelling(TokenKind kind) {
     case TokenKind::Int: return "an integer";
     case TokenKind::Float: return "a number";
     case TokenKind::Ruin: return "'ruin'";
+    case TokenKind::Fn: return "'fn'";
     case TokenKind::Let: return "'let'";
     case TokenKind::If: return "'if'";
     case TokenKind::Else: return "'else'";
@@ -38,6 +39,7 @@ const char* spelling(TokenKind kind) {
     case TokenKind::RBracket: return "']'";
     case TokenKind::Comma: return "','";
     case TokenKind::Colon: return "':'";
+    case TokenKind::Arrow: return "'->'";
     case TokenKind::Semicolon: return "';'";
     case TokenKind::Plus: return "'+'";
     case TokenKind::Minus: return "'-'";
@@ -62,11 +64,14 @@ const char* spelling(TokenKind kind) {
 namespace {
 
 const std::unordered_map<std::string_view, TokenKind> kKeywords = {
-    {"ruin", TokenKind::Ruin},     {"let", TokenKind::Let},     {"if", TokenKind::If},
-    {"else", TokenKind::Else},     {"while", TokenKind::While}, {"for", TokenKind::For},
-    {"in", TokenKind::In},         {"break", TokenKind::Break}, {"continue", TokenKind::Continue},
-    {"return", TokenKind::Return}, {"and", TokenKind::And},     {"or", TokenKind::Or},
-    {"not", TokenKind::Not},       {"true", TokenKind::True},   {"false", TokenKind::False},
+    {"ruin", TokenKind::Ruin},     {"fn", TokenKind::Fn},
+    {"let", TokenKind::Let},       {"if", TokenKind::If},
+    {"else", TokenKind::Else},     {"while", TokenKind::While},
+    {"for", TokenKind::For},       {"in", TokenKind::In},
+    {"break", TokenKind::Break},   {"continue", TokenKind::Continue},
+    {"return", TokenKind::Return}, {"and", TokenKind::And},
+    {"or", TokenKind::Or},         {"not", TokenKind::Not},
+    {"true", TokenKind::True},     {"false", TokenKind::False},
 };
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
@@ -198,7 +203,7 @@ class Lexer {
       case ';': t.kind = TokenKind::Semicolon; break;
       case '%': t.kind = TokenKind::Percent; break;
       case '+': t.kind = next('=') ? TokenKind::PlusAssign : TokenKind::Plus; break;
-      case '-': t.kind = next('=') ? TokenKind::MinusAssign : TokenKind::Minus; break;
+      case '-': t.kind = next('=') ? TokenKind::MinusAssign : next('>') ? TokenKind::Arrow : TokenKind::Minus; break;
       case '*': t.kind = next('=') ? TokenKind::StarAssign : TokenKind::Star; break;
       case '/': t.kind = next('=') ? TokenKind::SlashAssign : TokenKind::Slash; break;
       case '=': t.kind = next('=') ? TokenKind::Equal : TokenKind::Assign; break;

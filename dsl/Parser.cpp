@@ -17,12 +17,14 @@ class Parser {
  public:
   Parser(std::vector<Token> tokens, Diagnostics& diagnostics) : tokens_(std::move(tokens)), diagnostics_(diagnostics) {}
 
-  // program ::= "ruin" IDENT "(" param_list? ")" block
+  // program ::= helper* "ruin" IDENT "(" param_list? ")" block
   std::optional<Program> program() {
     Program p;
     const std::size_t errorsBefore = diagnostics_.size();
     try {
-      expect(TokenKind::Ruin, "a heuristic starts with 'ruin NAME(...) {'");
+      while (at(TokenKind::Fn)) p.helpers.push_back(helper());
+      expect(TokenKind::Ruin, p.helpers.empty() ? "a heuristic starts with 'ruin NAME(...) {'"
+                                                : "helpers ('fn') come first, then 'ruin NAME(...) {'");
       const Token& name = expect(TokenKind::Ident, "the heuristic's name");
       p.name = name.text;
       p.nameRange = name.range;
@@ -30,6 +32,7 @@ class Parser {
       if (!at(TokenKind::RParen)) paramList(p.params);
       expect(TokenKind::RParen, nullptr);
       p.body = block();
+      if (at(TokenKind::Fn)) error(peek().range, "helpers ('fn') are defined before the 'ruin' block");
       if (!at(TokenKind::End)) error(peek().range, "text after the end of the heuristic");
     } catch (const SyntaxError&) {
     } catch (const TooDeep&) {
@@ -129,6 +132,70 @@ class Parser {
     } while (accept(TokenKind::Comma));
   }
 
+  // helper ::= "fn" IDENT "(" helper_params? ")" ( "->" type )? block
+  Helper helper() {
+    advance();
+    Helper h;
+    const Token& name = expect(TokenKind::Ident, "a helper is written 'fn name(p: type, ...) -> type { ... }'");
+    h.name = name.text;
+    h.nameRange = name.range;
+    expect(TokenKind::LParen, nullptr);
+    if (!at(TokenKind::RParen)) helperParams(h.params);
+    expect(TokenKind::RParen, nullptr);
+    if (accept(TokenKind::Arrow)) {
+      const std::uint32_t begin = peek().range.begin;
+      h.result = type("a helper's result type");
+      if (isArray(h.result)) error({begin, previousEnd()}, "a helper returns a single value, not an array");
+      h.resultRange = {begin, previousEnd()};
+    }
+    helper_ = &h;
+    h.body = block();
+    helper_ = nullptr;
+    h.endRange = tokens_[pos_ - 1].range;
+    return h;
+  }
+
+  // helper_params ::= helper_param ( "," helper_param )* ","?
+  // helper_param  ::= IDENT ":" type
+  void helperParams(std::vector<HelperParam>& params) {
+    do {
+      if (at(TokenKind::RParen)) break;
+      HelperParam param;
+      const Token& name = expect(TokenKind::Ident, "a parameter name");
+      param.name = name.text;
+      expect(TokenKind::Colon, "a helper's parameter is written 'name: type', as in 'c: customer'");
+      param.type = type("a parameter type");
+      param.range = {name.range.begin, previousEnd()};
+      params.push_back(std::move(param));
+    } while (accept(TokenKind::Comma));
+  }
+
+  // type ::= "int" | "float" | "bool" | "customer" | "route" | "array" "(" ( "int" | "float" | "bool" ) ")"
+  Type type(const char* what) {
+    static constexpr const char* kTypes = "int, float, bool, customer, route or array(int | float | bool)";
+    const Token& t = expect(TokenKind::Ident, what);
+    if (t.text == "array") {
+      expect(TokenKind::LParen, "an array type is written array(float)");
+      const Token& element = expect(TokenKind::Ident, "an array's element type: int, float or bool");
+      const Type e = scalarType(element.text);
+      if (e != Type::Int && e != Type::Float && e != Type::Bool)
+        error(element.range, "an array holds ints, floats or bools, not '" + element.text + "'");
+      expect(TokenKind::RParen, nullptr);
+      return arrayOf(e);
+    }
+    const Type scalar = scalarType(t.text);
+    if (scalar == Type::Error) error(t.range, std::string(what) + " is " + kTypes + ", not '" + t.text + "'");
+    return scalar;
+  }
+  static Type scalarType(const std::string& name) {
+    if (name == "int") return Type::Int;
+    if (name == "float") return Type::Float;
+    if (name == "bool") return Type::Bool;
+    if (name == "customer") return Type::Customer;
+    if (name == "route") return Type::Route;
+    return Type::Error;
+  }
+
   // block ::= "{" statement* "}"
   Block block() {
     const Level nested(*this, blocks_, kMaxBlockDepth, "blocks inside one another");
@@ -208,8 +275,7 @@ class Parser {
         // A line end ends 'return', so that nothing after it on its line is taken for a value.
         advance();
         s = make(Stmt::Kind::Return, start);
-        if (!peek().afterLineBreak && !at(TokenKind::Semicolon) && !at(TokenKind::RBrace))
-          error(peek().range, "'return' takes no value: the selection is the result");
+        returnValue(*s);
         break;
       case TokenKind::Ident: s = assignOrCall(); break;
       case TokenKind::Else: error(start, "'else' without an 'if' before it");
@@ -217,6 +283,25 @@ class Parser {
     }
     accept(TokenKind::Semicolon);
     return s;
+  }
+
+  // In a helper with a result, `return` is followed by the value on its line;
+  // elsewhere it takes none, and the line end or a ';' or '}' follows it.
+  void returnValue(Stmt& s) {
+    const bool ended = peek().afterLineBreak || at(TokenKind::Semicolon) || at(TokenKind::RBrace);
+    if (helper_ && helper_->result != Type::Void) {
+      if (ended)
+        error(s.range, "helper '" + helper_->name + "' returns " + withArticle(helper_->result) +
+                           ": write 'return VALUE', the value on the same line");
+      s.value = expr();
+      finish(s);
+      return;
+    }
+    if (ended) return;
+    if (helper_)
+      error(peek().range, "'return' in helper '" + helper_->name + "' takes no value: declare its result as in 'fn " +
+                              helper_->name + "(...) -> float'");
+    error(peek().range, "'return' takes no value: the selection is the result");
   }
 
   // let ::= "let" IDENT "=" expr
@@ -513,6 +598,7 @@ class Parser {
   int blocks_ = -1;
   int statementDepth_ = -1;
   int brackets_ = 0;
+  const Helper* helper_ = nullptr;  // the helper whose body is being parsed
 };
 
 }  // namespace

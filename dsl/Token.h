@@ -15,6 +15,7 @@ enum class TokenKind {
   Float,
   // keywords
   Ruin,
+  Fn,
   Let,
   If,
   Else,
@@ -38,6 +39,7 @@ enum class TokenKind {
   RBracket,
   Comma,
   Colon,
+  Arrow,
   Semicolon,
   Plus,
   Minus,

@@ -18,6 +18,10 @@ const char* typeName(Type type) {
   return "?";
 }
 
+std::string typeSpelling(Type type) {
+  return isArray(type) ? std::string("array(") + typeName(elementType(type)) + ")" : typeName(type);
+}
+
 std::string withArticle(Type type) {
   const std::string name = typeName(type);
   return (name[0] == 'i' ? "an " : "a ") + name;

@@ -20,6 +20,8 @@ enum class Type : std::uint8_t {
 };
 
 const char* typeName(Type type);
+// How a helper's parameter of this type is written: "float", "array(float)".
+std::string typeSpelling(Type type);
 // "an int", "a float": for messages.
 std::string withArticle(Type type);
 inline bool isArray(Type t) { return t == Type::IntArray || t == Type::FloatArray || t == Type::BoolArray; }

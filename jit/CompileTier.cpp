@@ -5,21 +5,26 @@
 namespace ails::jit {
 namespace {
 
-int exprNodes(const dsl::Expr& e) {
-  int nodes = 1;
-  for (const auto& a : e.args) nodes += exprNodes(*a);
-  return nodes;
+void measure(const dsl::Block& statements, const dsl::Program& program, int depth, CompilePlan& plan);
+
+// A helper's body is compiled in place of each call: it counts at each one.
+void measure(const dsl::Expr& e, const dsl::Program& program, int depth, CompilePlan& plan) {
+  ++plan.nodes;
+  if (e.kind == dsl::Expr::Kind::HelperCall) measure(program.helpers[e.helper].body, program, depth, plan);
+  for (const auto& a : e.args) measure(*a, program, depth, plan);
 }
 
-void measure(const dsl::Block& statements, int depth, CompilePlan& plan) {
+void measure(const dsl::Block& statements, const dsl::Program& program, int depth, CompilePlan& plan) {
   for (const auto& s : statements) {
     const bool loop = s->kind == dsl::Stmt::Kind::While || s->kind == dsl::Stmt::Kind::For;
-    plan.nodes += 1 + (s->value ? exprNodes(*s->value) : 0) + (s->index ? exprNodes(*s->index) : 0);
-    for (const auto& a : s->loopArgs) plan.nodes += exprNodes(*a);
+    ++plan.nodes;
+    if (s->value) measure(*s->value, program, depth, plan);
+    if (s->index) measure(*s->index, program, depth, plan);
+    for (const auto& a : s->loopArgs) measure(*a, program, depth, plan);
     plan.loops += loop;
     plan.loopDepth = std::max(plan.loopDepth, depth + loop);
-    measure(s->body, depth + loop, plan);
-    measure(s->elseBody, depth, plan);
+    measure(s->body, program, depth + loop, plan);
+    measure(s->elseBody, program, depth, plan);
   }
 }
 
@@ -27,7 +32,7 @@ void measure(const dsl::Block& statements, int depth, CompilePlan& plan) {
 
 CompilePlan planCompile(const dsl::Program& program) {
   CompilePlan plan;
-  measure(program.body, 0, plan);
+  measure(program.body, program, 0, plan);
   if (plan.nodes <= kMaxOptimisedNodes && plan.loops <= kMaxOptimisedLoops && plan.loopDepth <= kMaxOptimisedLoopDepth)
     plan.tier = CompileTier::Optimised;
   else

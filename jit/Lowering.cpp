@@ -1,6 +1,7 @@
 #include "jit/Lowering.h"
 
 #include "dsl/Builtins.h"
+#include "dsl/FuelCost.h"
 #include "dsl/Runtime.h"
 
 #include <llvm/IR/IRBuilder.h>
@@ -8,6 +9,7 @@
 #include <llvm/IR/Verifier.h>
 
 #include <cstddef>
+#include <map>
 #include <stdexcept>
 #include <type_traits>
 
@@ -202,7 +204,7 @@ class Lowering {
         llvm::Value* index = expr(*s.index);
         llvm::Value* v = expr(*s.value);
         check(b_.CreateICmpUGE(index, numNodes_), RuntimeStatus::IndexOutOfRange, s.site);
-        llvm::Value* cell = b_.CreateGEP(i64_, arrays_[program_.arrayIndexOfSlot[s.slot]], index);
+        llvm::Value* cell = b_.CreateGEP(i64_, array(s.slot), index);
         const Type element = dsl::elementType(program_.slotTypes[s.slot]);
         if (s.op != TokenKind::Assign) v = compound(s.op, element, fromBits(b_.CreateLoad(i64_, cell), element), v);
         b_.CreateStore(toBits(v, element), cell);
@@ -242,8 +244,47 @@ class Lowering {
       case Stmt::Kind::For: forLoop(s); return;
       case Stmt::Kind::Break: b_.CreateBr(loops_.back().breakTo); return;
       case Stmt::Kind::Continue: b_.CreateBr(loops_.back().continueTo); return;
-      case Stmt::Kind::Return: b_.CreateBr(exit_); return;
+      case Stmt::Kind::Return:
+        if (returns_.empty()) {
+          b_.CreateBr(exit_);
+          return;
+        }
+        if (s.value) b_.CreateStore(expr(*s.value), slots_[s.slot]);
+        b_.CreateBr(returns_.back());
+        return;
     }
+  }
+
+  // A helper's body in place of its call (no helper runs twice at once, so
+  // its parameters and locals are the program's slots); `return` jumps to the
+  // end of this copy. Every argument is evaluated before any is bound: one
+  // may call the same helper.
+  llvm::Value* helperCall(const Expr& e) {
+    const dsl::Helper& h = program_.helpers[e.helper];
+    std::vector<llvm::Value*> values(h.params.size(), nullptr);
+    for (std::size_t i = 0; i < h.params.size(); ++i)
+      if (dsl::isArray(h.params[i].type))
+        boundArrays_[h.params[i].slot] = array(e.args[i]->slot);
+      else
+        values[i] = expr(*e.args[i]);
+    for (std::size_t i = 0; i < h.params.size(); ++i)
+      if (values[i]) b_.CreateStore(values[i], slots_[h.params[i].slot]);
+    llvm::BasicBlock* done = newBlock("fn.return");
+    returns_.push_back(done);
+    std::vector<LoopTargets> callerLoops = std::move(loops_);
+    loops_.clear();
+    block(h.body);
+    loops_ = std::move(callerLoops);
+    returns_.pop_back();
+    if (!terminated()) b_.CreateBr(done);
+    b_.SetInsertPoint(done);
+    return h.resultSlot >= 0 ? b_.CreateLoad(storageType(h.result), slots_[h.resultSlot]) : nullptr;
+  }
+
+  // A declared array, or the one a helper's array parameter names at this call.
+  llvm::Value* array(int slot) {
+    const int declared = program_.arrayIndexOfSlot[slot];
+    return declared >= 0 ? arrays_[declared] : boundArrays_.at(slot);
   }
 
   // A loop's body: `continue` goes to `latch`, `break` to `breakTo`; leaves
@@ -256,14 +297,6 @@ class Lowering {
     b_.SetInsertPoint(latch);
   }
 
-  static bool containsLoop(const dsl::Block& statements) {
-    for (const auto& s : statements)
-      if (s->kind == Stmt::Kind::While || s->kind == Stmt::Kind::For || containsLoop(s->body) ||
-          containsLoop(s->elseBody))
-        return true;
-    return false;
-  }
-
   // One loop shape for every source: a counter (index or node) that starts at
   // `first`, runs while `more(counter)`, gives the loop variable through
   // `element(counter)` and steps with `step(counter)`.
@@ -274,11 +307,12 @@ class Lowering {
   // most min(last - first, F / w + 1) times, charging unconditionally, and
   // faults after the loop if that cut it short. That is exactly the
   // interpreter's behaviour (the fault comes at the back edge of iteration
-  // F / w + 1) because the body, having no loop of its own, cannot spend fuel.
+  // F / w + 1) because the body, having no loop of its own (nor a call of a
+  // helper with one), cannot spend fuel.
   template <class More, class Element, class Step>
   void countedLoop(const Stmt& s, llvm::Value* first, More more, Element element, Step step,
                    llvm::Value* last = nullptr) {
-    const bool bulkFuel = last && !containsLoop(s.body);
+    const bool bulkFuel = last && !dsl::containsLoop(s.body, program_.helpers);
     llvm::Value* limit = nullptr;
     if (bulkFuel) {
       // In unsigned arithmetic, so that no range bound can overflow:
@@ -468,10 +502,11 @@ class Lowering {
       case Expr::Kind::Index: {
         llvm::Value* index = expr(*e.args[1]);
         check(b_.CreateICmpUGE(index, numNodes_), RuntimeStatus::IndexOutOfRange, e.site);
-        llvm::Value* cell = b_.CreateGEP(i64_, arrays_[program_.arrayIndexOfSlot[e.args[0]->slot]], index);
+        llvm::Value* cell = b_.CreateGEP(i64_, array(e.args[0]->slot), index);
         return fromBits(b_.CreateLoad(i64_, cell), e.type);
       }
       case Expr::Kind::Call: return call(e);
+      case Expr::Kind::HelperCall: return helperCall(e);
     }
     return nullptr;
   }
@@ -675,6 +710,8 @@ class Lowering {
   llvm::AllocaInst* fuel_ = nullptr;
   llvm::AllocaInst* count_ = nullptr;
   std::vector<LoopTargets> loops_;
+  std::vector<llvm::BasicBlock*> returns_;   // where `return` goes in the helper copies being lowered
+  std::map<int, llvm::Value*> boundArrays_;  // a helper's array parameter slot: the array it names
   llvm::Value *dist_, *neighbours_, *succ_, *pred_, *routeOf_, *routeLoad_, *routeSize_, *routeFirst_, *demand_;
   llvm::Value *xs_, *ys_, *numNodes_, *numCustomers_, *numRoutes_, *k_, *capacity_, *omega_, *params_;
   llvm::Value *stamps_, *stamp_, *selection_, *randomState_;

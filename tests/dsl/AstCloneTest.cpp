@@ -13,10 +13,12 @@ using namespace dsl;
 
 // Field-by-field comparisons, guarded like the clone code so that a new field must be compared too.
 static_assert(aggregateFieldCount<SourceRange>() == 2, "SourceRange gained a field: compare it in expectSameRange");
-static_assert(aggregateFieldCount<Expr>() == 14, "Expr gained a field: compare it in expectSameExpr");
+static_assert(aggregateFieldCount<Expr>() == 15, "Expr gained a field: compare it in expectSameExpr");
 static_assert(aggregateFieldCount<Stmt>() == 16, "Stmt gained a field: compare it in expectSameStmt");
 static_assert(aggregateFieldCount<Param>() == 5, "Param gained a field: compare it in expectSameParam");
-static_assert(aggregateFieldCount<Program>() == 8, "Program gained a field: compare it in expectSameProgram");
+static_assert(aggregateFieldCount<HelperParam>() == 4, "HelperParam gained a field: compare it in expectSameHelper");
+static_assert(aggregateFieldCount<Helper>() == 10, "Helper gained a field: compare it in expectSameHelper");
+static_assert(aggregateFieldCount<Program>() == 9, "Program gained a field: compare it in expectSameProgram");
 
 void expectSameRange(const SourceRange& a, const SourceRange& b) {
   EXPECT_EQ(a.begin, b.begin);
@@ -50,6 +52,7 @@ void expectSameExpr(const Expr& a, const Expr& b) {
   EXPECT_EQ(a.operandType, b.operandType);
   EXPECT_EQ(a.slot, b.slot);
   EXPECT_EQ(a.builtin, b.builtin);
+  EXPECT_EQ(a.helper, b.helper);
   EXPECT_EQ(a.site, b.site);
 }
 
@@ -93,11 +96,32 @@ void expectSameParam(const Param& a, const Param& b) {
   EXPECT_EQ(a.slot, b.slot);
 }
 
+void expectSameHelper(const Helper& a, const Helper& b) {
+  EXPECT_EQ(a.name, b.name);
+  expectSameRange(a.nameRange, b.nameRange);
+  ASSERT_EQ(a.params.size(), b.params.size());
+  for (std::size_t i = 0; i < a.params.size(); ++i) {
+    EXPECT_EQ(a.params[i].name, b.params[i].name);
+    EXPECT_EQ(a.params[i].type, b.params[i].type);
+    expectSameRange(a.params[i].range, b.params[i].range);
+    EXPECT_EQ(a.params[i].slot, b.params[i].slot);
+  }
+  EXPECT_EQ(a.result, b.result);
+  expectSameRange(a.resultRange, b.resultRange);
+  expectSameBlock(a.body, b.body);
+  expectSameRange(a.endRange, b.endRange);
+  EXPECT_EQ(a.resultSlot, b.resultSlot);
+  EXPECT_EQ(a.fuelCost, b.fuelCost);
+  EXPECT_EQ(a.containsLoop, b.containsLoop);
+}
+
 void expectSameProgram(const Program& a, const Program& b) {
   EXPECT_EQ(a.name, b.name);
   expectSameRange(a.nameRange, b.nameRange);
   ASSERT_EQ(a.params.size(), b.params.size());
   for (std::size_t i = 0; i < a.params.size(); ++i) expectSameParam(a.params[i], b.params[i]);
+  ASSERT_EQ(a.helpers.size(), b.helpers.size());
+  for (std::size_t i = 0; i < a.helpers.size(); ++i) expectSameHelper(a.helpers[i], b.helpers[i]);
   expectSameBlock(a.body, b.body);
   EXPECT_EQ(a.slotTypes, b.slotTypes);
   expectSameRanges(a.sites, b.sites);
@@ -121,6 +145,7 @@ ExprPtr handSetExpr(int children) {
   e->operandType = Type::Int;
   e->slot = 6;
   e->builtin = BuiltinId::Dist;
+  e->helper = 4;
   e->site = 2;
   return e;
 }
@@ -155,6 +180,18 @@ TEST(AstClone, CopiesEveryFieldOfAHandSetTree) {
   p.nameRange = {5, 13};
   p.params.push_back({"step", Type::Float, ParamValue::ofFloat(2.5), {14, 32}, 1});
   p.params.push_back({"rounds", Type::Int, ParamValue::ofInt(7), {34, 50}, 2});
+  Helper h;
+  h.name = "grow";
+  h.nameRange = {1, 5};
+  h.params.push_back({"c", Type::Customer, {6, 17}, 4});
+  h.result = Type::Float;
+  h.resultRange = {20, 25};
+  h.body.push_back(handSetStmt(1));
+  h.endRange = {40, 41};
+  h.resultSlot = 5;
+  h.fuelCost = 33;
+  h.containsLoop = true;
+  p.helpers.push_back(std::move(h));
   p.body.push_back(handSetStmt(2));
   p.body.push_back(handSetStmt(0));
   p.slotTypes = {Type::Int, Type::Float, Type::Int, Type::FloatArray};
@@ -167,6 +204,20 @@ TEST(AstClone, CopiesEveryFieldOfAHandSetTree) {
 
 TEST(AstClone, CopiesACheckedProgramOfEveryConstruct) {
   const std::string source = R"rh(
+fn farther(a: customer, b: customer, scores: array(float)) -> customer {
+    if scores[a] > scores[b] {
+        return a
+    }
+    for c in neighbours(a) {
+        scores[c] += 1
+    }
+    return b
+}
+
+fn mark(c: customer, scores: array(float)) {
+    scores[c] = dist(farther(c, depot(), scores), c)
+}
+
 ruin every_construct(limit: int = 3, weight: float = -1.5) {
     let scores = array(0.0)
     let total = 0.0
@@ -182,6 +233,7 @@ ruin every_construct(limit: int = 3, weight: float = -1.5) {
             scores[c] = exp(-float(n % 4)) / (1 + total)
         }
         n += 1
+        mark(c, scores)
     }
     let centre = random_customer()
     for c in neighbours(centre) {

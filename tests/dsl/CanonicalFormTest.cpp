@@ -41,11 +41,17 @@ std::string pick(const char* const (&options)[N], solver::Random& random) {
 std::string withExtremeNumbers(const std::string& text, std::uint64_t seed) {
   solver::Random random(seed);
   const std::string header = "ruin generated(p_float: float = 1.5, p_int: int = 3)";
-  EXPECT_EQ(text.rfind(header, 0), 0u);
-  std::string out = "ruin generated(p_float: float = " + pick(kFloatDefaults, random) +
-                    ", p_int: int = " + pick(kIntDefaults, random) + ")";
+  const std::size_t at = text.find(header);  // after the helpers
+  EXPECT_NE(at, std::string::npos);
+  std::string out;
   const auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
-  for (std::size_t i = header.size(); i < text.size();) {
+  for (std::size_t i = 0; i < text.size();) {
+    if (i == at) {
+      out += "ruin generated(p_float: float = " + pick(kFloatDefaults, random) +
+             ", p_int: int = " + pick(kIntDefaults, random) + ")";
+      i += header.size();
+      continue;
+    }
     if (!std::isdigit(static_cast<unsigned char>(text[i])) || isWordChar(text[i - 1])) {
       out += text[i++];
       continue;

@@ -34,16 +34,19 @@ class Generator {
   explicit Generator(GeneratorChoices& choices) : random_(choices) {}
 
   std::string run() {
-    out_ = "ruin generated(p_float: float = 1.5, p_int: int = 3) {\n";
+    const int arrays = random_.below(3);
+    std::vector<T> elements;
+    for (int a = 0; a < arrays; ++a) elements.push_back(static_cast<T>(random_.below(3)));
+    const int helpers = random_.below(4);
+    for (int h = 0; h < helpers; ++h) helper(h, elements);
+    out_ += "ruin generated(p_float: float = 1.5, p_int: int = 3) {\n";
     vars_.push_back({"omega", T::Int, false});
     vars_.push_back({"p_float", T::Float, false});
     vars_.push_back({"p_int", T::Int, false});
-    const int arrays = random_.below(3);
     for (int a = 0; a < arrays; ++a) {
-      const T element = static_cast<T>(random_.below(3));
       const std::string name = "arr" + std::to_string(a);
-      line(1, "let " + name + " = array(" + literal(element) + ")");
-      arrays_.push_back({name, element});
+      line(1, "let " + name + " = array(" + literal(elements[a]) + ")");
+      arrays_.push_back({name, elements[a]});
     }
     const int statements = 2 + random_.below(6);
     for (int i = 0; i < statements; ++i) statement(1);
@@ -61,6 +64,80 @@ class Generator {
   }
 
  private:
+  struct HelperInfo {
+    std::string name;
+    std::vector<T> params;  // scalars
+    int arrayParam = -1;    // an array parameter last, of this element type
+    bool hasResult = false;
+    T result = T::Int;
+  };
+
+  static const char* typeText(T t) {
+    static const char* const names[] = {"int", "float", "bool", "customer", "route"};
+    return names[static_cast<int>(t)];
+  }
+
+  // `fn hN(...) [-> type] { ... }`: scalar parameters (assigned to, sometimes),
+  // maybe an array parameter of an element type the ruin block declares, a
+  // body of random statements that may call the helpers before it, returns
+  // early sometimes and with a result ends with `return value`.
+  void helper(int index, const std::vector<T>& elements) {
+    HelperInfo h;
+    h.name = "h" + std::to_string(index);
+    const int params = random_.below(4);
+    std::string header = "fn " + h.name + "(";
+    vars_ = {{"omega", T::Int, false}};
+    for (int p = 0; p < params; ++p) {
+      h.params.push_back(static_cast<T>(random_.below(5)));
+      const std::string name = "a" + std::to_string(p);
+      header += (p ? ", " : "") + name + ": " + typeText(h.params.back());
+      vars_.push_back({name, h.params.back(), true});
+    }
+    if (!elements.empty() && chance(40)) {
+      h.arrayParam = static_cast<int>(elements[random_.below(static_cast<int>(elements.size()))]);
+      header += std::string(params ? ", " : "") + "arr: array(" + typeText(static_cast<T>(h.arrayParam)) + ")";
+      arrays_ = {{"arr", static_cast<T>(h.arrayParam)}};
+    }
+    header += ")";
+    h.hasResult = chance(60);
+    if (h.hasResult) {
+      h.result = static_cast<T>(random_.below(5));
+      header += std::string(" -> ") + typeText(h.result);
+    }
+    line(0, header + " {");
+    result_ = h.hasResult ? &h : nullptr;
+    const int statements = 1 + random_.below(4);
+    for (int i = 0; i < statements; ++i) statement(1);
+    if (h.hasResult) line(1, "return " + expr(h.result, 1));
+    result_ = nullptr;
+    line(0, "}");
+    out_ += "\n";
+    vars_.clear();
+    arrays_.clear();
+    helpers_.push_back(std::move(h));
+  }
+
+  // A call of a helper already defined, with a result of `type` (or none, for a statement).
+  std::string helperCall(const HelperInfo& h, int depth) {
+    std::string call = h.name + "(";
+    for (std::size_t p = 0; p < h.params.size(); ++p) call += (p ? ", " : "") + expr(h.params[p], depth + 1);
+    if (h.arrayParam >= 0) {
+      std::vector<std::string> fitting;
+      for (const auto& a : arrays_)
+        if (static_cast<int>(a.element) == h.arrayParam) fitting.push_back(a.name);
+      if (fitting.empty()) return "";
+      call += std::string(h.params.empty() ? "" : ", ") + fitting[random_.below(static_cast<int>(fitting.size()))];
+    }
+    return call + ")";
+  }
+  std::string callReturning(T type, int depth) {
+    std::vector<const HelperInfo*> options;
+    for (const auto& h : helpers_)
+      if (h.hasResult && h.result == type) options.push_back(&h);
+    if (options.empty()) return "";
+    return helperCall(*options[random_.below(static_cast<int>(options.size()))], depth);
+  }
+
   bool chance(int percent) { return random_.below(100) < percent; }
   void line(int depth, const std::string& text) { out_ += std::string(depth * 4, ' ') + text + "\n"; }
   std::string fresh() { return std::string("v").append(std::to_string(counter_++)); }
@@ -86,6 +163,8 @@ class Generator {
 
   std::string expr(T type, int depth) {
     if (depth > 3) return leaf(type);
+    if (!helpers_.empty() && chance(8))
+      if (std::string call = callReturning(type, depth); !call.empty()) return call;
     const int r = random_.below(100);
     switch (type) {
       case T::Int:
@@ -186,6 +265,11 @@ class Generator {
   }
 
   void statement(int depth) {
+    if (!helpers_.empty() && chance(12))
+      if (std::string call = helperCall(helpers_[random_.below(static_cast<int>(helpers_.size()))], 1); !call.empty()) {
+        line(depth, call);
+        return;
+      }
     const int r = random_.below(100);
     if (depth > 3 || r < 20) {
       const T type = static_cast<T>(random_.below(5));
@@ -256,10 +340,11 @@ class Generator {
     }
     if (r < 98) {
       line(depth, "if count() >= omega {");
-      line(depth + 1, "return");
+      line(depth + 1, result_ ? "return " + expr(result_->result, 1) : "return");
       line(depth, "}");
       return;
     }
+
     line(depth, "select_best(" + expr(T::Int, 1) + ")");
   }
 
@@ -275,6 +360,8 @@ class Generator {
   std::string out_;
   std::vector<Var> vars_;
   std::vector<ArrayVar> arrays_;
+  std::vector<HelperInfo> helpers_;     // defined so far: the code being generated may call them
+  const HelperInfo* result_ = nullptr;  // the helper with a result whose body is being generated
   int counter_ = 0;
   int loops_ = 0;
 };

@@ -16,14 +16,14 @@ namespace {
 
 using namespace dsl;
 
-// The program with straight-line statements ahead of its body: past the
+// The program with straight-line statements ahead of its ruin block's body (after the helpers): past the
 // optimised tier's size, so that the JIT compiles it with the fast tier
 // (compact lowering, FastISel). Code outside loops costs no fuel.
 std::string padded(const std::string& source) {
   std::string padding;
   for (int i = 0; i < 150; ++i)
     padding += "\n    let pad_" + std::to_string(i) + " = " + std::to_string(i) + " * 3 + 1";
-  return std::string(source).insert(source.find('{') + 1, padding);
+  return std::string(source).insert(source.find('{', source.find("ruin generated")) + 1, padding);
 }
 
 void expectAgreement(int programs, bool fastTier) {
