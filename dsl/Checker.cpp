@@ -204,7 +204,7 @@ class Checker {
       } else if (isArray(want) ? argTypes[i] != want : !convertible(e.args[i], argTypes[i], want)) {
         error("E304", e.args[i]->range,
               "argument " + std::to_string(i + 1) + " of " + signature(h) + " is " + withArticle(argTypes[i]) +
-                  ", not " + (isArray(want) ? "an array variable of type " + typeSpelling(want) : withArticle(want)));
+                  ", not " + withArticle(want) + (isArray(want) ? " variable" : ""));
         ok = false;
       }
     }
@@ -482,6 +482,11 @@ class Checker {
     if (!v) {
       if (findBuiltin(e.name) || helperIndex_.count(e.name))
         error("E301", e.range, "'" + e.name + "' is a function: write " + e.name + "(...)");
+      else if (current_ >= 0 && std::any_of(program_.params.begin(), program_.params.end(),
+                                            [&](const Param& p) { return p.name == e.name; }))
+        error("E301", e.range,
+              "helper '" + program_.helpers[current_].name + "' cannot see the heuristic's parameter '" + e.name +
+                  "': pass it as an argument (a helper sees omega and its own parameters)");
       else
         error("E301", e.range,
               "unknown name '" + e.name + "'" + (hintWanted() ? suggestion(e.name, visibleNames()) : ""));

@@ -17,6 +17,13 @@ class SiteCollector {
 
   void program(dsl::Program& p) {
     scope_.push_back({"omega", Type::Int, false});
+    for (auto& h : p.helpers) {
+      helper_ = &h;
+      for (const auto& param : h.params) scope_.push_back({param.name, param.type, !dsl::isArray(param.type)});
+      block(h.body, false);
+      scope_.resize(1);
+    }
+    helper_ = nullptr;
     for (const auto& param : p.params) scope_.push_back({param.name, param.type, false});
     block(p.body, false);
   }
@@ -28,14 +35,14 @@ class SiteCollector {
       expr(e->args[0]);
       return;
     }
-    if (!dsl::isArray(e->type) && e->type != Type::Void) out_.exprs.push_back({&e, e->type, scope_});
+    if (!dsl::isArray(e->type) && e->type != Type::Void) out_.exprs.push_back({&e, e->type, scope_, helper_});
     for (auto& a : e->args) expr(a);
   }
 
   void block(Block& b, bool inLoop) {
     const std::size_t mark = scope_.size();
     for (auto& s : b) statement(*s, inLoop);
-    out_.blocks.push_back({&b, scope_, inLoop});
+    out_.blocks.push_back({&b, scope_, inLoop, helper_});
     scope_.resize(mark);
   }
 
@@ -67,14 +74,17 @@ class SiteCollector {
         scope_.pop_back();
         break;
       }
+      case Stmt::Kind::Return:
+        if (s.value) expr(s.value);
+        break;
       case Stmt::Kind::Break:
-      case Stmt::Kind::Continue:
-      case Stmt::Kind::Return: break;
+      case Stmt::Kind::Continue: break;
     }
   }
 
   TreeSites& out_;
   std::vector<ScopedVar> scope_;
+  const dsl::Helper* helper_ = nullptr;
 };
 
 }  // namespace

@@ -14,7 +14,8 @@ namespace ails::evolve {
 struct ScopedVar {
   std::string name;
   dsl::Type type;
-  bool assignable;  // lets are; omega, parameters and loop variables are not
+  bool assignable;  // lets and helpers' scalar parameters are; omega, the heuristic's parameters and loop variables are
+                    // not
 };
 
 // An expression in the tree, its type, and what is in scope where it stands.
@@ -22,6 +23,7 @@ struct ExprSite {
   dsl::ExprPtr* slot;
   dsl::Type type;
   std::vector<ScopedVar> scope;
+  const dsl::Helper* helper;  // the helper it is in; null in the ruin block
 };
 
 // A block in the tree and what is in scope at its end.
@@ -29,6 +31,7 @@ struct BlockSite {
   dsl::Block* block;
   std::vector<ScopedVar> scope;
   bool inLoop;
+  const dsl::Helper* helper;  // the helper it is in; null in the ruin block
 };
 
 struct TreeSites {
@@ -37,8 +40,10 @@ struct TreeSites {
 };
 
 // Every expression (conditions, values, arguments, loop arguments) and every
-// block of `program`, in source order. Pointers stay valid while the tree is
-// not edited elsewhere.
+// block of `program`, helpers' bodies included, in source order. A helper's
+// scope is omega and its own parameters (an array parameter as an array, not
+// assignable); the heuristic's parameters are not in it. Pointers stay valid
+// while the tree is not edited elsewhere.
 TreeSites collectSites(dsl::Program& program);
 
 }  // namespace ails::evolve

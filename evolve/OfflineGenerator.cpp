@@ -6,6 +6,7 @@
 #include "evolve/AstTools.h"
 #include "solver/Random.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -604,9 +605,15 @@ std::string mutateStructure(const dsl::Program& parent, solver::Random& random, 
     what = "inserted `if " + condition + " { " + exit + " }` into a loop";
   } else if (kind == 4) {  // drop a statement
     std::vector<std::pair<dsl::Block*, int>> droppable;
+    // In a helper with a result, a return or an `if` (that may hold the
+    // returns of every path) stays, so that the helper still returns.
     for (auto& b : sites.blocks)
-      for (int i = 0; i < static_cast<int>(b.block->size()); ++i)
-        if ((*b.block)[i]->kind != Stmt::Kind::Let) droppable.push_back({b.block, i});
+      for (int i = 0; i < static_cast<int>(b.block->size()); ++i) {
+        const Stmt::Kind k = (*b.block)[i]->kind;
+        const bool mayEndAPath =
+            b.helper && b.helper->result != Type::Void && (k == Stmt::Kind::Return || k == Stmt::Kind::If);
+        if (k != Stmt::Kind::Let && !mayEndAPath) droppable.push_back({b.block, i});
+      }
     if (droppable.empty()) return {};
     auto [block, index] = droppable[random.below(static_cast<int>(droppable.size()))];
     block->erase(block->begin() + index);
@@ -641,9 +648,15 @@ void freeVariables(const Expr& e, std::set<std::string>& out) {
   for (const auto& a : e.args) freeVariables(*a, out);
 }
 
+bool callsHelper(const Expr& e) {
+  if (e.kind == Expr::Kind::HelperCall) return true;
+  return std::any_of(e.args.begin(), e.args.end(), [](const ExprPtr& a) { return callsHelper(*a); });
+}
+
 // O2: a sub-expression of the second parent grafted into the first where its
 // type matches and its variables are in scope (the second's parameters are
-// carried over when it needs them).
+// carried over when it needs them, except into a helper, which cannot see
+// them); a sub-expression that calls a helper stays where its helper is.
 std::string crossover(const dsl::Program& first, const dsl::Program& second, solver::Random& random,
                       std::string& what) {
   dsl::Program a = dsl::cloneProgram(first);
@@ -656,6 +669,8 @@ std::string crossover(const dsl::Program& first, const dsl::Program& second, sol
     if ((*donor.slot)->height < 2 && random.below(4) != 0) continue;  // prefer non-trivial grafts
     ExprSite& host = sa.exprs[random.below(static_cast<int>(sa.exprs.size()))];
     if (host.type != donor.type) continue;
+    // The first parent's helpers are not the second's.
+    if (callsHelper(**donor.slot)) continue;
     std::set<std::string> names;
     freeVariables(**donor.slot, names);
     std::vector<const dsl::Param*> carried;
@@ -673,7 +688,8 @@ std::string crossover(const dsl::Program& first, const dsl::Program& second, sol
             std::find_if(b.params.begin(), b.params.end(), [&](const dsl::Param& q) { return q.name == name; });
         const bool clash =
             std::any_of(host.scope.begin(), host.scope.end(), [&](const ScopedVar& v) { return v.name == name; });
-        if (param == b.params.end() || clash)
+        // A helper does not see the heuristic's parameters: none can be carried into one.
+        if (param == b.params.end() || clash || host.helper)
           fits = false;
         else
           carried.push_back(&*param);

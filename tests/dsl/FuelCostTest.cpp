@@ -49,6 +49,34 @@ TEST(FuelCostTest, BothBranchesAreChargedAndNestedLoopsOnlyTheirSetUp) {
   EXPECT_EQ(outer, 1 + 3);
 }
 
+TEST(FuelCostTest, AHelperCalledInALoopAddsItsStraightLineBodyToTheLoop) {
+  std::string errors;
+  const auto program = compileText(
+      "fn far(c: customer) -> float {\n"
+      "    for n in neighbours(c) {\n"
+      "        select(n)\n"
+      "    }\n"
+      "    return dist(c, depot()) + 1.0\n"
+      "}\n"
+      "ruin costs() {\n"
+      "    for c in customers() {\n"
+      "        let d = far(c)\n"
+      "    }\n"
+      "    let outside = far(random_customer())\n"
+      "}\n",
+      &errors);
+  ASSERT_TRUE(program) << errors;
+  const Helper& far = program->program.helpers[0];
+  // The helper's loop: its set-up (statement, argument) in the body's cost,
+  // its iterations (back edge, the call statement, select, n) charged by itself.
+  EXPECT_EQ(firstLoop(far.body).fuelCost, 1 + 3);
+  // The set-up, then `return dist(c, depot()) + 1.0`: the statement, '+', dist, c, depot(), 1.0.
+  EXPECT_EQ(far.fuelCost, 2 + (1 + 1 + builtinFuelCost(BuiltinId::Dist) + 3));
+  EXPECT_TRUE(far.containsLoop);
+  // The caller's loop: back edge, the let, the call (1 + the helper's body) and its argument.
+  EXPECT_EQ(firstLoop(program->program.body).fuelCost, 1 + 1 + (1 + far.fuelCost) + 1);
+}
+
 std::vector<loader::Backend> backends() {
   std::vector<loader::Backend> all{loader::Backend::Interpreter};
   if (loader::jitAvailable()) all.push_back(loader::Backend::Jit);
@@ -69,6 +97,32 @@ TEST(FuelCostTest, BothBackEndsChargeAndFaultAlike) {
     const RunRecord shortOfOne = runOn(program, backend, state, 10, 1, 1000 * perIteration - 1);
     EXPECT_EQ(shortOfOne.status, RuntimeStatus::FuelExhausted);
     EXPECT_EQ(shortOfOne.fuelUsed, 1000 * perIteration - 1) << "out of fuel leaves none";
+  }
+}
+
+// A counted loop whose body calls a helper with a loop is charged at each back
+// edge, not in bulk: the helper's loop may run the fuel out mid-way.
+TEST(FuelCostTest, BothBackEndsRunOutOfFuelAlikeInAHelperCalledInALoop) {
+  static const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
+  const auto program = compileText(
+      "fn spin(n: int) -> int {\n"
+      "    let t = 0\n"
+      "    for i in range(0, n) {\n"
+      "        t += i\n"
+      "    }\n"
+      "    return t\n"
+      "}\n"
+      "ruin burn() {\n"
+      "    let s = 0\n"
+      "    for k in range(0, 100) {\n"
+      "        s += spin(k)\n"
+      "    }\n"
+      "}\n");
+  ASSERT_TRUE(program);
+  for (const std::int64_t fuel : {100, 1000, 1001, 5000, 100000}) {
+    const RunRecord reference = runOn(program, loader::Backend::Interpreter, state, 10, 1, fuel);
+    EXPECT_EQ(reference.status, fuel < 100000 ? RuntimeStatus::FuelExhausted : RuntimeStatus::Ok);
+    for (const auto backend : backends()) EXPECT_EQ(runOn(program, backend, state, 10, 1, fuel), reference) << fuel;
   }
 }
 

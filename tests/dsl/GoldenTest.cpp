@@ -112,5 +112,23 @@ INSTANTIATE_TEST_SUITE_P(Files, GoldenTest, ::testing::ValuesIn(goldenNames()),
 
 TEST(GoldenFolder, HoldsMoreThanThirtyPrograms) { EXPECT_GT(goldenNames().size(), 30u); }
 
+// A shipped heuristic rewritten with helpers selects what the original selects.
+TEST(GoldenFolder, TheRouteStringsRewrittenWithHelpersSelectAsTheOriginal) {
+  const auto original = compileText(slurp(fs::path(AILS_SOURCE_DIR) / "heuristics/evolved_route_strings.rh"));
+  const auto rewritten = compileText(slurp(kGoldenFolder / "ok_route_strings_helpers.rh"));
+  ASSERT_TRUE(original && rewritten);
+  EXPECT_EQ(rewritten->program.helpers.size(), 3u);
+  for (const auto backend : {loader::Backend::Interpreter, loader::Backend::Jit}) {
+    if (backend == loader::Backend::Jit && !loader::jitAvailable()) continue;
+    for (int omega : {5, 25, 60})
+      for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+        const RunRecord a = runOn(original, backend, x101State(), omega, seed, 1'000'000);
+        const RunRecord b = runOn(rewritten, backend, x101State(), omega, seed, 1'000'000);
+        EXPECT_EQ(a.selection, b.selection) << omega << " " << seed;
+        EXPECT_EQ(a.randomAfter, b.randomAfter);
+      }
+  }
+}
+
 }  // namespace
 }  // namespace ails::test

@@ -8,6 +8,7 @@
 #include "evolve/SeedHeuristics.h"
 #include "loader/HeuristicLoader.h"
 #include "solver/InputError.h"
+#include "tests/dsl/DslTestSupport.h"
 #include "tests/evolve/EvolveTestSupport.h"
 #include "tests/evolve/LoopbackServer.h"
 
@@ -26,6 +27,22 @@ namespace {
 
 using namespace evolve;
 namespace fs = std::filesystem;
+
+// Duplicate detection compares canonical text, helpers included.
+TEST(Evolution, ProgramsEqualUpToFormattingAreDuplicatesHelpersIncluded) {
+  const auto a = compileText(
+      "fn far(c: customer) -> float {\n    return dist(c, depot())\n}\n"
+      "ruin a() {\n    select(random_customer())\n    let d = far(random_customer())\n}\n");
+  const auto b = compileText(
+      "# the same, written otherwise\nfn far(c:customer)->float{return dist(c,depot())}\n"
+      "ruin b() { select(random_customer()); let d = far(random_customer()) }");
+  const auto otherHelper = compileText(
+      "fn far(c: customer) -> float {\n    return dist(depot(), c)\n}\n"
+      "ruin a() {\n    select(random_customer())\n    let d = far(random_customer())\n}\n");
+  ASSERT_TRUE(a && b && otherHelper);
+  EXPECT_EQ(identityOf(*a), identityOf(*b));
+  EXPECT_NE(identityOf(*a), identityOf(*otherHelper));
+}
 
 double bestKnown(const std::string& name) {
   std::ifstream in(std::string(AILS_INSTANCES_DIR) + "/bks.csv");

@@ -56,6 +56,57 @@ TEST_P(OfflineOperators, MakeNewProgramsThatCheck) {
   EXPECT_GE(distinct.size(), static_cast<std::size_t>(valid) * 3 / 4) << operatorName(GetParam());
 }
 
+// A parent whose work is in its helpers: edits land inside them and keep them
+// valid (a helper's scope, its returns on every path).
+TEST(OfflineGenerator, EditsInsideHelpersKeepThemValid) {
+  const auto withHelpers = compileText(
+      "fn take(c: customer, weight: float) -> bool {\n"
+      "    if dist(depot(), c) * weight > 10.0 {\n"
+      "        return false\n"
+      "    }\n"
+      "    return not is_depot(c) and count() < omega and select(c)\n"
+      "}\n"
+      "fn grow(centre: customer, length: int) {\n"
+      "    let after = next(centre)\n"
+      "    let grown = 0\n"
+      "    while grown < length and not is_depot(after) {\n"
+      "        if take(after, 0.5) {\n"
+      "            grown += 1\n"
+      "        }\n"
+      "        after = next(after)\n"
+      "    }\n"
+      "}\n"
+      "ruin strings(length: int = 4) {\n"
+      "    for n in neighbours(random_customer()) {\n"
+      "        grow(n, length)\n"
+      "    }\n"
+      "}\n");
+  ASSERT_TRUE(withHelpers);
+  std::vector<ParentInfo> parents;
+  ASSERT_NO_FATAL_FAILURE(loadShippedHeuristics(parents));
+  const ParentInfo helperParent{99, withHelpers, "strings", 1.0};
+  const std::string ruinBlock = withHelpers->canonical.substr(withHelpers->canonical.find("ruin strings"));
+  OfflineGenerator generator;
+  for (const Operator op : {Operator::O2, Operator::O3, Operator::O4}) {
+    int valid = 0, helpersEdited = 0;
+    for (int i = 0; i < 40; ++i) {
+      GenerationRequest r;
+      r.op = op;
+      r.seed = 7000 + i;
+      r.parents = {helperParent, parents[i % parents.size()]};
+      const GeneratedCandidate out = generator.generate(r);
+      if (out.source.empty()) continue;
+      ++valid;
+      std::string errors;
+      const auto program = compileText(out.source, &errors);
+      ASSERT_TRUE(program) << errors << "\n" << out.source;
+      if (program->program.helpers.size() == 2 && out.source.find(ruinBlock) != std::string::npos) ++helpersEdited;
+    }
+    EXPECT_GE(valid, 30) << operatorName(op);
+    EXPECT_GE(helpersEdited, op == Operator::O2 ? 1 : 10) << operatorName(op);
+  }
+}
+
 // The names of the programs O1 makes for `requests` seeds; every one must check
 // (a form that never checked would be retried away unseen).
 std::set<std::string> o1FormNames(OfflineGenerator generator, int requests) {
