@@ -43,6 +43,30 @@ TEST(CompileTierTest, TheTierFollowsTheProgramsSize) {
   EXPECT_EQ(deep.tier, jit::CompileTier::Fast);
 }
 
+// A helper is compiled in place of each call: its nodes, loops and loop
+// depth count at every call, inside the loops around the call.
+TEST(CompileTierTest, AHelpersNodesCountAtEachCall) {
+  const std::string helper =
+      "fn spin(n: int) -> int {\n"
+      "    for i in range(0, n) {\n"
+      "        select(random_customer())\n"
+      "    }\n"
+      "    return n\n"
+      "}\n";
+  const auto once = jit::planCompile(checked(helper + "ruin r() {\n    let a = spin(1)\n}\n")->program);
+  const auto thrice = jit::planCompile(
+      checked(helper +
+              "ruin r() {\n    for k in range(0, 3) {\n        let a = spin(1) + spin(2) + spin(3)\n    }\n}\n")
+          ->program);
+  // The helper's body: the loop (3: statement, two arguments), its call
+  // statement (3), the return and its variable (2).
+  EXPECT_EQ(once.nodes, 2 + 1 + 8);
+  EXPECT_EQ(once.loops, 1);
+  EXPECT_EQ(thrice.loops, 1 + 3);
+  EXPECT_EQ(thrice.loopDepth, 2);
+  EXPECT_EQ(thrice.nodes, 3 + 1 + 2 + 3 * (2 + 8));
+}
+
 TEST(CompileTierTest, AProgramTooLargeToCompileRunsInTheInterpreterWithTheSameResults) {
   static const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
   const auto program = checked(repeated("b = select(random_customer())", 2000));
