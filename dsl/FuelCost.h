@@ -10,11 +10,14 @@
 // is not charged. The built-ins whose work grows with the instance (fill,
 // random_unselected's fallback scan, the first route centroid of a call) also
 // charge that work where they do it, in the runtime function both back ends
-// call (dsl/Runtime.cpp): the same amount at the same point in each.
+// call (dsl/Runtime.cpp): the same amount at the same point in each. A helper call costs its arguments plus the
+// helper's body run once (its own loops charge their iterations), so that a helper called in a loop is paid for by that
+// loop.
 
 #include "dsl/Ast.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace ails::dsl {
 
@@ -23,7 +26,13 @@ std::int64_t builtinFuelCost(BuiltinId id);
 // Whether a call of the built-in may also charge work that depends on the instance (above).
 bool chargesWork(BuiltinId id);
 
-// Sets Stmt::fuelCost of every loop in the program.
+// Sets Stmt::fuelCost of every loop in the program, and each helper's
+// fuelCost and spendsFuel.
 void assignFuelCosts(Program& program);
+
+// Whether running `statements` may charge fuel: a loop in them, a built-in
+// that charges its work, or a call of a helper that does either (set by
+// assignFuelCosts, so only after it).
+bool spendsFuel(const Block& statements, const std::vector<Helper>& helpers);
 
 }  // namespace ails::dsl

@@ -21,6 +21,11 @@ const char* typeName(Type type) {
   return "?";
 }
 
+std::string typeSpelling(Type type) {
+  if (!isArray(type)) return typeName(type);
+  return std::string(isRouteArray(type) ? "route_array(" : "array(") + typeName(elementType(type)) + ")";
+}
+
 std::string withArticle(Type type) {
   const std::string name = typeName(type);
   return (name[0] == 'i' ? "an " : "a ") + name;

@@ -9,6 +9,7 @@
 #include <llvm/IR/Verifier.h>
 
 #include <cstddef>
+#include <map>
 #include <stdexcept>
 #include <type_traits>
 
@@ -205,7 +206,7 @@ class Lowering {
         llvm::Value* index = expr(*s.index);
         llvm::Value* v = expr(*s.value);
         check(b_.CreateICmpUGE(index, indexBound(program_.slotTypes[s.slot])), RuntimeStatus::IndexOutOfRange, s.site);
-        llvm::Value* cell = b_.CreateGEP(i64_, arrays_[program_.arrayIndexOfSlot[s.slot]], index);
+        llvm::Value* cell = b_.CreateGEP(i64_, array(s.slot), index);
         const Type element = dsl::elementType(program_.slotTypes[s.slot]);
         if (s.op != TokenKind::Assign) v = compound(s.op, element, fromBits(b_.CreateLoad(i64_, cell), element), v);
         b_.CreateStore(toBits(v, element), cell);
@@ -245,9 +246,49 @@ class Lowering {
       case Stmt::Kind::For: forLoop(s); return;
       case Stmt::Kind::Break: b_.CreateBr(loops_.back().breakTo); return;
       case Stmt::Kind::Continue: b_.CreateBr(loops_.back().continueTo); return;
-      case Stmt::Kind::Return: b_.CreateBr(exit_); return;
+      case Stmt::Kind::Return:
+        if (returns_.empty()) {
+          b_.CreateBr(exit_);
+          return;
+        }
+        if (s.value) b_.CreateStore(expr(*s.value), slots_[s.slot]);
+        b_.CreateBr(returns_.back());
+        return;
     }
   }
+
+  // A helper's body in place of its call (no helper runs twice at once, so
+  // its parameters and locals are the program's slots); `return` jumps to the
+  // end of this copy. Every argument is evaluated before any is bound: one
+  // may call the same helper.
+  llvm::Value* helperCall(const Expr& e) {
+    const dsl::Helper& h = program_.helpers[e.helper];
+    std::vector<llvm::Value*> values(h.params.size(), nullptr);
+    for (std::size_t i = 0; i < h.params.size(); ++i)
+      if (dsl::isArray(h.params[i].type))
+        boundArrays_[h.params[i].slot] = arrayIndex(e.args[i]->slot);
+      else
+        values[i] = expr(*e.args[i]);
+    for (std::size_t i = 0; i < h.params.size(); ++i)
+      if (values[i]) b_.CreateStore(values[i], slots_[h.params[i].slot]);
+    llvm::BasicBlock* done = newBlock("fn.return");
+    returns_.push_back(done);
+    std::vector<LoopTargets> callerLoops = std::move(loops_);
+    loops_.clear();
+    block(h.body);
+    loops_ = std::move(callerLoops);
+    returns_.pop_back();
+    if (!terminated()) b_.CreateBr(done);
+    b_.SetInsertPoint(done);
+    return h.resultSlot >= 0 ? b_.CreateLoad(storageType(h.result), slots_[h.resultSlot]) : nullptr;
+  }
+
+  // A declared array's index, or that of the one a helper's array parameter names at this call.
+  int arrayIndex(int slot) const {
+    const int declared = program_.arrayIndexOfSlot[slot];
+    return declared >= 0 ? declared : boundArrays_.at(slot);
+  }
+  llvm::Value* array(int slot) { return arrays_[arrayIndex(slot)]; }
 
   // A loop's body: `continue` goes to `latch`, `break` to `breakTo`; leaves
   // the builder at the latch.
@@ -257,23 +298,6 @@ class Lowering {
     loops_.pop_back();
     if (!terminated()) b_.CreateBr(latch);
     b_.SetInsertPoint(latch);
-  }
-
-  static bool chargesWork(const Expr& e) {
-    if (e.kind == Expr::Kind::Call && dsl::chargesWork(e.builtin)) return true;
-    for (const auto& a : e.args)
-      if (chargesWork(*a)) return true;
-    return false;
-  }
-
-  // Whether running `statements` may spend fuel: a loop, or a built-in that charges its work.
-  static bool spendsFuel(const dsl::Block& statements) {
-    for (const auto& s : statements) {
-      if (s->kind == Stmt::Kind::While || s->kind == Stmt::Kind::For || spendsFuel(s->body) || spendsFuel(s->elseBody))
-        return true;
-      if ((s->value && chargesWork(*s->value)) || (s->index && chargesWork(*s->index))) return true;
-    }
-    return false;
   }
 
   // One loop shape for every source: a counter (index or node) that starts at
@@ -286,12 +310,12 @@ class Lowering {
   // most min(last - first, F / w + 1) times, charging unconditionally, and
   // faults after the loop if that cut it short. That is exactly the
   // interpreter's behaviour (the fault comes at the back edge of iteration
-  // F / w + 1) because the body, having no loop of its own and no built-in
-  // that charges its work, cannot spend fuel.
+  // F / w + 1) because the body, having no loop of its own, no built-in that
+  // charges its work and no call of a helper with either, cannot spend fuel.
   template <class More, class Element, class Step>
   void countedLoop(const Stmt& s, llvm::Value* first, More more, Element element, Step step,
                    llvm::Value* last = nullptr) {
-    const bool bulkFuel = last && !spendsFuel(s.body);
+    const bool bulkFuel = last && !dsl::spendsFuel(s.body, program_.helpers);
     llvm::Value* limit = nullptr;
     if (bulkFuel) {
       // In unsigned arithmetic, so that no range bound can overflow:
@@ -483,10 +507,11 @@ class Lowering {
       case Expr::Kind::Index: {
         llvm::Value* index = expr(*e.args[1]);
         check(b_.CreateICmpUGE(index, indexBound(e.args[0]->type)), RuntimeStatus::IndexOutOfRange, e.site);
-        llvm::Value* cell = b_.CreateGEP(i64_, arrays_[program_.arrayIndexOfSlot[e.args[0]->slot]], index);
+        llvm::Value* cell = b_.CreateGEP(i64_, array(e.args[0]->slot), index);
         return fromBits(b_.CreateLoad(i64_, cell), e.type);
       }
       case Expr::Kind::Call: return call(e);
+      case Expr::Kind::HelperCall: return helperCall(e);
     }
     return nullptr;
   }
@@ -600,8 +625,8 @@ class Lowering {
       const Type arrayType = e.args[0]->type;
       llvm::Value* bits = toBits(expr(*e.args[1]), dsl::elementType(arrayType));
       chargingCall("ails_rh_fill_array", b_.getVoidTy(), {ptr_, i32_, i64_, i32_, i32_},
-                   {ctx_, b_.getInt32(program_.arrayIndexOfSlot[e.args[0]->slot]), bits,
-                    b_.getInt32(dsl::isRouteArray(arrayType)), b_.getInt32(e.site)});
+                   {ctx_, b_.getInt32(arrayIndex(e.args[0]->slot)), bits, b_.getInt32(dsl::isRouteArray(arrayType)),
+                    b_.getInt32(e.site)});
       return nullptr;
     }
     std::vector<llvm::Value*> a;
@@ -727,6 +752,8 @@ class Lowering {
   llvm::AllocaInst* fuel_ = nullptr;
   llvm::AllocaInst* count_ = nullptr;
   std::vector<LoopTargets> loops_;
+  std::vector<llvm::BasicBlock*> returns_;  // where `return` goes in the helper copies being lowered
+  std::map<int, int> boundArrays_;          // a helper's array parameter slot: the index of the array it names
   llvm::Value *dist_, *neighbours_, *succ_, *pred_, *routeOf_, *routeLoad_, *routeSize_, *routeFirst_, *demand_;
   llvm::Value *xs_, *ys_, *numNodes_, *numCustomers_, *numRoutes_, *k_, *capacity_, *omega_, *params_;
   llvm::Value *stamps_, *stamp_, *selection_, *randomState_, *position_;
