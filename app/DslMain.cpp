@@ -66,7 +66,7 @@ int runOnce(const RunArgs& a) {
   auto program = loader::loadProgram(a.file);
   dsl::DslRuin ruin(program, loader::makeExecutable(program, loader::parseBackend(a.backend)),
                     loader::bindParameters(program->program, a.params, "--param"), a.fuel, program->program.name);
-  std::vector<int> selected;
+  solver::SelectionBuffer selected;
   ruin.select(state.view(), a.omega, random, selected);
   const dsl::RunOutcome& outcome = ruin.lastOutcome();
   if (a.json) {
@@ -77,7 +77,7 @@ int runOnce(const RunArgs& a) {
     j["seed"] = a.seed;
     j["backend"] = std::string(loader::backendName(loader::parseBackend(a.backend)));
     j["solution_cost"] = solution.cost();
-    j["selection"] = selected;
+    j["selection"] = selected.toVector();
     j["status"] = outcome.status == dsl::RuntimeStatus::Ok ? "ok" : dsl::statusCode(outcome.status);
     j["fault"] = outcome.status == dsl::RuntimeStatus::Ok ? "" : ruin.describe(outcome);
     j["fuel_used"] = outcome.fuelUsed;

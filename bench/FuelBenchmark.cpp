@@ -77,7 +77,7 @@ Measure measure(const std::string& text, loader::Backend backend, const solver::
   auto checked = loader::checkSource(text, "fuel_probe.rh");
   dsl::DslRuin ruin(checked, loader::makeExecutable(checked, backend), {}, fuel, "fuel_probe");
   solver::Random random(7);
-  std::vector<int> selected;
+  solver::SelectionBuffer selected;
   const solver::SolutionView view = state.view();
   ruin.select(view, 10, random, selected);  // binds the instance outside the measurement
   std::int64_t units = 0;

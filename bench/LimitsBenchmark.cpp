@@ -104,7 +104,7 @@ double msPerCall(const std::shared_ptr<const dsl::CheckedProgram>& program, std:
                  const solver::StartingState& state) {
   dsl::DslRuin ruin(program, std::move(code), {}, dsl::kDefaultFuel, "limits_probe");
   solver::Random random(3);
-  std::vector<int> selected;
+  solver::SelectionBuffer selected;
   const auto start = Clock::now();
   ruin.select(state.view(), 10, random, selected);
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();

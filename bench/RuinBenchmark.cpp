@@ -1,11 +1,13 @@
 // ns per ruin call: the C++ built-ins against their .rh versions under the
 // JIT and under the interpreter, at omega 10/30/60, on a solution built as
-// AILS builds its first one (greedy + local search).
+// AILS builds its first one (greedy + local search). `empty` is a call's fixed
+// cost: a heuristic that returns at once, in C++ and in .rh.
 //
 //   ./build/bin/ruin_benchmark [--instances-dir DIR] [google benchmark flags]
 //
 // DIR holds X/X-n1001-k43.vrp and AGS/Antwerp1.vrp (default ../shared/instances).
 
+#include "dsl/Frontend.h"
 #include "loader/HeuristicLoader.h"
 #include "solver/BuiltinRuins.h"
 #include "solver/CvrplibReader.h"
@@ -32,7 +34,23 @@ const solver::StartingState& state(const std::string& name) {
 
 enum class Kind { Builtin, Jit, Interpreter };
 
+class EmptyRuin : public solver::RuinHeuristic {
+ public:
+  std::string name() const override { return "empty"; }
+  int select(const solver::SolutionView&, int, solver::Random&, solver::SelectionBuffer&) override { return 0; }
+};
+
+std::unique_ptr<solver::RuinHeuristic> makeEmpty(Kind kind) {
+  if (kind == Kind::Builtin) return std::make_unique<EmptyRuin>();
+  dsl::Diagnostics diagnostics;
+  auto program = dsl::compileFrontEnd(dsl::SourceFile("empty.rh", "ruin empty() {\n    return\n}\n"), diagnostics);
+  const loader::Backend backend = kind == Kind::Jit ? loader::Backend::Jit : loader::Backend::Interpreter;
+  return std::make_unique<dsl::DslRuin>(program, loader::makeExecutable(program, backend),
+                                        std::vector<dsl::ParamValue>{}, dsl::kDefaultFuel, "empty");
+}
+
 std::unique_ptr<solver::RuinHeuristic> make(const std::string& heuristic, Kind kind) {
+  if (heuristic == "empty") return makeEmpty(kind);
   if (kind == Kind::Builtin) return solver::makeBuiltinRuin(heuristic);
   return loader::loadDslRuin(std::string(AILS_SOURCE_DIR) + "/heuristics/" + heuristic + ".rh",
                              kind == Kind::Jit ? loader::Backend::Jit : loader::Backend::Interpreter,
@@ -45,7 +63,7 @@ void ruinCall(benchmark::State& bench, const std::string& instance, const std::s
   const int omega = static_cast<int>(bench.range(0));
   const solver::SolutionView view = s.view();
   solver::Random random(42);
-  std::vector<int> selected;
+  solver::SelectionBuffer selected;
   selected.reserve(s.instance.numNodes());
   for (auto _ : bench) {
     selected.clear();
@@ -56,7 +74,7 @@ void ruinCall(benchmark::State& bench, const std::string& instance, const std::s
 
 void registerAll() {
   for (const char* instance : {"X/X-n1001-k43.vrp", "AGS/Antwerp1.vrp"})
-    for (const char* heuristic : {"concentric", "sequential"})
+    for (const char* heuristic : {"empty", "concentric", "sequential"})
       for (const auto& [kind, label] :
            {std::pair{Kind::Builtin, "cpp"}, std::pair{Kind::Jit, "jit"}, std::pair{Kind::Interpreter, "interp"}}) {
         const std::string name = std::string(heuristic) + "/" + label + "/" +

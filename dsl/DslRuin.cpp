@@ -8,6 +8,7 @@
 namespace ails::dsl {
 
 // A verified program has at most kMaxArrays arrays, and bind() gives each a slot of ctx.arrays.
+static_assert(sizeof(int) == sizeof(std::int32_t), "RhContext::selection is the solver's selection buffer");
 static_assert(kMaxArrays <= static_cast<int>(std::size(RhContext{}.arrays)),
               "the verifier allows more arrays than the runtime context holds");
 
@@ -28,8 +29,7 @@ void DslRuin::bind(const solver::SolutionView& view) {
   boundInstance_ = view.instance;
   boundNeighbours_ = view.neighbours;
   stamps_.assign(numNodes, 0);
-  stamp_ = 0;
-  selection_.assign(numNodes, 0);
+  ctx_.stamp = 0;
   pool_.resize(4 * numNodes);
   arrayStorage_.assign(static_cast<std::size_t>(program_->program.numArrays) * numNodes, 0);
   RhContext& ctx = ctx_;
@@ -42,24 +42,44 @@ void DslRuin::bind(const solver::SolutionView& view) {
   ctx.numCustomers = instance.numCustomers();
   ctx.k = view.neighbours->k();
   ctx.capacity = instance.capacity();
+  ctx.fuelBudget = fuel_;
   ctx.params = params_.data();
   ctx.selectedStamp = stamps_.data();
-  ctx.selection = selection_.data();
   ctx.pool = pool_.data();
   ctx.poolCapacity = static_cast<std::int64_t>(pool_.size());
   for (int a = 0; a < program_->program.numArrays; ++a) ctx.arrays[a] = arrayStorage_.data() + a * numNodes;
+  host_.instance = view.instance;
   ctx.host = &host_;
 }
 
-int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random& random, std::vector<int>& selected) {
+// Only what changes between calls is passed; bind() set the rest. JIT code
+// gets it in registers (dsl::NativeEntry); the interpreter reads the context.
+int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random& random,
+                    solver::SelectionBuffer& selected) {
   if (view.instance != boundInstance_ || view.neighbours != boundNeighbours_) bind(view);
-  // A new stamp unselects everything; on wrap-around the stamps restart.
-  if (++stamp_ == 0) {
-    std::fill(stamps_.begin(), stamps_.end(), 0);
-    stamp_ = 1;
-  }
-  host_ = {&random, view.instance};
   RhContext& ctx = ctx_;
+  // A new stamp unselects everything; on wrap-around the stamps restart.
+  if (++ctx.stamp == 0) {
+    std::fill(stamps_.begin(), stamps_.end(), 0);
+    ctx.stamp = 1;
+  }
+  // select() takes distinct customers only, so the selection never outgrows numCustomers.
+  selected.reserve(view.numCustomers);
+  if (native_) {
+    const RhResult result = native_(&ctx, &view, omega, &random, selected.data());
+    selected.setSize(static_cast<int>(result.count));
+    status_ = static_cast<std::int32_t>(result.status);
+  } else {
+    status_ = interpret(view, omega, random, selected);
+  }
+  if (status_ != 0) lastFault_ = lastOutcome();
+  return status_;
+}
+
+std::int32_t DslRuin::interpret(const solver::SolutionView& view, int omega, solver::Random& random,
+                                solver::SelectionBuffer& selected) {
+  RhContext& ctx = ctx_;
+  host_.random = &random;
   ctx.succ = view.succ;
   ctx.pred = view.pred;
   ctx.routeOf = view.routeOf;
@@ -68,24 +88,21 @@ int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random&
   ctx.routeFirst = view.routeFirst;
   ctx.numRoutes = view.numRoutes;
   ctx.omega = omega;
-  ctx.stamp = stamp_;
+  ctx.selection = selected.data();
   ctx.count = 0;
   ctx.poolSize = 0;
   ctx.offersMade = 0;
   ctx.fuel = fuel_;
   ctx.status = 0;
-  ctx.site = -1;
   ctx.randomState = random.stateWords();
-
-  if (native_)
-    native_(&ctx);
-  else
-    code_->run(ctx);
-
-  selected.insert(selected.end(), ctx.selection, ctx.selection + ctx.count);
-  last_ = {static_cast<RuntimeStatus>(ctx.status), ctx.site, fuel_ - ctx.fuel};
-  if (ctx.status != 0) lastFault_ = last_;
+  code_->run(ctx);
+  selected.setSize(static_cast<int>(ctx.count));
   return ctx.status;
+}
+
+RunOutcome DslRuin::lastOutcome() const {
+  if (status_ == 0) return {RuntimeStatus::Ok, -1, fuel_ - ctx_.fuel};
+  return {static_cast<RuntimeStatus>(status_), ctx_.site, fuel_ - ctx_.fuel};
 }
 
 std::string DslRuin::describe(const RunOutcome& outcome) const {

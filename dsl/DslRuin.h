@@ -1,7 +1,8 @@
 #pragma once
 // A .rh heuristic as a solver ruin heuristic: fills the runtime context from
-// the solution view, runs the interpreter or the JIT code, hands the selection
-// back, and keeps an account of faults (status, source location, fuel).
+// the solution view, runs the interpreter or the JIT code, which write the
+// selection straight into the caller's buffer, and keeps an account of faults
+// (status, source location, fuel).
 
 #include "dsl/Executable.h"
 #include "dsl/Frontend.h"
@@ -34,15 +35,18 @@ class DslRuin : public solver::RuinHeuristic {
           std::vector<ParamValue> params, std::int64_t fuel, std::string label);
 
   std::string name() const override { return label_; }
-  int select(const solver::SolutionView& view, int omega, solver::Random& random, std::vector<int>& selected) override;
+  int select(const solver::SolutionView& view, int omega, solver::Random& random,
+             solver::SelectionBuffer& selected) override;
   std::string lastFault() const override;
 
-  const RunOutcome& lastOutcome() const { return last_; }
+  RunOutcome lastOutcome() const;
   // "file.rh:3:9: R1 loop budget exhausted ..." for an outcome.
   std::string describe(const RunOutcome& outcome) const;
 
  private:
   void bind(const solver::SolutionView& view);
+  std::int32_t interpret(const solver::SolutionView& view, int omega, solver::Random& random,
+                         solver::SelectionBuffer& selected);
 
   std::shared_ptr<const CheckedProgram> program_;
   std::unique_ptr<Executable> code_;
@@ -54,11 +58,9 @@ class DslRuin : public solver::RuinHeuristic {
   const solver::NeighbourLists* boundNeighbours_ = nullptr;
   RhContext ctx_{};
   RhHost host_{};
-  RunOutcome last_;
+  std::int32_t status_ = 0;  // of the last call
   RunOutcome lastFault_;
-  std::vector<std::uint32_t> stamps_;
-  std::uint32_t stamp_ = 0;
-  std::vector<std::int32_t> selection_;
+  std::vector<std::uint32_t> stamps_;  // the stamp is ctx_.stamp
   std::vector<RhOffer> pool_;
   std::vector<std::uint64_t> arrayStorage_;
 };

@@ -87,11 +87,18 @@ struct RhContext {
   // Array storage: numNodes 8-byte elements each (int64, double or 0/1).
   std::uint64_t* arrays[kRuntimeMaxArrays];
 
-  std::int64_t fuel;    // fuel left (dsl/FuelCost.h)
-  std::int32_t status;  // RuntimeStatus
-  std::int32_t site;    // Program::sites index of the fault
+  std::int64_t fuelBudget;  // fuel per call, where JIT code starts (set once)
+  std::int64_t fuel;        // fuel left (dsl/FuelCost.h)
+  std::int32_t status;      // RuntimeStatus
+  std::int32_t site;        // Program::sites index of the fault
   RhHost* host;
   std::uint64_t* randomState;  // the host stream's xoshiro256** words, drawn inline by JIT code
+};
+
+// What JIT code returns, in two registers: the selection's size and the status.
+struct RhResult {
+  std::int64_t count;
+  std::int64_t status;
 };
 
 std::int64_t ails_rh_random_below(RhContext* ctx, std::int64_t bound);

@@ -20,7 +20,7 @@ ProbeResult ProbeSet::run(const std::shared_ptr<const dsl::CheckedProgram>& prog
   ContentHash hash;  // over every selection, in order
   std::vector<dsl::ParamValue> params = loader::bindParameters(program->program, {}, program->file.name());
   dsl::DslRuin ruin(program, loader::makeExecutable(program, backend), params, fuel, program->program.name);
-  std::vector<int> selected;
+  solver::SelectionBuffer selected;
   for (const auto& state : states_) {
     const solver::SolutionView view = state->view();
     for (int omega : {5, 15, 30, 60}) {
@@ -34,7 +34,7 @@ ProbeResult ProbeSet::run(const std::shared_ptr<const dsl::CheckedProgram>& prog
           result.fault = "selected " + std::to_string(selected.size()) + " of " + std::to_string(wanted) +
                          " customers at omega " + std::to_string(omega);
         // The solver keeps the first omega (RuinHost): what lies beyond is not behaviour.
-        if (static_cast<int>(selected.size()) > omega) selected.resize(static_cast<std::size_t>(omega));
+        if (static_cast<int>(selected.size()) > omega) selected.truncate(omega);
         hash.add(static_cast<std::uint64_t>(omega));
         for (int c : selected) hash.add(static_cast<std::uint64_t>(c));
       }

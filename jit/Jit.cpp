@@ -331,7 +331,23 @@ class JitHeuristic : public dsl::Executable {
  public:
   JitHeuristic(std::shared_ptr<const dsl::CheckedProgram> program, std::shared_ptr<CompiledCode> code)
       : program_(std::move(program)), code_(std::move(code)), entry_(code_->entry()) {}
-  void run(dsl::RhContext& ctx) override { entry_(&ctx); }
+  // The generic path: the per-call values from the context (DslRuin passes them directly).
+  void run(dsl::RhContext& ctx) override {
+    const solver::SolutionView view{ctx.host->instance,
+                                    nullptr,
+                                    ctx.pred,
+                                    ctx.succ,
+                                    ctx.routeOf,
+                                    ctx.routeLoad,
+                                    ctx.routeSize,
+                                    ctx.routeFirst,
+                                    static_cast<int>(ctx.numRoutes),
+                                    static_cast<int>(ctx.numCustomers)};
+    ctx.fuelBudget = ctx.fuel;
+    const dsl::RhResult result = entry_(&ctx, &view, ctx.omega, ctx.host->random, ctx.selection);
+    ctx.count = result.count;
+    ctx.status = static_cast<std::int32_t>(result.status);
+  }
   dsl::NativeEntry nativeEntry() const override { return entry_; }
 
  private:

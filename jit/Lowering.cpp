@@ -2,6 +2,7 @@
 
 #include "dsl/Builtins.h"
 #include "dsl/Runtime.h"
+#include "solver/RuinHeuristic.h"
 
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/Intrinsics.h>
@@ -23,6 +24,10 @@ using dsl::TokenKind;
 using dsl::Type;
 
 static_assert(std::is_standard_layout_v<RhContext>, "generated code reads RhContext through offsetof");
+static_assert(std::is_standard_layout_v<solver::SolutionView>, "generated code reads SolutionView through offsetof");
+// The entry's random argument is the stream's state words themselves.
+static_assert(std::is_standard_layout_v<solver::Random> && sizeof(solver::Random) == 4 * sizeof(std::uint64_t),
+              "JIT code draws from solver::Random's four state words");
 
 class Lowering {
  public:
@@ -39,11 +44,19 @@ class Lowering {
     i64_ = b_.getInt64Ty();
     f64_ = b_.getDoubleTy();
     ptr_ = b_.getPtrTy();
-    auto* type = llvm::FunctionType::get(b_.getVoidTy(), {ptr_}, false);
+    // dsl::NativeEntry: {count, status} (ctx, view, omega, random, selection).
+    result_ = llvm::StructType::get(context, {i64_, i64_});
+    auto* type = llvm::FunctionType::get(result_, {ptr_, ptr_, i64_, ptr_, ptr_}, false);
     function_ = llvm::Function::Create(type, llvm::Function::ExternalLinkage, functionName, *module_);
     function_->addFnAttr(llvm::Attribute::NoUnwind);
     function_->addParamAttr(0, llvm::Attribute::NoAlias);
+    function_->addParamAttr(1, llvm::Attribute::NoAlias);
+    function_->addParamAttr(1, llvm::Attribute::ReadOnly);
     ctx_ = function_->getArg(0);
+    view_ = function_->getArg(1);
+    omega_ = function_->getArg(2);
+    randomState_ = function_->getArg(3);
+    selection_ = function_->getArg(4);
   }
 
   std::unique_ptr<llvm::Module> run() {
@@ -54,11 +67,13 @@ class Lowering {
     for (std::size_t s = 0; s < program_.slotTypes.size(); ++s)
       slots_.push_back(b_.CreateAlloca(storageType(program_.slotTypes[s]), nullptr, llvm::Twine("v") + llvm::Twine(s)));
     fuel_ = b_.CreateAlloca(i64_, nullptr, "fuel");
-    b_.CreateStore(field(i64_, offsetof(RhContext, fuel)), fuel_);
+    b_.CreateStore(field(i64_, offsetof(RhContext, fuelBudget)), fuel_);
     // The count lives in a register; ctx->count is written where the runtime
-    // reads it (select_best) and at the exit.
+    // reads it (select_best). It and the status are returned.
     count_ = b_.CreateAlloca(i64_, nullptr, "count");
-    b_.CreateStore(field(i64_, offsetof(RhContext, count)), count_);
+    b_.CreateStore(b_.getInt64(0), count_);
+    status_ = b_.CreateAlloca(i64_, nullptr, "status");
+    b_.CreateStore(b_.getInt64(0), status_);
     // Inline draws keep the stream's state in locals, which O2 promotes to
     // registers: in memory, every store the program makes might alias it, and
     // the optimiser's time grows with the square of the draws.
@@ -75,9 +90,10 @@ class Lowering {
 
     b_.SetInsertPoint(exit_);
     b_.CreateStore(b_.CreateLoad(i64_, fuel_), fieldAddress(offsetof(RhContext, fuel)));
-    b_.CreateStore(b_.CreateLoad(i64_, count_), fieldAddress(offsetof(RhContext, count)));
     storeRandomState();
-    b_.CreateRetVoid();
+    llvm::Value* result = b_.CreateInsertValue(llvm::UndefValue::get(result_), b_.CreateLoad(i64_, count_), 0);
+    b_.CreateRet(b_.CreateInsertValue(result, b_.CreateLoad(i64_, status_), 1));
+    setUpWhatTheRuntimeReads();
 
     std::string problems;
     llvm::raw_string_ostream out(problems);
@@ -90,30 +106,33 @@ class Lowering {
   llvm::Value* fieldAddress(std::size_t offset) { return b_.CreateConstGEP1_64(i8_, ctx_, offset); }
   llvm::Value* field(llvm::Type* type, std::size_t offset) { return b_.CreateLoad(type, fieldAddress(offset)); }
 
-  // The fields generated code never writes are read once, in the entry block.
+  llvm::Value* viewField(llvm::Type* type, std::size_t offset) {
+    return b_.CreateLoad(type, b_.CreateConstGEP1_64(i8_, view_, offset));
+  }
+
+  // The fields generated code never writes are read once, in the entry block:
+  // the solution's from the view, the instance's from the context.
   void loadContext() {
+    using solver::SolutionView;
     dist_ = field(ptr_, offsetof(RhContext, dist));
     neighbours_ = field(ptr_, offsetof(RhContext, neighbours));
-    succ_ = field(ptr_, offsetof(RhContext, succ));
-    pred_ = field(ptr_, offsetof(RhContext, pred));
-    routeOf_ = field(ptr_, offsetof(RhContext, routeOf));
-    routeLoad_ = field(ptr_, offsetof(RhContext, routeLoad));
-    routeSize_ = field(ptr_, offsetof(RhContext, routeSize));
-    routeFirst_ = field(ptr_, offsetof(RhContext, routeFirst));
+    succ_ = viewField(ptr_, offsetof(SolutionView, succ));
+    pred_ = viewField(ptr_, offsetof(SolutionView, pred));
+    routeOf_ = viewField(ptr_, offsetof(SolutionView, routeOf));
+    routeLoad_ = viewField(ptr_, offsetof(SolutionView, routeLoad));
+    routeSize_ = viewField(ptr_, offsetof(SolutionView, routeSize));
+    routeFirst_ = viewField(ptr_, offsetof(SolutionView, routeFirst));
     demand_ = field(ptr_, offsetof(RhContext, demand));
     xs_ = field(ptr_, offsetof(RhContext, xs));
     ys_ = field(ptr_, offsetof(RhContext, ys));
     numNodes_ = field(i64_, offsetof(RhContext, numNodes));
     numCustomers_ = field(i64_, offsetof(RhContext, numCustomers));
-    numRoutes_ = field(i64_, offsetof(RhContext, numRoutes));
+    numRoutes_ = b_.CreateSExt(viewField(i32_, offsetof(SolutionView, numRoutes)), i64_);
     k_ = field(i64_, offsetof(RhContext, k));
     capacity_ = field(f64_, offsetof(RhContext, capacity));
-    omega_ = field(i64_, offsetof(RhContext, omega));
     params_ = field(ptr_, offsetof(RhContext, params));
     stamps_ = field(ptr_, offsetof(RhContext, selectedStamp));
     stamp_ = field(i32_, offsetof(RhContext, stamp));
-    selection_ = field(ptr_, offsetof(RhContext, selection));
-    randomState_ = field(ptr_, offsetof(RhContext, randomState));
     for (int a = 0; a < program_.numArrays; ++a)
       arrays_.push_back(field(ptr_, offsetof(RhContext, arrays) + a * sizeof(void*)));
   }
@@ -139,16 +158,46 @@ class Lowering {
     if (status == RuntimeStatus::FuelExhausted) b_.CreateStore(b_.getInt64(0), fuel_);
     b_.CreateStore(b_.getInt32(static_cast<std::int32_t>(status)), fieldAddress(offsetof(RhContext, status)));
     b_.CreateStore(b_.getInt32(site), fieldAddress(offsetof(RhContext, site)));
+    b_.CreateStore(b_.getInt64(static_cast<std::int64_t>(status)), status_);
     b_.CreateBr(exit_);
     b_.SetInsertPoint(ok);
   }
 
   // After a runtime call that may fault: leave if it did (it set status and site).
   void leaveIfFaulted() {
+    runtimeReads_.status = true;
     llvm::Value* status = field(i32_, offsetof(RhContext, status));
     llvm::BasicBlock* ok = newBlock("ok");
-    b_.CreateCondBr(b_.CreateICmpNE(status, b_.getInt32(0)), exit_, ok);
+    llvm::BasicBlock* bad = newBlock("fault");
+    b_.CreateCondBr(b_.CreateICmpNE(status, b_.getInt32(0)), bad, ok);
+    b_.SetInsertPoint(bad);
+    b_.CreateStore(b_.CreateSExt(status, i64_), status_);
+    b_.CreateBr(exit_);
     b_.SetInsertPoint(ok);
+  }
+
+  // The context fields runtime functions read that change per call, set at
+  // entry only in programs that call such functions: a call of any other
+  // program stores nothing but the stamp. A runtime call that needs one of
+  // them sets its flag.
+  struct RuntimeReads {
+    bool status = false;     // ctx->status is 0 until a runtime call faults (leaveIfFaulted)
+    bool random = false;     // ctx->host->random is the entry's stream (runtime draws)
+    bool selection = false;  // ctx->selection is the entry's buffer (select_best)
+    bool pool = false;       // the candidate pool starts empty (offer, select_best)
+  };
+  void setUpWhatTheRuntimeReads() {
+    b_.SetInsertPoint(entry_, entry_->getFirstInsertionPt());
+    if (runtimeReads_.status) b_.CreateStore(b_.getInt32(0), fieldAddress(offsetof(RhContext, status)));
+    if (runtimeReads_.random) {
+      llvm::Value* host = field(ptr_, offsetof(RhContext, host));
+      b_.CreateStore(randomState_, b_.CreateConstGEP1_64(i8_, host, offsetof(dsl::RhHost, random)));
+    }
+    if (runtimeReads_.selection) b_.CreateStore(selection_, fieldAddress(offsetof(RhContext, selection)));
+    if (runtimeReads_.pool) {
+      b_.CreateStore(b_.getInt64(0), fieldAddress(offsetof(RhContext, poolSize)));
+      b_.CreateStore(b_.getInt64(0), fieldAddress(offsetof(RhContext, offersMade)));
+    }
   }
 
   // The back-edge charge of `loop`: the cost of one iteration (dsl/FuelCost.h).
@@ -554,8 +603,10 @@ class Lowering {
 
   // Uniform in [0, bound): solver::Random::below's multiply-shift.
   llvm::Value* randomBelow(llvm::Value* bound) {
-    if (style_ == LoweringStyle::Compact)
+    if (style_ == LoweringStyle::Compact) {
+      runtimeReads_.random = true;
       return b_.CreateCall(runtime("ails_rh_random_below", i64_, {ptr_, i64_}), {ctx_, bound});
+    }
     llvm::Type* i128 = b_.getInt128Ty();
     llvm::Value* product = b_.CreateMul(b_.CreateZExt(randomNext(), i128), b_.CreateZExt(bound, i128));
     return b_.CreateTrunc(b_.CreateLShr(product, 64), i64_);
@@ -598,6 +649,7 @@ class Lowering {
       case BuiltinId::NumNeighbours: return k_;
       case BuiltinId::RandomCustomer: return b_.CreateAdd(b_.getInt64(1), randomBelow(numCustomers_));
       case BuiltinId::RandomInt: {
+        runtimeReads_.random = true;
         storeRandomState();
         llvm::Value* v = b_.CreateCall(runtime("ails_rh_random_int", i64_, {ptr_, i64_, i64_, i32_}),
                                        {ctx_, a[0], a[1], b_.getInt32(e.site)});
@@ -606,8 +658,10 @@ class Lowering {
         return v;
       }
       case BuiltinId::RandomFloat:
-        if (style_ == LoweringStyle::Compact)
+        if (style_ == LoweringStyle::Compact) {
+          runtimeReads_.random = true;
           return b_.CreateCall(runtime("ails_rh_random_float", f64_, {ptr_}), {ctx_});
+        }
         // solver::Random::uniform: the top 53 bits times 2^-53.
         return b_.CreateFMul(b_.CreateUIToFP(b_.CreateLShr(randomNext(), 11), f64_),
                              llvm::ConstantFP::get(f64_, 0x1.0p-53));
@@ -616,11 +670,13 @@ class Lowering {
       case BuiltinId::Selected: return b_.CreateICmpEQ(b_.CreateLoad(i32_, b_.CreateGEP(i32_, stamps_, a[0])), stamp_);
       case BuiltinId::Count: return b_.CreateLoad(i64_, count_);
       case BuiltinId::Offer:
+        runtimeReads_.pool = true;
         b_.CreateCall(runtime("ails_rh_offer", b_.getVoidTy(), {ptr_, i64_, f64_, i32_}),
                       {ctx_, a[0], a[1], b_.getInt32(e.site)});
         leaveIfFaulted();
         return nullptr;
       case BuiltinId::SelectBest: {
+        runtimeReads_.pool = runtimeReads_.selection = true;
         llvm::Value* countAddress = fieldAddress(offsetof(RhContext, count));
         b_.CreateStore(b_.CreateLoad(i64_, count_), countAddress);
         llvm::Value* taken = b_.CreateCall(runtime("ails_rh_select_best", i64_, {ptr_, i64_}), {ctx_, a[0]});
@@ -674,6 +730,10 @@ class Lowering {
   std::vector<llvm::AllocaInst*> slots_;
   llvm::AllocaInst* fuel_ = nullptr;
   llvm::AllocaInst* count_ = nullptr;
+  llvm::AllocaInst* status_ = nullptr;
+  llvm::StructType* result_;
+  llvm::Value* view_;
+  RuntimeReads runtimeReads_;
   std::vector<LoopTargets> loops_;
   llvm::Value *dist_, *neighbours_, *succ_, *pred_, *routeOf_, *routeLoad_, *routeSize_, *routeFirst_, *demand_;
   llvm::Value *xs_, *ys_, *numNodes_, *numCustomers_, *numRoutes_, *k_, *capacity_, *omega_, *params_;

@@ -1,6 +1,7 @@
 #pragma once
-// Lowers a checked .rh program to LLVM IR: one function
-// `void NAME(RhContext*)` whose every runtime check (fuel on back edges,
+// Lowers a checked .rh program to LLVM IR: one function of the type
+// dsl::NativeEntry (the per-call values in registers, the selection written
+// into the caller's buffer, {count, status} returned) whose every runtime check (fuel on back edges,
 // array bounds, conversions, depot queries) is explicit, and whose hot
 // queries (distance, neighbour lists, next/prev, demand, selection flags)
 // are loads from the solver's flat arrays. Semantics are the interpreter's

@@ -7,7 +7,7 @@ namespace ails::solver {
 namespace {
 
 // Appends the centre's nearest customers until `selected` holds omega.
-void takeNearest(const SolutionView& view, int centre, int omega, std::vector<int>& selected) {
+void takeNearest(const SolutionView& view, int centre, int omega, SelectionBuffer& selected) {
   const int* ring = view.neighbours->of(centre);
   const int k = view.neighbours->k();
   for (int i = 0; i < k && static_cast<int>(selected.size()) < omega; ++i) selected.push_back(ring[i]);
@@ -18,7 +18,7 @@ void takeNearest(const SolutionView& view, int centre, int omega, std::vector<in
 // or (unless `jumpOverTaken`) at a taken customer, where a string that took
 // nothing is its start alone.
 void takeStrings(const SolutionView& view, int omega, bool jumpOverTaken, Random& random, std::vector<char>& taken,
-                 std::vector<int>& selected) {
+                 SelectionBuffer& selected) {
   taken.assign(view.numCustomers + 1, 0);
   omega = std::min(omega, view.numCustomers);
   while (static_cast<int>(selected.size()) < omega) {
@@ -46,24 +46,24 @@ void takeStrings(const SolutionView& view, int omega, bool jumpOverTaken, Random
 
 }  // namespace
 
-int ConcentricRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
+int ConcentricRuin::select(const SolutionView& view, int omega, Random& random, SelectionBuffer& selected) {
   const int centre = 1 + random.below(view.numCustomers);
   selected.push_back(centre);
   takeNearest(view, centre, omega, selected);
   return 0;
 }
 
-int SequentialRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
+int SequentialRuin::select(const SolutionView& view, int omega, Random& random, SelectionBuffer& selected) {
   takeStrings(view, omega, /*jumpOverTaken=*/false, random, taken_, selected);
   return 0;
 }
 
-int CentredConcentricRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
+int CentredConcentricRuin::select(const SolutionView& view, int omega, Random& random, SelectionBuffer& selected) {
   takeNearest(view, 1 + random.below(view.numCustomers), omega, selected);
   return 0;
 }
 
-int JumpingSequentialRuin::select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) {
+int JumpingSequentialRuin::select(const SolutionView& view, int omega, Random& random, SelectionBuffer& selected) {
   takeStrings(view, omega, /*jumpOverTaken=*/true, random, taken_, selected);
   return 0;
 }

@@ -11,7 +11,7 @@ namespace ails::solver {
 class ConcentricRuin : public RuinHeuristic {
  public:
   std::string name() const override { return "concentric"; }
-  int select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) override;
+  int select(const SolutionView& view, int omega, Random& random, SelectionBuffer& selected) override;
 };
 
 // Strings of consecutive customers along routes, each starting after a random
@@ -19,7 +19,7 @@ class ConcentricRuin : public RuinHeuristic {
 class SequentialRuin : public RuinHeuristic {
  public:
   std::string name() const override { return "sequential"; }
-  int select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) override;
+  int select(const SolutionView& view, int omega, Random& random, SelectionBuffer& selected) override;
 
  private:
   std::vector<char> taken_;
@@ -30,7 +30,7 @@ class SequentialRuin : public RuinHeuristic {
 class CentredConcentricRuin : public RuinHeuristic {
  public:
   std::string name() const override { return "concentric-ails2"; }
-  int select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) override;
+  int select(const SolutionView& view, int omega, Random& random, SelectionBuffer& selected) override;
 };
 
 // AILS-II's sequential exactly: a string jumps over customers already taken
@@ -39,7 +39,7 @@ class CentredConcentricRuin : public RuinHeuristic {
 class JumpingSequentialRuin : public RuinHeuristic {
  public:
   std::string name() const override { return "sequential-ails2"; }
-  int select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) override;
+  int select(const SolutionView& view, int omega, Random& random, SelectionBuffer& selected) override;
 
  private:
   std::vector<char> taken_;

@@ -6,6 +6,7 @@
 #include "solver/Instance.h"
 #include "solver/NeighbourLists.h"
 #include "solver/Random.h"
+#include "solver/SelectionBuffer.h"
 
 #include <string>
 #include <vector>
@@ -32,10 +33,11 @@ class RuinHeuristic {
  public:
   virtual ~RuinHeuristic() = default;
   virtual std::string name() const = 0;
-  // Appends up to omega distinct customers to `selected` (which arrives empty).
+  // Writes up to omega distinct customers into `selected`, which arrives
+  // empty with room for the view's numCustomers (the caller reserves it once).
   // Returns 0, or a non-zero fault status when the heuristic failed part way
   // (what it selected before the fault stands).
-  virtual int select(const SolutionView& view, int omega, Random& random, std::vector<int>& selected) = 0;
+  virtual int select(const SolutionView& view, int omega, Random& random, SelectionBuffer& selected) = 0;
   // What the last fault was and where, for reports; empty when there was none.
   virtual std::string lastFault() const { return {}; }
 };

@@ -20,6 +20,7 @@ const std::vector<int>& RuinHost::select(RuinHeuristic& heuristic, const Working
   omega = std::clamp(omega, 1, n);
   const SolutionView view = makeSolutionView(solution, *neighbours_);
   raw_.clear();
+  raw_.reserve(n);
   if (heuristic.select(view, omega, random, raw_) != 0) ++stats.faultedCalls;
   ++stats.calls;
 

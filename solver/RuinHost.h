@@ -30,7 +30,8 @@ class RuinHost {
 
  private:
   const NeighbourLists* neighbours_;
-  std::vector<int> raw_, selection_;
+  SelectionBuffer raw_;
+  std::vector<int> selection_;
   std::vector<long long> chosen_;  // the call that chose each customer
   long long call_ = 0;
 };

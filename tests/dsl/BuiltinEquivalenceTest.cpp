@@ -27,11 +27,11 @@ void expectSameAsBuiltin(const std::string& name, loader::Backend backend) {
     for (const int omega : {1, 2, 7, 15, 30, 60, n}) {
       for (std::uint64_t seed = 1; seed <= 15; ++seed) {
         solver::Random random(seed);
-        std::vector<int> expected;
+        solver::SelectionBuffer expected;
         builtin->select(state.view(), omega, random, expected);
         const RunRecord got = runOn(program, backend, state, omega, seed, kDefaultFuel);
         ASSERT_EQ(got.status, RuntimeStatus::Ok);
-        ASSERT_EQ(got.selection, expected) << name << " omega " << omega << " seed " << seed;
+        ASSERT_EQ(got.selection, expected.toVector()) << name << " omega " << omega << " seed " << seed;
         ASSERT_EQ(got.randomAfter, random.next()) << "the random streams diverged";
         ++compared;
       }

@@ -30,10 +30,10 @@ RunRecord runOn(const std::shared_ptr<const dsl::CheckedProgram>& program, loade
   if (params.empty()) params = loader::bindParameters(program->program, {}, "test");
   dsl::DslRuin ruin(program, loader::makeExecutable(program, backend), params, fuel, program->program.name);
   solver::Random random(seed);
-  std::vector<int> selected;
+  solver::SelectionBuffer selected;
   ruin.select(state.view(), omega, random, selected);
   const dsl::RunOutcome& outcome = ruin.lastOutcome();
-  return {outcome.status, outcome.site, outcome.fuelUsed, selected, random.next()};
+  return {outcome.status, outcome.site, outcome.fuelUsed, selected.toVector(), random.next()};
 }
 
 std::shared_ptr<const dsl::CheckedProgram> compileText(const std::string& text, std::string* errors,

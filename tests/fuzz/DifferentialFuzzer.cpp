@@ -100,11 +100,11 @@ std::vector<RunRecord> runCalls(const std::shared_ptr<const dsl::CheckedProgram>
   solver::Random random(plan.seed);
   std::vector<RunRecord> records;
   for (int call = 0; call < kCalls; ++call) {
-    std::vector<int> selected;
+    solver::SelectionBuffer selected;
     ruin.select(states()[plan.states[call]].view(), plan.omegas[call], random, selected);
     const dsl::RunOutcome& outcome = ruin.lastOutcome();
     solver::Random after = random;
-    records.push_back({outcome.status, outcome.site, outcome.fuelUsed, selected, after.next()});
+    records.push_back({outcome.status, outcome.site, outcome.fuelUsed, selected.toVector(), after.next()});
   }
   return records;
 }

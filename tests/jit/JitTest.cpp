@@ -63,7 +63,7 @@ TEST(JitTest, IdenticalHeuristicsShareCodeAndDroppedCodeIsFreed) {
 TEST(JitTest, OptimisedIrHasTheHotQueriesInline) {
   const auto program = loader::loadProgram(std::string(AILS_SOURCE_DIR) + "/heuristics/concentric.rh");
   const std::string ir = jit::optimisedIr(*program);
-  EXPECT_NE(ir.find("define void @heuristic.concentric"), std::string::npos);
+  EXPECT_NE(ir.find("define { i64, i64 } @heuristic.concentric("), std::string::npos);
   // The random draw, the neighbour walk and select() are loads and stores:
   // the whole heuristic calls nothing but LLVM intrinsics (rotates).
   std::istringstream lines(ir);
@@ -78,7 +78,7 @@ TEST(JitTest, AHeuristicNamedAfterARuntimeFunctionDoesNotCallItself) {
   const auto program = compileText("ruin exp() {\n    let x = exp(random_float())\n    select(customer(int(x)))\n}\n");
   ASSERT_TRUE(program);
   const std::string ir = jit::optimisedIr(*program);
-  const std::string definition = "define void @heuristic.exp(";
+  const std::string definition = "define { i64, i64 } @heuristic.exp(";
   const auto defined = ir.find(definition);
   ASSERT_NE(defined, std::string::npos) << ir;
   EXPECT_NE(ir.find("call double @ails_rh_exp("), std::string::npos) << ir;

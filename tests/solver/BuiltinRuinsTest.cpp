@@ -53,7 +53,7 @@ TEST(BuiltinRuins, CentredConcentricKeepsTheCentreAndTakesItsNearest) {
   Random twin = f.random;
   const auto selection = host.select(concentric, f.solution, 12, f.random, stats);
   expectValidSelection(selection, 12);
-  std::vector<int> withCentre;
+  SelectionBuffer withCentre;
   removingCentre.select(makeSolutionView(f.solution, f.neighbours), 12, twin, withCentre);
   const int centre = withCentre[0];  // the same draw: both pick the same centre
   for (int i = 0; i < 12; ++i) EXPECT_EQ(selection[i], f.neighbours.of(centre)[i]);
@@ -91,10 +91,11 @@ TEST(BuiltinRuins, JumpingSequentialIsAilsTwosRemovalWalk) {
   for (int omega : {1, 5, 30, 60, 100}) {
     for (std::uint64_t seed = 1; seed <= 20; ++seed) {
       Random random(seed), twin(seed);
-      std::vector<int> selection;
+      SelectionBuffer selection;
       sequential.select(makeSolutionView(f.solution, f.neighbours), omega, random, selection);
-      EXPECT_EQ(selection, sequentialByRemoval(f.solution, omega, twin)) << "omega " << omega << " seed " << seed;
-      expectValidSelection(selection, omega);
+      EXPECT_EQ(selection.toVector(), sequentialByRemoval(f.solution, omega, twin))
+          << "omega " << omega << " seed " << seed;
+      expectValidSelection(selection.toVector(), omega);
     }
   }
 }
@@ -104,7 +105,7 @@ TEST(BuiltinRuins, JumpingSequentialIsAilsTwosRemovalWalk) {
 TEST(BuiltinRuins, JumpingSequentialEmptiesARouteWhenOmegaAllows) {
   GreedyX101 f;
   JumpingSequentialRuin sequential;
-  std::vector<int> selection;
+  SelectionBuffer selection;
   sequential.select(makeSolutionView(f.solution, f.neighbours), f.instance.numCustomers(), f.random, selection);
   const int route = f.solution.routeOf(selection[0]);
   const int length = f.solution.routeSize(route);

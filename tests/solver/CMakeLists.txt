@@ -13,6 +13,7 @@ add_executable(solver_tests
   NeighbourListsTest.cpp
   RecreateTest.cpp
   RuinHostTest.cpp
+  SelectionBufferTest.cpp
   SolutionCheckerTest.cpp
   SolutionIoTest.cpp
   WorkingSolutionTest.cpp

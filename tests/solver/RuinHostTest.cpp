@@ -13,8 +13,8 @@ class ScriptedRuin : public RuinHeuristic {
  public:
   explicit ScriptedRuin(std::vector<int> output) : output_(std::move(output)) {}
   std::string name() const override { return "scripted"; }
-  int select(const SolutionView&, int, Random&, std::vector<int>& selected) override {
-    selected.insert(selected.end(), output_.begin(), output_.end());
+  int select(const SolutionView&, int, Random&, SelectionBuffer& selected) override {
+    for (int c : output_) selected.push_back(c);
     return 0;
   }
 
