@@ -1,5 +1,7 @@
-// JIT compile time per heuristic (lowering, O2, code generation, linking) and
-// memory after compiling and dropping many distinct heuristics.
+// JIT compile time per heuristic (lowering, optimisation, code generation,
+// linking), the throughput of distinct compiles on 1 and 2 threads, and
+// memory after compiling and dropping many distinct heuristics. Cold: the
+// persistent cache is off unless AILS_JIT_CACHE says otherwise.
 //
 //   ./build/bin/jit_compile_benchmark [ROUNDS]   (default 1000 heuristics)
 
@@ -9,9 +11,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -52,12 +56,30 @@ double millisecondsToCompile(const std::string& text) {
   return std::chrono::duration<double, std::milli>(end - start).count();
 }
 
+// Wall time for `threads` threads to compile `perThread` distinct programs each.
+double secondsToCompileInParallel(int threads, int perThread, int firstVariant, const std::vector<std::string>& names) {
+  std::vector<std::string> sources;
+  for (int i = 0; i < threads * perThread; ++i)
+    sources.push_back(variant(source(names[i % names.size()]), firstVariant + i));
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::thread> workers;
+  for (int t = 0; t < threads; ++t)
+    workers.emplace_back([&, t] {
+      for (int i = t; i < static_cast<int>(sources.size()); i += threads)
+        if (!jit::compileWithJit(compileFront(sources[i]), std::chrono::minutes(1))->nativeEntry())
+          throw std::runtime_error("no native code");
+    });
+  for (auto& worker : workers) worker.join();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::stoi(argv[1]) : 1000;
   const std::vector<std::string> names = {"concentric", "sequential", "en", "ddd", "pfd"};
-  std::printf("JIT compile time, O2 (lowering + optimisation + code generation + link), 25 compiles each\n\n");
+  if (!std::getenv("AILS_JIT_CACHE")) setenv("AILS_JIT_CACHE", "off", 1);
+  std::printf("JIT compile time (lowering + optimisation + code generation + link), 25 compiles each\n\n");
   std::printf("| heuristic | median ms | min ms | max ms |\n|---|---|---|---|\n");
   millisecondsToCompile(source("concentric"));  // start the engine outside the measurement
   for (const auto& name : names) {
@@ -65,6 +87,14 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 25; ++i) times.push_back(millisecondsToCompile(variant(source(name), i)));
     std::sort(times.begin(), times.end());
     std::printf("| %s | %.2f | %.2f | %.2f |\n", name.c_str(), times[times.size() / 2], times.front(), times.back());
+  }
+
+  std::printf("\nParallel compile throughput: distinct programs (the five above, each its own constant)\n\n");
+  std::printf("| threads | compiles | wall s | compiles/s |\n|---|---|---|---|\n");
+  for (const int threads : {1, 2}) {
+    const int perThread = 40;
+    const double seconds = secondsToCompileInParallel(threads, perThread, 50000 + 1000 * threads, names);
+    std::printf("| %d | %d | %.2f | %.1f |\n", threads, threads * perThread, seconds, threads * perThread / seconds);
   }
 
   std::printf("\nMemory: %d distinct heuristics compiled and dropped one after another\n\n", rounds);

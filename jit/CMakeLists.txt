@@ -1,5 +1,6 @@
 add_library(ails_jit STATIC
   TieredOptimiser.cpp
+  CodeGenerator.cpp
   CompileTier.cpp
   Jit.cpp
   Lowering.cpp

@@ -1,18 +1,14 @@
 #include "jit/Jit.h"
 
 #include "dsl/Interpreter.h"
-#include "jit/Lowering.h"
-#include "jit/TieredOptimiser.h"
+#include "jit/CodeGenerator.h"
 
-#include <llvm/ExecutionEngine/Orc/CompileUtils.h>
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
 #include <llvm/ExecutionEngine/Orc/ThreadSafeModule.h>
 #include <llvm/IRReader/IRReader.h>
-#include <llvm/Passes/PassBuilder.h>
 #include <llvm/Support/SourceMgr.h>
 #include <llvm/Support/TargetSelect.h>
 #include <llvm/Support/raw_ostream.h>
-#include <llvm/Target/TargetMachine.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -66,33 +62,6 @@ llvm::orc::SymbolMap runtimeSymbols(llvm::orc::LLJIT& jit) {
   return map;
 }
 
-// Code generation by the tier the module was optimised for (CompileTier.h).
-class TieredCompiler : public llvm::orc::IRCompileLayer::IRCompiler {
- public:
-  TieredCompiler(std::unique_ptr<llvm::TargetMachine> optimising, std::unique_ptr<llvm::TargetMachine> fast)
-      : IRCompiler(llvm::orc::irManglingOptionsFromTargetOptions(optimising->Options)),
-        optimising_(std::move(optimising)),
-        fast_(std::move(fast)) {}
-
-  llvm::Expected<std::unique_ptr<llvm::MemoryBuffer>> operator()(llvm::Module& module) override {
-    llvm::TargetMachine& machine = markedTier(module) == CompileTier::Fast ? *fast_ : *optimising_;
-    return llvm::orc::SimpleCompiler(machine)(module);
-  }
-
- private:
-  std::unique_ptr<llvm::TargetMachine> optimising_;
-  std::unique_ptr<llvm::TargetMachine> fast_;
-};
-
-std::unique_ptr<llvm::TargetMachine> targetMachine(llvm::orc::JITTargetMachineBuilder builder,
-                                                   llvm::CodeGenOpt::Level level) {
-  builder.setCodeGenOptLevel(level);
-  auto machine = orThrow(builder.createTargetMachine(), "JIT: target machine");
-  // Without this, CodeGenOpt::None still selects instructions through the SelectionDAG.
-  if (level == llvm::CodeGenOpt::None) machine->setO0WantsFastISel(true);
-  return machine;
-}
-
 // A compile that may outlive the caller's wait (compileWithJit's deadline).
 struct PendingCompile {
   std::mutex mutex;
@@ -104,6 +73,10 @@ struct PendingCompile {
 
 class CompiledCode;
 
+// The process's JIT. Compiles run on their own threads and in parallel: code
+// generation has its own context and target machine per compile
+// (CodeGenerator), linking is ORC's, which is thread-safe; mutex_ guards only
+// the maps and the counters.
 class Engine {
  public:
   static Engine& instance() {
@@ -131,19 +104,13 @@ class Engine {
     std::lock_guard lock(mutex_);
     return stats_;
   }
-  void release(llvm::orc::ResourceTrackerSP tracker);
+  void release(llvm::orc::JITDylib& dylib);
 
   std::string optimisedIrText(const dsl::CheckedProgram& program) {
-    std::lock_guard lock(mutex_);
-    llvm::LLVMContext context;
-    // A dot cannot occur in a runtime symbol, so no heuristic's name (`exp`, say) can clash with one.
     const CompileTier tier = planCompile(program.program).tier;
-    auto module = lowerAndOptimise(program, "heuristic." + program.program.name, context, tier);
-    std::string text;
-    llvm::raw_string_ostream out(text);
+    std::string text = codeGenerator_->optimisedIr(program, tier);
     if (tier == CompileTier::Interpreted)
-      out << "; too large to compile within the time limit: this program runs in the interpreter\n";
-    module->print(out, nullptr);
+      text = "; too large to compile within the time limit: this program runs in the interpreter\n" + text;
     return text;
   }
 
@@ -154,7 +121,6 @@ class Engine {
     auto module = llvm::parseIR(llvm::MemoryBufferRef(irText, "sandbox-test"), parseError, *context);
     if (!module) return "IR does not parse: " + parseError.getMessage().str();
     module->setDataLayout(jit_->getDataLayout());
-    std::lock_guard lock(mutex_);
     llvm::orc::JITDylib& dylib = jit_->getMainJITDylib();
     auto tracker = dylib.createResourceTracker();
     std::string problem;
@@ -167,18 +133,7 @@ class Engine {
   }
 
  private:
-  // Under mutex_: the target machine is shared. A module of the interpreted tier is not optimised.
-  std::unique_ptr<llvm::Module> lowerAndOptimise(const dsl::CheckedProgram& program, const std::string& name,
-                                                 llvm::LLVMContext& context, CompileTier tier) {
-    auto module = lowerToIr(program, name, context,
-                            tier == CompileTier::Optimised ? LoweringStyle::Inline : LoweringStyle::Compact);
-    module->setDataLayout(jit_->getDataLayout());
-    module->setTargetTriple(jit_->getTargetTriple().str());
-    if (tier != CompileTier::Interpreted) optimiseForTier(*module, machine_.get(), tier);
-    return module;
-  }
-
-  // Under mutex_: lowers, optimises, links and caches one program.
+  // Lowers, optimises, generates and links one program, on the calling thread, without a lock.
   std::shared_ptr<CompiledCode> compile(const std::shared_ptr<const dsl::CheckedProgram>& program, CompileTier tier);
   void compileInBackground(std::shared_ptr<const dsl::CheckedProgram> program, CompileTier tier,
                            std::shared_ptr<PendingCompile> pending);
@@ -187,52 +142,47 @@ class Engine {
     llvm::InitializeNativeTarget();
     llvm::InitializeNativeTargetAsmPrinter();
     auto machineBuilder = orThrow(llvm::orc::JITTargetMachineBuilder::detectHost(), "JIT: host detection");
-    machineBuilder.setCodeGenOptLevel(llvm::CodeGenOpt::Default);
-    machine_ = targetMachine(machineBuilder, llvm::CodeGenOpt::Default);
-    jit_ = orThrow(
-        llvm::orc::LLJITBuilder()
-            .setJITTargetMachineBuilder(machineBuilder)
-            .setCompileFunctionCreator([](llvm::orc::JITTargetMachineBuilder builder)
-                                           -> llvm::Expected<std::unique_ptr<llvm::orc::IRCompileLayer::IRCompiler>> {
-              return std::make_unique<TieredCompiler>(targetMachine(builder, llvm::CodeGenOpt::Default),
-                                                      targetMachine(builder, llvm::CodeGenOpt::None));
-            })
-            .create(),
-        "JIT: LLJIT");
+    codeGenerator_ = std::make_unique<CodeGenerator>(machineBuilder);
+    jit_ = orThrow(llvm::orc::LLJITBuilder().setJITTargetMachineBuilder(machineBuilder).create(), "JIT: LLJIT");
     if (auto error = jit_->getMainJITDylib().define(llvm::orc::absoluteSymbols(runtimeSymbols(*jit_))))
       throw std::runtime_error("JIT: runtime symbols: " + describe(std::move(error)));
     // Link errors (a missing symbol, say) are reported to the session, not
     // returned; keep them for the message of the failing call.
-    jit_->getExecutionSession().setErrorReporter(
-        [this](llvm::Error error) { sessionErrors_ += describe(std::move(error)) + "; "; });
+    jit_->getExecutionSession().setErrorReporter([this](llvm::Error error) {
+      std::lock_guard lock(errorsMutex_);
+      sessionErrors_ += describe(std::move(error)) + "; ";
+    });
   }
 
-  // Under mutex_: the session errors since the last call.
-  std::string takeSessionErrors() { return std::exchange(sessionErrors_, {}); }
+  // The session errors since the last call.
+  std::string takeSessionErrors() {
+    std::lock_guard lock(errorsMutex_);
+    return std::exchange(sessionErrors_, {});
+  }
 
-  std::unique_ptr<llvm::TargetMachine> machine_;
+  std::unique_ptr<CodeGenerator> codeGenerator_;
   std::unique_ptr<llvm::orc::LLJIT> jit_;
-  std::mutex mutex_;
+  std::mutex errorsMutex_;
   std::string sessionErrors_;
+  std::mutex mutex_;  // the maps and counters below
   std::unordered_map<std::string, std::weak_ptr<CompiledCode>> cache_;
   std::unordered_map<std::string, std::shared_ptr<PendingCompile>> pending_;  // by canonical source
   int running_ = 0;                                                           // compile threads
   std::condition_variable compilesDone_;
-  long long counter_ = 0;
+  std::atomic<long long> counter_{0};
   JitCacheStats stats_;
 };
 
-// Machine code for one program; its memory goes back to LLVM when the last
-// heuristic using it is dropped.
+// Machine code for one program, in a JITDylib of its own; its memory goes back
+// to LLVM when the last heuristic using it is dropped.
 class CompiledCode {
  public:
-  CompiledCode(llvm::orc::ResourceTrackerSP tracker, dsl::NativeEntry entry)
-      : tracker_(std::move(tracker)), entry_(entry) {}
-  ~CompiledCode() { Engine::instance().release(std::move(tracker_)); }
+  CompiledCode(llvm::orc::JITDylib& dylib, dsl::NativeEntry entry) : dylib_(dylib), entry_(entry) {}
+  ~CompiledCode() { Engine::instance().release(dylib_); }
   dsl::NativeEntry entry() const { return entry_; }
 
  private:
-  llvm::orc::ResourceTrackerSP tracker_;
+  llvm::orc::JITDylib& dylib_;
   dsl::NativeEntry entry_;
 };
 
@@ -276,13 +226,14 @@ void Engine::compileInBackground(std::shared_ptr<const dsl::CheckedProgram> prog
                                  std::shared_ptr<PendingCompile> pending) {
   std::shared_ptr<CompiledCode> code;
   std::exception_ptr error;
+  try {
+    code = compile(program, tier);
+  } catch (...) {
+    error = std::current_exception();
+  }
   {
     std::lock_guard lock(mutex_);
-    try {
-      code = compile(program, tier);
-    } catch (...) {
-      error = std::current_exception();
-    }
+    if (code) cache_[program->canonical] = code;
     pending_.erase(program->canonical);
   }
   {
@@ -300,31 +251,36 @@ void Engine::compileInBackground(std::shared_ptr<const dsl::CheckedProgram> prog
 
 std::shared_ptr<CompiledCode> Engine::compile(const std::shared_ptr<const dsl::CheckedProgram>& program,
                                               CompileTier tier) {
-  const std::string name = "ails_rh_heuristic_" + std::to_string(counter_++);
-  auto context = std::make_unique<llvm::LLVMContext>();
-  context->setDiscardValueNames(true);  // names cost compile time and only `ails-dsl ir` shows them
-  auto module = lowerAndOptimise(*program, name, *context, tier);
-  llvm::orc::JITDylib& dylib = jit_->getMainJITDylib();
-  auto tracker = dylib.createResourceTracker();
-  if (auto error = jit_->addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context))))
-    throw std::runtime_error("JIT: adding module: " + describe(std::move(error)));
-  auto address = jit_->lookup(dylib, name);
+  auto object = codeGenerator_->objectFile(*program, tier);
+  // A JITDylib per program: every object defines the same entry symbol.
+  auto created = jit_->createJITDylib("heuristic." + std::to_string(counter_++));
+  if (!created) throw std::runtime_error("JIT: creating a JITDylib: " + describe(created.takeError()));
+  llvm::orc::JITDylib& dylib = *created;
+  dylib.addToLinkOrder(jit_->getMainJITDylib());  // the runtime symbols, nothing else
+  const auto drop = [&] {
+    if (auto error = jit_->getExecutionSession().removeJITDylib(dylib)) llvm::consumeError(std::move(error));
+  };
+  if (auto error = jit_->addObjectFile(dylib, std::move(object))) {
+    drop();
+    throw std::runtime_error("JIT: adding object: " + describe(std::move(error)));
+  }
+  auto address = jit_->lookup(dylib, kEntrySymbol);
   if (!address) {
     const std::string why = takeSessionErrors() + describe(address.takeError());
-    if (auto error = tracker->remove()) llvm::consumeError(std::move(error));
-    throw std::runtime_error("JIT: linking " + name + ": " + why);
+    drop();
+    throw std::runtime_error("JIT: linking " + program->program.name + ": " + why);
   }
-  auto code = std::make_shared<CompiledCode>(tracker, address->toPtr<dsl::NativeEntry>());
-  cache_[program->canonical] = code;
+  auto code = std::make_shared<CompiledCode>(dylib, address->toPtr<dsl::NativeEntry>());
+  std::lock_guard lock(mutex_);
   ++stats_.compilations;
   ++stats_.live;
   return code;
 }
 
-void Engine::release(llvm::orc::ResourceTrackerSP tracker) {
+void Engine::release(llvm::orc::JITDylib& dylib) {
+  if (auto error = jit_->getExecutionSession().removeJITDylib(dylib)) llvm::consumeError(std::move(error));
   std::lock_guard lock(mutex_);
   --stats_.live;
-  if (auto error = tracker->remove()) llvm::consumeError(std::move(error));
 }
 
 class JitHeuristic : public dsl::Executable {

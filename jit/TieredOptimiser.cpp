@@ -6,11 +6,6 @@
 #include <llvm/Transforms/Utils/Mem2Reg.h>
 
 namespace ails::jit {
-namespace {
-
-constexpr const char* kFastFlag = "ails.fast-codegen";
-
-}  // namespace
 
 void optimiseForTier(llvm::Module& module, llvm::TargetMachine* machine, CompileTier tier) {
   llvm::LoopAnalysisManager loops;
@@ -32,11 +27,10 @@ void optimiseForTier(llvm::Module& module, llvm::TargetMachine* machine, Compile
   llvm::ModulePassManager pipeline;
   pipeline.addPass(llvm::createModuleToFunctionPassAdaptor(std::move(promote)));
   pipeline.run(module, modules);
-  module.addModuleFlag(llvm::Module::Warning, kFastFlag, 1);
 }
 
-CompileTier markedTier(const llvm::Module& module) {
-  return module.getModuleFlag(kFastFlag) ? CompileTier::Fast : CompileTier::Optimised;
+llvm::CodeGenOpt::Level codeGenLevel(CompileTier tier) {
+  return tier == CompileTier::Fast ? llvm::CodeGenOpt::None : llvm::CodeGenOpt::Default;
 }
 
 }  // namespace ails::jit

@@ -1,6 +1,6 @@
 #pragma once
-// The LLVM side of the compile tiers (CompileTier.h): the tier's pass
-// pipeline, and the mark that tells code generation which target machine to use.
+// The LLVM side of the compile tiers (CompileTier.h): each tier's pass
+// pipeline and code generation level.
 
 #include "jit/CompileTier.h"
 
@@ -9,9 +9,9 @@
 
 namespace ails::jit {
 
-// Runs the pass pipeline of a compiled tier and marks the module for its code generator.
+// Runs the pass pipeline of a compiled tier.
 void optimiseForTier(llvm::Module& module, llvm::TargetMachine* machine, CompileTier tier);
-// The tier optimiseForTier marked the module with.
-CompileTier markedTier(const llvm::Module& module);
+// The code generation level of a compiled tier (None selects instructions with FastISel).
+llvm::CodeGenOpt::Level codeGenLevel(CompileTier tier);
 
 }  // namespace ails::jit
