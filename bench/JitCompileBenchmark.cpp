@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -77,17 +78,25 @@ double secondsToCompileInParallel(int threads, int perThread, int firstVariant, 
 
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::stoi(argv[1]) : 1000;
-  const std::vector<std::string> names = {"concentric", "sequential", "en", "ddd", "pfd"};
+  std::vector<std::string> names;  // every shipped heuristic
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(AILS_SOURCE_DIR) + "/heuristics"))
+    if (entry.path().extension() == ".rh") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
   if (!std::getenv("AILS_JIT_CACHE")) setenv("AILS_JIT_CACHE", "off", 1);
   std::printf("JIT compile time (lowering + optimisation + code generation + link), 25 compiles each\n\n");
   std::printf("| heuristic | median ms | min ms | max ms |\n|---|---|---|---|\n");
   millisecondsToCompile(source("concentric"));  // start the engine outside the measurement
+  std::vector<double> medians;
   for (const auto& name : names) {
     std::vector<double> times;
     for (int i = 0; i < 25; ++i) times.push_back(millisecondsToCompile(variant(source(name), i)));
     std::sort(times.begin(), times.end());
-    std::printf("| %s | %.2f | %.2f | %.2f |\n", name.c_str(), times[times.size() / 2], times.front(), times.back());
+    medians.push_back(times[times.size() / 2]);
+    std::printf("| %s | %.2f | %.2f | %.2f |\n", name.c_str(), medians.back(), times.front(), times.back());
   }
+  std::sort(medians.begin(), medians.end());
+  std::printf("\nMedian over the %zu heuristics: %.2f ms (passes: %s)\n", medians.size(), medians[medians.size() / 2],
+              jit::optimisedPipeline().c_str());
 
   std::printf("\nParallel compile throughput: distinct programs (the five above, each its own constant)\n\n");
   std::printf("| threads | compiles | wall s | compiles/s |\n|---|---|---|---|\n");

@@ -28,7 +28,7 @@ void measure(const dsl::Block& statements, int depth, CompilePlan& plan) {
 CompilePlan planCompile(const dsl::Program& program) {
   CompilePlan plan;
   measure(program.body, 0, plan);
-  if (plan.nodes <= kMaxOptimisedNodes && plan.loops <= kMaxOptimisedLoops && plan.loopDepth <= kMaxOptimisedLoopDepth)
+  if (plan.nodes <= kMaxOptimisedNodes && plan.loops <= kMaxOptimisedLoops)
     plan.tier = CompileTier::Optimised;
   else
     plan.tier = plan.nodes <= kMaxCompiledNodes ? CompileTier::Fast : CompileTier::Interpreted;
@@ -37,7 +37,7 @@ CompilePlan planCompile(const dsl::Program& program) {
 
 const char* tierName(CompileTier tier) {
   switch (tier) {
-    case CompileTier::Optimised: return "O2";
+    case CompileTier::Optimised: return "optimised";
     case CompileTier::Fast: return "fast";
     case CompileTier::Interpreted: return "interpreter";
   }

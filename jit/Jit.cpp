@@ -2,6 +2,7 @@
 
 #include "dsl/Interpreter.h"
 #include "jit/CodeGenerator.h"
+#include "jit/TieredOptimiser.h"
 
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
 #include <llvm/ExecutionEngine/Orc/ThreadSafeModule.h>
@@ -333,5 +334,7 @@ std::string linkInSandbox(const std::string& irText, const std::string& function
 }
 
 JitCacheStats jitCacheStats() { return Engine::instance().stats(); }
+
+std::string optimisedPipeline() { return optimisedPasses(); }
 
 }  // namespace ails::jit

@@ -36,6 +36,9 @@ std::string optimisedIr(const dsl::CheckedProgram& program);
 // (puts, abort, ...) cannot link.
 std::string linkInSandbox(const std::string& irText, const std::string& function);
 
+// The optimised tier's pass pipeline, as benchmarks report it (jit/TieredOptimiser.h).
+std::string optimisedPipeline();
+
 struct JitCacheStats {
   long long compilations = 0;    // distinct programs compiled
   long long hits = 0;            // requests served by already compiled code

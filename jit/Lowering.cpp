@@ -148,19 +148,33 @@ class Lowering {
   // ---- control flow helpers ----
   llvm::BasicBlock* newBlock(const char* name) { return llvm::BasicBlock::Create(context_, name, function_); }
 
-  // Branches to a fault exit recording (status, site) when `failing` holds;
+  // Branches to the fault exit recording (status, site) when `failing` holds;
   // running out of fuel also leaves the fuel at 0, as the interpreter does.
+  // All checks share one fault block, which takes status and site through
+  // phis: a block per check would cost code generation time for code that
+  // runs at most once per call.
   void check(llvm::Value* failing, RuntimeStatus status, int site) {
+    if (!faultBlock_) createFaultBlock();
     llvm::BasicBlock* ok = newBlock("ok");
-    llvm::BasicBlock* bad = newBlock("fault");
-    b_.CreateCondBr(failing, bad, ok);
-    b_.SetInsertPoint(bad);
-    if (status == RuntimeStatus::FuelExhausted) b_.CreateStore(b_.getInt64(0), fuel_);
-    b_.CreateStore(b_.getInt32(static_cast<std::int32_t>(status)), fieldAddress(offsetof(RhContext, status)));
-    b_.CreateStore(b_.getInt32(site), fieldAddress(offsetof(RhContext, site)));
-    b_.CreateStore(b_.getInt64(static_cast<std::int64_t>(status)), status_);
-    b_.CreateBr(exit_);
+    b_.CreateCondBr(failing, faultBlock_, ok);
+    faultStatus_->addIncoming(b_.getInt32(static_cast<std::int32_t>(status)), b_.GetInsertBlock());
+    faultSite_->addIncoming(b_.getInt32(site), b_.GetInsertBlock());
     b_.SetInsertPoint(ok);
+  }
+
+  void createFaultBlock() {
+    llvm::IRBuilderBase::InsertPointGuard keep(b_);
+    faultBlock_ = newBlock("fault");
+    b_.SetInsertPoint(faultBlock_);
+    faultStatus_ = b_.CreatePHI(i32_, 4, "fault.status");
+    faultSite_ = b_.CreatePHI(i32_, 4, "fault.site");
+    llvm::Value* outOfFuel =
+        b_.CreateICmpEQ(faultStatus_, b_.getInt32(static_cast<std::int32_t>(RuntimeStatus::FuelExhausted)));
+    b_.CreateStore(b_.CreateSelect(outOfFuel, b_.getInt64(0), b_.CreateLoad(i64_, fuel_)), fuel_);
+    b_.CreateStore(faultStatus_, fieldAddress(offsetof(RhContext, status)));
+    b_.CreateStore(faultSite_, fieldAddress(offsetof(RhContext, site)));
+    b_.CreateStore(b_.CreateSExt(faultStatus_, i64_), status_);
+    b_.CreateBr(exit_);
   }
 
   // After a runtime call that may fault: leave if it did (it set status and site).
@@ -731,6 +745,8 @@ class Lowering {
   llvm::AllocaInst* fuel_ = nullptr;
   llvm::AllocaInst* count_ = nullptr;
   llvm::AllocaInst* status_ = nullptr;
+  llvm::BasicBlock* faultBlock_ = nullptr;
+  llvm::PHINode *faultStatus_ = nullptr, *faultSite_ = nullptr;
   llvm::StructType* result_;
   llvm::Value* view_;
   RuntimeReads runtimeReads_;

@@ -32,15 +32,16 @@ TEST(CompileTierTest, TheTierFollowsTheProgramsSize) {
             jit::CompileTier::Fast);
   EXPECT_EQ(jit::planCompile(checked(repeated("b = select(random_customer())", 2000))->program).tier,
             jit::CompileTier::Interpreted);
-  const auto loops = jit::planCompile(checked(repeated("for i in range(0, 2) { b = true }", 20))->program);
-  EXPECT_EQ(loops.loops, 20);
-  EXPECT_EQ(loops.tier, jit::CompileTier::Fast) << "O2's time grows with the square of the loops";
+  const auto loops = jit::planCompile(checked(repeated("for i in range(0, 2) { b = true }", 70))->program);
+  EXPECT_EQ(loops.loops, 70);
+  EXPECT_LE(loops.nodes, jit::kMaxOptimisedNodes);
+  EXPECT_EQ(loops.tier, jit::CompileTier::Fast) << "beyond the loop bound";
   std::string nested = "ruin deep() {\n";
-  for (int d = 0; d < 8; ++d) nested += "for i" + std::to_string(d) + " in range(0, 2) {\n";
-  nested += std::string(8, '}') + "\n}\n";
+  for (int d = 0; d < 30; ++d) nested += "for i" + std::to_string(d) + " in range(0, 2) {\n";
+  nested += std::string(30, '}') + "\n}\n";
   const auto deep = jit::planCompile(checked(nested)->program);
-  EXPECT_EQ(deep.loopDepth, 8);
-  EXPECT_EQ(deep.tier, jit::CompileTier::Fast);
+  EXPECT_EQ(deep.loopDepth, 30);
+  EXPECT_EQ(deep.tier, jit::CompileTier::Optimised) << "nesting costs little without loop passes";
 }
 
 TEST(CompileTierTest, AProgramTooLargeToCompileRunsInTheInterpreterWithTheSameResults) {
