@@ -2,6 +2,7 @@
 
 #include "dsl/Interpreter.h"
 #include "jit/CodeGenerator.h"
+#include "jit/ObjectCache.h"
 #include "jit/TieredOptimiser.h"
 
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
@@ -134,8 +135,14 @@ class Engine {
   }
 
  private:
-  // Lowers, optimises, generates and links one program, on the calling thread, without a lock.
+  // Loads (from the persistent cache) or lowers, optimises and generates, and
+  // links one program, on the calling thread, without a lock.
   std::shared_ptr<CompiledCode> compile(const std::shared_ptr<const dsl::CheckedProgram>& program, CompileTier tier);
+  // Null when an object from the persistent cache does not link; throws for a fresh one.
+  std::shared_ptr<CompiledCode> link(const dsl::CheckedProgram& program, std::unique_ptr<llvm::MemoryBuffer> object,
+                                     bool fromDisk);
+  // Everything the object code depends on (ObjectCache.h).
+  std::string cacheKey(const dsl::CheckedProgram& program, CompileTier tier) const;
   void compileInBackground(std::shared_ptr<const dsl::CheckedProgram> program, CompileTier tier,
                            std::shared_ptr<PendingCompile> pending);
 
@@ -250,32 +257,49 @@ void Engine::compileInBackground(std::shared_ptr<const dsl::CheckedProgram> prog
   compilesDone_.notify_all();
 }
 
+std::string Engine::cacheKey(const dsl::CheckedProgram& program, CompileTier tier) const {
+  return std::string("ails jit cache 1\ngenerator ") + generatorHash() + "\ntarget " +
+         codeGenerator_->targetDescription() + "\ntier " + tierName(tier) + "\npasses " + optimisedPasses() +
+         "\nsource\n" + program.canonical;
+}
+
 std::shared_ptr<CompiledCode> Engine::compile(const std::shared_ptr<const dsl::CheckedProgram>& program,
                                               CompileTier tier) {
+  const std::string key = cacheKey(*program, tier);
+  if (auto cached = ObjectCache::load(key)) {
+    // An object that does not link (it cannot, short of a hash collision) is compiled afresh.
+    if (auto code = link(*program, std::move(cached), /*fromDisk=*/true)) return code;
+  }
   auto object = codeGenerator_->objectFile(*program, tier);
+  if (ObjectCache::store(key, std::string_view(object->getBufferStart(), object->getBufferSize()))) {
+    std::lock_guard lock(mutex_);
+    ++stats_.diskStores;
+  }
+  return link(*program, std::move(object), /*fromDisk=*/false);
+}
+
+std::shared_ptr<CompiledCode> Engine::link(const dsl::CheckedProgram& program,
+                                           std::unique_ptr<llvm::MemoryBuffer> object, bool fromDisk) {
   // A JITDylib per program: every object defines the same entry symbol.
   auto created = jit_->createJITDylib("heuristic." + std::to_string(counter_++));
   if (!created) throw std::runtime_error("JIT: creating a JITDylib: " + describe(created.takeError()));
   llvm::orc::JITDylib& dylib = *created;
   dylib.addToLinkOrder(jit_->getMainJITDylib());  // the runtime symbols, nothing else
-  const auto drop = [&] {
-    if (auto error = jit_->getExecutionSession().removeJITDylib(dylib)) llvm::consumeError(std::move(error));
-  };
+  std::string problem;
   if (auto error = jit_->addObjectFile(dylib, std::move(object))) {
-    drop();
-    throw std::runtime_error("JIT: adding object: " + describe(std::move(error)));
+    problem = "adding object: " + describe(std::move(error));
+  } else if (auto address = jit_->lookup(dylib, kEntrySymbol); !address) {
+    problem = "linking " + program.program.name + ": " + takeSessionErrors() + describe(address.takeError());
+  } else {
+    auto code = std::make_shared<CompiledCode>(dylib, address->toPtr<dsl::NativeEntry>());
+    std::lock_guard lock(mutex_);
+    ++(fromDisk ? stats_.diskHits : stats_.compilations);
+    ++stats_.live;
+    return code;
   }
-  auto address = jit_->lookup(dylib, kEntrySymbol);
-  if (!address) {
-    const std::string why = takeSessionErrors() + describe(address.takeError());
-    drop();
-    throw std::runtime_error("JIT: linking " + program->program.name + ": " + why);
-  }
-  auto code = std::make_shared<CompiledCode>(dylib, address->toPtr<dsl::NativeEntry>());
-  std::lock_guard lock(mutex_);
-  ++stats_.compilations;
-  ++stats_.live;
-  return code;
+  if (auto error = jit_->getExecutionSession().removeJITDylib(dylib)) llvm::consumeError(std::move(error));
+  if (fromDisk) return nullptr;
+  throw std::runtime_error("JIT: " + problem);
 }
 
 void Engine::release(llvm::orc::JITDylib& dylib) {

@@ -3,7 +3,8 @@
 // against an allow-list of runtime symbols (dsl/Runtime.h) given as absolute
 // symbols, never against the process. Each compiled heuristic lives under its
 // own resource tracker and is freed when the last user drops it; a cache keyed
-// by canonical source shares code between identical heuristics.
+// by canonical source shares code between identical heuristics, and a
+// persistent cache of object files (ObjectCache.h) between processes.
 
 #include "dsl/Executable.h"
 #include "dsl/Frontend.h"
@@ -45,6 +46,8 @@ struct JitCacheStats {
   long long live = 0;            // compiled programs currently in memory
   long long interpreted = 0;     // programs too large to compile, run by the interpreter
   long long deadlineMisses = 0;  // requests that got the interpreter because the compile was late
+  long long diskHits = 0;        // compilations served by the persistent cache (ObjectCache.h), not compiled
+  long long diskStores = 0;      // objects written to the persistent cache
 };
 JitCacheStats jitCacheStats();
 

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/TestEnvironment.cmake)
 
 # One folder per source folder; each builds one test executable.
 add_subdirectory(stats)

@@ -45,6 +45,30 @@ if(NOT sel_interp OR (HAVE_JIT AND NOT sel_jit STREQUAL sel_interp))
   message(FATAL_ERROR "jit and interp runs differ or are empty:\n${out_jit}\n${out_interp}")
 endif()
 
+# The persistent compile cache across processes: the first run stores the
+# object, the second loads it, and both select alike.
+if(HAVE_JIT)
+  set(cache ${WORK}/jit-cache)
+  file(REMOVE_RECURSE ${cache})
+  foreach(run first second)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env AILS_JIT_CACHE=${cache}
+                            ${DSL} run ${SRC}/heuristics/pfd.rh --instance ${INSTANCE} --omega 12 --seed 5
+                            --backend jit --param luck=0.5
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    expect_rc(${rc} 0 "${run} run with a cache (${err})")
+    string(REGEX MATCH "selection \\(12 of omega 12\\):[ 0-9]+" sel "${out}")
+    if(NOT sel STREQUAL sel_interp)
+      message(FATAL_ERROR "the ${run} run with a cache selects otherwise:\n${out}")
+    endif()
+    file(GLOB entries ${cache}/*.rhobj)
+    list(LENGTH entries count)
+    if(NOT count EQUAL 1)
+      message(FATAL_ERROR "after the ${run} run the cache holds ${count} entries, not 1")
+    endif()
+  endforeach()
+  file(REMOVE_RECURSE ${cache})
+endif()
+
 execute_process(COMMAND ${DSL} run ${SRC}/tests/dsl/golden/r_fuel_endless_loop.rh --instance ${INSTANCE} --fuel 50
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 expect_rc(${rc} 1 "run of a faulting heuristic")

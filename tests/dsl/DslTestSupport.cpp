@@ -2,9 +2,14 @@
 
 #include "dsl/DslRuin.h"
 
+#include <cstdlib>
 #include <stdexcept>
 
 namespace ails::test {
+namespace {
+// A test binary run by hand leaves the user's persistent JIT cache alone too (tests/TestEnvironment.cmake).
+[[maybe_unused]] const bool kNoHomeCache = setenv("AILS_JIT_CACHE", "off", /*overwrite=*/0) == 0;
+}  // namespace
 
 solver::Instance withoutDenseMatrix(const solver::Instance& instance) {
   Eigen::Matrix<double, Eigen::Dynamic, 2> coords(instance.numNodes(), 2);
