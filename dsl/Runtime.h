@@ -72,7 +72,7 @@ struct RhContext {
 
   // The selection: node c is selected when selectedStamp[c] == stamp (a new
   // stamp per call, so nothing is cleared between calls); the chosen
-  // customers in order.
+  // customers in order, in the solver's SelectionBuffer (no copy).
   std::uint32_t* selectedStamp;
   std::uint32_t stamp;
   std::int32_t* selection;

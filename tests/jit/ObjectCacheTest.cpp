@@ -45,9 +45,8 @@ RunRecord runJit(const std::shared_ptr<const dsl::CheckedProgram>& program) {
 class ObjectCacheTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("ails-jit-cache-test-" + std::to_string(::getpid()) + "-" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    directory_ = fs::temp_directory_path() / ("ails-jit-cache-test-" + std::to_string(::getpid()) + "-" +
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(directory_);
     setenv("AILS_JIT_CACHE", directory_.c_str(), 1);
   }
@@ -189,8 +188,7 @@ TEST_F(ObjectCacheTest, EvictionRemovesTheLeastRecentlyUsedBeyondTheBound) {
   EXPECT_EQ(entries(), 8) << "within the bound";
   jit::evictOldest(directory_, 6000);
   EXPECT_EQ(entries(), 4) << "down to three quarters of the bound";
-  for (int i = 0; i < 8; ++i)
-    EXPECT_EQ(fs::exists(directory_ / ("entry" + std::to_string(i) + ".rhobj")), i >= 4) << i;
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(fs::exists(directory_ / ("entry" + std::to_string(i) + ".rhobj")), i >= 4) << i;
 }
 
 }  // namespace
