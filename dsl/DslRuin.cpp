@@ -54,27 +54,33 @@ void DslRuin::bind(const solver::SolutionView& view) {
 
 // Only what changes between calls is passed; bind() set the rest. JIT code
 // gets it in registers (dsl::NativeEntry); the interpreter reads the context.
+// The rare paths are calls of their own, so that the native path saves few
+// registers.
 int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random& random,
                     solver::SelectionBuffer& selected) {
-  if (view.instance != boundInstance_ || view.neighbours != boundNeighbours_) bind(view);
-  RhContext& ctx = ctx_;
+  if (view.instance != boundInstance_ || view.neighbours != boundNeighbours_) [[unlikely]]
+    bind(view);
   // A new stamp unselects everything; on wrap-around the stamps restart.
-  if (++ctx.stamp == 0) {
-    std::fill(stamps_.begin(), stamps_.end(), 0);
-    ctx.stamp = 1;
-  }
+  if (++ctx_.stamp == 0) [[unlikely]]
+    restartStamps();
   // select() takes distinct customers only, so the selection never outgrows numCustomers.
   selected.reserve(view.numCustomers);
-  if (native_) {
-    const RhResult result = native_(&ctx, &view, omega, &random, selected.data());
-    selected.setSize(static_cast<int>(result.count));
-    status_ = static_cast<std::int32_t>(result.status);
-  } else {
-    status_ = interpret(view, omega, random, selected);
-  }
-  if (status_ != 0) lastFault_ = lastOutcome();
+  if (!native_) [[unlikely]]
+    return interpret(view, omega, random, selected);
+  const RhResult result = native_(&ctx_, &view, omega, &random, selected.data());
+  selected.setSize(static_cast<int>(result.count));
+  status_ = static_cast<std::int32_t>(result.status);
+  if (status_ != 0) [[unlikely]]
+    keepFault();
   return status_;
 }
+
+void DslRuin::restartStamps() {
+  std::fill(stamps_.begin(), stamps_.end(), 0);
+  ctx_.stamp = 1;
+}
+
+void DslRuin::keepFault() { lastFault_ = lastOutcome(); }
 
 std::int32_t DslRuin::interpret(const solver::SolutionView& view, int omega, solver::Random& random,
                                 solver::SelectionBuffer& selected) {
@@ -97,7 +103,9 @@ std::int32_t DslRuin::interpret(const solver::SolutionView& view, int omega, sol
   ctx.randomState = random.stateWords();
   code_->run(ctx);
   selected.setSize(static_cast<int>(ctx.count));
-  return ctx.status;
+  status_ = ctx.status;
+  if (status_ != 0) keepFault();
+  return status_;
 }
 
 RunOutcome DslRuin::lastOutcome() const {

@@ -44,9 +44,11 @@ class DslRuin : public solver::RuinHeuristic {
   std::string describe(const RunOutcome& outcome) const;
 
  private:
-  void bind(const solver::SolutionView& view);
-  std::int32_t interpret(const solver::SolutionView& view, int omega, solver::Random& random,
-                         solver::SelectionBuffer& selected);
+  [[gnu::noinline]] void bind(const solver::SolutionView& view);
+  [[gnu::noinline]] void restartStamps();
+  [[gnu::noinline]] void keepFault();
+  [[gnu::noinline]] std::int32_t interpret(const solver::SolutionView& view, int omega, solver::Random& random,
+                                           solver::SelectionBuffer& selected);
 
   std::shared_ptr<const CheckedProgram> program_;
   std::unique_ptr<Executable> code_;

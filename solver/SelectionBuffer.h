@@ -13,13 +13,15 @@ class SelectionBuffer {
  public:
   // Room for `capacity` customers without growing; keeps what was selected.
   void reserve(int capacity) {
-    if (static_cast<int>(storage_.size()) < capacity) storage_.resize(static_cast<std::size_t>(capacity));
+    if (static_cast<int>(storage_.size()) < capacity) [[unlikely]]
+      grow(capacity);
   }
   int capacity() const { return static_cast<int>(storage_.size()); }
 
   void clear() { count_ = 0; }
   void push_back(int customer) {
-    if (count_ == capacity()) storage_.resize(2 * storage_.size() + 16);
+    if (count_ == capacity()) [[unlikely]]
+      grow(2 * capacity() + 16);
     storage_[static_cast<std::size_t>(count_++)] = customer;
   }
   // For writers that fill data() directly (at most capacity() entries): the count they wrote.
@@ -37,6 +39,8 @@ class SelectionBuffer {
   std::vector<int> toVector() const { return {begin(), end()}; }
 
  private:
+  [[gnu::noinline]] void grow(int capacity) { storage_.resize(static_cast<std::size_t>(capacity)); }
+
   std::vector<int> storage_;
   int count_ = 0;
 };
