@@ -1,4 +1,4 @@
-// JIT compile time per heuristic (lowering, optimisation, code generation,
+// JIT compile time per shipped heuristic (lowering, optimisation, code generation,
 // linking), the throughput of distinct compiles on 1 and 2 threads, and
 // memory after compiling and dropping many distinct heuristics. Cold: the
 // persistent cache is off unless AILS_JIT_CACHE says otherwise.
@@ -8,6 +8,7 @@
 #include "jit/Jit.h"
 #include "loader/ProgramLoader.h"
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -98,7 +99,23 @@ int main(int argc, char** argv) {
   std::printf("\nMedian over the %zu heuristics: %.2f ms (passes: %s)\n", medians.size(), medians[medians.size() / 2],
               jit::optimisedPipeline().c_str());
 
-  std::printf("\nParallel compile throughput: distinct programs (the five above, each its own constant)\n\n");
+  // Warm: each heuristic once into a fresh persistent cache, then loaded from it.
+  const std::string previous = std::getenv("AILS_JIT_CACHE") ? std::getenv("AILS_JIT_CACHE") : "off";
+  const auto directory = std::filesystem::temp_directory_path() / ("ails-jit-benchmark-" + std::to_string(::getpid()));
+  setenv("AILS_JIT_CACHE", directory.c_str(), 1);
+  std::vector<double> loads;
+  for (const auto& name : names) {
+    millisecondsToCompile(variant(source(name), 900));
+    loads.push_back(millisecondsToCompile(variant(source(name), 900)));
+  }
+  std::sort(loads.begin(), loads.end());
+  std::printf("\nFrom the persistent cache (%lld hits): median %.2f ms, max %.2f ms\n", jit::jitCacheStats().diskHits,
+              loads[loads.size() / 2], loads.back());
+  std::filesystem::remove_all(directory);
+  setenv("AILS_JIT_CACHE", previous.c_str(), 1);
+
+  std::printf(
+      "\nParallel compile throughput: distinct programs (the heuristics above, each with its own constant)\n\n");
   std::printf("| threads | compiles | wall s | compiles/s |\n|---|---|---|---|\n");
   for (const int threads : {1, 2}) {
     const int perThread = 40;
