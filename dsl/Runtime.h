@@ -48,6 +48,12 @@ constexpr int kRuntimeMaxArrays = 8;
 
 extern "C" {
 
+// For JIT code, DslRuin sets only what bind() sets and the stamp: the
+// per-call fields (succ ... routeFirst, numRoutes, omega, selection, count,
+// poolSize, offersMade, fuel, status, randomState, host->random) are the
+// interpreter's. JIT code has them as values (jit/README.md, "The entry and
+// the call"); a runtime function it calls that reads one of them must be
+// passed it, or have the lowering store it (jit/Lowering.cpp, RuntimeReads).
 struct RhContext {
   // The read-only solution view. dist is the dense row-major matrix of
   // numNodes^2 entries, or null when the instance computes distances.
