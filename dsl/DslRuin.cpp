@@ -8,6 +8,7 @@
 namespace ails::dsl {
 
 // A verified program has at most kMaxArrays arrays, and bind() gives each a slot of ctx.arrays.
+static_assert(sizeof(int) == sizeof(std::int32_t), "RhContext::selection is the solver's selection buffer");
 static_assert(kMaxArrays <= static_cast<int>(std::size(RhContext{}.arrays)),
               "the verifier allows more arrays than the runtime context holds");
 
@@ -28,8 +29,7 @@ void DslRuin::bind(const solver::SolutionView& view) {
   boundInstance_ = view.instance;
   boundNeighbours_ = view.neighbours;
   stamps_.assign(numNodes, 0);
-  stamp_ = 0;
-  selection_.assign(numNodes, 0);
+  ctx_.stamp = 0;
   pool_.resize(4 * numNodes);
   RhContext& ctx = ctx_;
   ctx.dist = instance.denseDistances();
@@ -41,12 +41,13 @@ void DslRuin::bind(const solver::SolutionView& view) {
   ctx.numCustomers = instance.numCustomers();
   ctx.k = view.neighbours->k();
   ctx.capacity = instance.capacity();
+  ctx.fuelBudget = fuel_;
   ctx.params = params_.data();
   ctx.selectedStamp = stamps_.data();
-  ctx.selection = selection_.data();
   ctx.pool = pool_.data();
   ctx.poolCapacity = static_cast<std::int64_t>(pool_.size());
   allocateArrays(numNodes);
+  host_.instance = view.instance;
   ctx.host = &host_;
 }
 
@@ -61,17 +62,43 @@ void DslRuin::allocateArrays(std::int64_t stride) {
   ctx_.arrayStride = stride;
 }
 
-int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random& random, std::vector<int>& selected) {
-  if (view.instance != boundInstance_ || view.neighbours != boundNeighbours_) bind(view);
+// Only what changes between calls is passed; bind() set the rest. JIT code
+// gets it in registers (dsl::NativeEntry); the interpreter reads the context.
+// The rare paths are calls of their own, so that the native path saves few
+// registers.
+int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random& random,
+                    solver::SelectionBuffer& selected) {
+  if (view.instance != boundInstance_ || view.neighbours != boundNeighbours_) [[unlikely]]
+    bind(view);
   // A new stamp unselects everything; on wrap-around the stamps restart.
-  if (++stamp_ == 0) {
-    std::fill(stamps_.begin(), stamps_.end(), 0);
-    stamp_ = 1;
-    ctx_.centroidStamp = 0;
-  }
-  if (view.numRoutes > ctx_.arrayStride) allocateArrays(view.numRoutes);
-  host_ = {&random, view.instance};
+  if (++ctx_.stamp == 0) [[unlikely]]
+    restartStamps();
+  if (view.numRoutes > ctx_.arrayStride) [[unlikely]]
+    allocateArrays(view.numRoutes);
+  // select() takes distinct customers only, so the selection never outgrows numCustomers.
+  selected.reserve(view.numCustomers);
+  if (!native_) [[unlikely]]
+    return interpret(view, omega, random, selected);
+  const RhResult result = native_(&ctx_, &view, omega, &random, selected.data());
+  selected.setSize(static_cast<int>(result.count));
+  status_ = static_cast<std::int32_t>(result.status);
+  if (status_ != 0) [[unlikely]]
+    keepFault();
+  return status_;
+}
+
+void DslRuin::restartStamps() {
+  std::fill(stamps_.begin(), stamps_.end(), 0);
+  ctx_.stamp = 1;
+  ctx_.centroidStamp = 0;
+}
+
+void DslRuin::keepFault() { lastFault_ = lastOutcome(); }
+
+std::int32_t DslRuin::interpret(const solver::SolutionView& view, int omega, solver::Random& random,
+                                solver::SelectionBuffer& selected) {
   RhContext& ctx = ctx_;
+  host_.random = &random;
   ctx.succ = view.succ;
   ctx.pred = view.pred;
   ctx.routeOf = view.routeOf;
@@ -81,24 +108,23 @@ int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random&
   ctx.numRoutes = view.numRoutes;
   ctx.position = view.position;
   ctx.omega = omega;
-  ctx.stamp = stamp_;
+  ctx.selection = selected.data();
   ctx.count = 0;
   ctx.poolSize = 0;
   ctx.offersMade = 0;
   ctx.fuel = fuel_;
   ctx.status = 0;
-  ctx.site = -1;
   ctx.randomState = random.stateWords();
+  code_->run(ctx);
+  selected.setSize(static_cast<int>(ctx.count));
+  status_ = ctx.status;
+  if (status_ != 0) keepFault();
+  return status_;
+}
 
-  if (native_)
-    native_(&ctx);
-  else
-    code_->run(ctx);
-
-  selected.insert(selected.end(), ctx.selection, ctx.selection + ctx.count);
-  last_ = {static_cast<RuntimeStatus>(ctx.status), ctx.site, fuel_ - ctx.fuel};
-  if (ctx.status != 0) lastFault_ = last_;
-  return ctx.status;
+RunOutcome DslRuin::lastOutcome() const {
+  if (status_ == 0) return {RuntimeStatus::Ok, -1, fuel_ - ctx_.fuel};
+  return {static_cast<RuntimeStatus>(status_), ctx_.site, fuel_ - ctx_.fuel};
 }
 
 std::string DslRuin::describe(const RunOutcome& outcome) const {

@@ -48,6 +48,12 @@ constexpr int kRuntimeMaxArrays = 8;
 
 extern "C" {
 
+// For JIT code, DslRuin sets only what bind() sets and the stamp: the
+// per-call fields (succ ... routeFirst, numRoutes, omega, selection, count,
+// poolSize, offersMade, fuel, status, randomState, host->random) are the
+// interpreter's. JIT code has them as values (jit/README.md, "The entry and
+// the call"); a runtime function it calls that reads one of them must be
+// passed it, or have the lowering store it (jit/Lowering.cpp, RuntimeReads).
 struct RhContext {
   // The read-only solution view. dist is the dense row-major matrix of
   // numNodes^2 entries, or null when the instance computes distances.
@@ -72,7 +78,7 @@ struct RhContext {
 
   // The selection: node c is selected when selectedStamp[c] == stamp (a new
   // stamp per call, so nothing is cleared between calls); the chosen
-  // customers in order.
+  // customers in order, in the solver's SelectionBuffer (no copy).
   std::uint32_t* selectedStamp;
   std::uint32_t stamp;
   std::int32_t* selection;
@@ -87,9 +93,10 @@ struct RhContext {
   // Array storage: numNodes 8-byte elements each (int64, double or 0/1).
   std::uint64_t* arrays[kRuntimeMaxArrays];
 
-  std::int64_t fuel;    // fuel left (dsl/FuelCost.h)
-  std::int32_t status;  // RuntimeStatus
-  std::int32_t site;    // Program::sites index of the fault
+  std::int64_t fuelBudget;  // fuel per call, where JIT code starts (set once)
+  std::int64_t fuel;        // fuel left (dsl/FuelCost.h)
+  std::int32_t status;      // RuntimeStatus
+  std::int32_t site;        // Program::sites index of the fault
   RhHost* host;
   std::uint64_t* randomState;  // the host stream's xoshiro256** words, drawn inline by JIT code
 
@@ -99,6 +106,12 @@ struct RhContext {
   // Two per route (x, y), computed on first use in a call: valid when centroidStamp == stamp.
   double* centroids;
   std::uint32_t centroidStamp;
+};
+
+// What JIT code returns, in two registers: the selection's size and the status.
+struct RhResult {
+  std::int64_t count;
+  std::int64_t status;
 };
 
 std::int64_t ails_rh_random_below(RhContext* ctx, std::int64_t bound);

@@ -2,9 +2,14 @@
 
 #include "dsl/DslRuin.h"
 
+#include <cstdlib>
 #include <stdexcept>
 
 namespace ails::test {
+namespace {
+// A test binary run by hand leaves the user's persistent JIT cache alone too (tests/TestEnvironment.cmake).
+[[maybe_unused]] const bool kNoHomeCache = setenv("AILS_JIT_CACHE", "off", /*overwrite=*/0) == 0;
+}  // namespace
 
 solver::Instance withoutDenseMatrix(const solver::Instance& instance) {
   Eigen::Matrix<double, Eigen::Dynamic, 2> coords(instance.numNodes(), 2);
@@ -30,10 +35,10 @@ RunRecord runOn(const std::shared_ptr<const dsl::CheckedProgram>& program, loade
   if (params.empty()) params = loader::bindParameters(program->program, {}, "test");
   dsl::DslRuin ruin(program, loader::makeExecutable(program, backend), params, fuel, program->program.name);
   solver::Random random(seed);
-  std::vector<int> selected;
+  solver::SelectionBuffer selected;
   ruin.select(state.view(), omega, random, selected);
   const dsl::RunOutcome& outcome = ruin.lastOutcome();
-  return {outcome.status, outcome.site, outcome.fuelUsed, selected, random.next()};
+  return {outcome.status, outcome.site, outcome.fuelUsed, selected.toVector(), random.next()};
 }
 
 std::shared_ptr<const dsl::CheckedProgram> compileText(const std::string& text, std::string* errors,
