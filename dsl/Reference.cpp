@@ -32,6 +32,51 @@ std::string precedenceSection() {
   return out;
 }
 
+std::string helpersSection() {
+  return "\n## Helper functions\n\n"
+         "`fn name(p: type, ...) -> type { ... }` defines a helper with a result, `fn name(p: type, ...) { ... }`\n"
+         "one without; every helper comes before the `ruin` block. Parameter types: int, float, bool, customer,\n"
+         "route, `array(int|float|bool)` and `route_array(int|float|bool)`; a result is never an array.\n"
+         "- A scalar parameter is a copy the helper may assign (`c = next(c)` leaves the caller's variable as it\n"
+         "  was). An array parameter is the caller's array itself: pass an array variable of the same kind and\n"
+         "  element type, and what the helper writes, the caller sees.\n"
+         "- Arguments are evaluated left to right, all before the body runs; an int is accepted for a float.\n"
+         "- A helper sees `omega`, its parameters and its own `let`s, not the heuristic's parameters: pass\n"
+         "  those as arguments. It may call every built-in, including `select`, `offer` and the random ones.\n"
+         "- `return value` (the value on the same line) ends a helper with a result, and every path through it\n"
+         "  must end in one: an `if` counts only with an `else` whose branches all return; a loop never counts,\n"
+         "  not even `while true`, so end such a helper with a `return` after the loop. In a helper without a\n"
+         "  result `return` takes no value and ends the helper, not the heuristic.\n"
+         "- The ruin block may call every helper; a helper only those defined above it, so there is no recursion.\n"
+         "- Arrays are declared only in the ruin block (take one as a parameter instead). A helper cannot be named\n"
+         "  like a built-in or a loop source. `break` and `continue` act on the helper's own loops.\n"
+         "- At most " +
+         std::to_string(kMaxHelpers) + " helpers of at most " + std::to_string(kMaxHelperParams) +
+         " parameters, calls nested at most " + std::to_string(kMaxHelperDepth) +
+         " deep. A call costs fuel as if\n"
+         "  the helper's body stood where it is called; a fault in a helper is reported at the helper's line.\n\n"
+         "```rh\n"
+         "fn walk_along(c: customer, taken: array(bool), steps: int) -> int {\n"
+         "    let added = 0\n"
+         "    for i in range(0, steps) {\n"
+         "        if is_depot(c) or count() >= omega { break }\n"
+         "        if not taken[c] and select(c) {\n"
+         "            taken[c] = true\n"
+         "            added += 1\n"
+         "        }\n"
+         "        c = next(c)\n"
+         "    }\n"
+         "    return added\n"
+         "}\n\n"
+         "ruin strings(length: int = 5) {\n"
+         "    let taken = array(false)\n"
+         "    while count() < omega {\n"
+         "        let got = walk_along(random_unselected(), taken, length)\n"
+         "    }\n"
+         "}\n"
+         "```\n";
+}
+
 std::string faultsSection() {
   std::string out;
   for (int s = 1; s <= static_cast<int>(RuntimeStatus::PoolFull); ++s) {
@@ -59,8 +104,9 @@ const std::vector<PrecedenceExample>& precedenceExamples() {
 std::string languageReference() {
   std::string out =
       "# The .rh ruin-heuristic language\n\n"
-      "A heuristic is one function: `ruin NAME(PARAM: int|float = DEFAULT, ...) { STATEMENTS }`. It selects\n"
-      "`omega` customers (a read-only int) to remove from the current solution; the selection is the result.\n"
+      "A heuristic is one function: `ruin NAME(PARAM: int|float = DEFAULT, ...) { STATEMENTS }`, after any\n"
+      "helper functions (`fn`, below). It selects `omega` customers (a read-only int) to remove from the\n"
+      "current solution; the selection is the result.\n"
       "An int default is a whole number from -9223372036854775808 to 9223372036854775807, a float default\n"
       "any number; a setting (`--param step=3`, `--ruin h.rh:step=3`) is written as a default is, and both\n"
       "are exact.\n\n"
@@ -71,7 +117,8 @@ std::string languageReference() {
       "  are read-only (error E305): copy one into a `let` to change it.\n"
       "- `a[i] = value` and `a[i] += value` (also `-=`, `*=`, `/=` on number arrays) assign an element.\n"
       "- `if cond { } else if cond { } else { }`, `while cond { }`, `for x in SOURCE(...) { }`, `break`,\n"
-      "  `continue`, `return` (ends the heuristic; it takes no value), and calls such as `select(c)`.\n"
+      "  `continue`, `return` (in the ruin block it ends the heuristic and takes no value), and calls such as\n"
+      "  `select(c)`.\n"
       "- Statements are separated by line ends or `;`, and a block may stand on one line:\n"
       "  `if selected(c) { continue }` and `let i = 0; let j = 1` are fine. After `return` the line must end\n"
       "  or `;` or `}` follow.\n"
@@ -104,8 +151,8 @@ std::string languageReference() {
       "  included. `select_best(k)` goes through the pool from the highest priority down (equal priorities in\n"
       "  the order offered, NaN last) and selects each customer not selected yet until k were selected: a\n"
       "  customer offered twice is selected once, at its best priority, and counts once. It then empties the\n"
-      "  pool and returns how many it selected (fewer than k when the pool ran out).\n\n"
-      "## Loops\n\n";
+      "  pool and returns how many it selected (fewer than k when the pool ran out).\n" +
+      helpersSection() + "\n## Loops\n\n";
   for (const auto& l : loopSources()) out += "- `" + std::string(l.signature) + "`: " + std::string(l.doc) + "\n";
   out +=
       "\nA loop's source is evaluated once, when the loop starts; `break` and `continue` act on the innermost\n"

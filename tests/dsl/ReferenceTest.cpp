@@ -66,6 +66,11 @@ TEST(Reference, WhatItSaysIsAllowedChecks) {
       "ruin p() {\n    let c = random_customer()\n    if c == depot() or route_of(c) != route(0) { return }\n}\n",
       // an inner block may declare a name again
       "ruin p() {\n    let x = 1\n    if true { let x = 2.5 }\n}\n",
+      // a helper assigns its scalar copy and writes the caller's array; an int for a float
+      "fn f(c: customer, a: array(int), w: float) {\n    c = next(c)\n    a[c] = 1\n}\n"
+      "ruin p() {\n    let a = array(0)\n    f(random_customer(), a, 2)\n}\n",
+      // an if with an else whose branches return, as the last statement
+      "fn g(x: int) -> int {\n    if x > 0 { return 1 } else { return 2 }\n}\nruin p() {\n    let y = g(3)\n}\n",
   };
   for (const char* text : allowed) {
     std::string errors;
@@ -80,6 +85,16 @@ TEST(Reference, WhatItSaysIsAnErrorIsOne) {
       {"ruin p() {\n    omega = 2\n}\n", "E305"},
       {"ruin p() {\n    for c in customers() { c = depot() }\n}\n", "E305"},
       {"ruin p() {\n    let x = 1\n    let x = 2\n}\n", "E308"},
+      // a loop never counts as returning, not even `while true`
+      {"fn f() -> int {\n    while true { return 1 }\n}\nruin p() {\n    let y = f()\n}\n", "E311"},
+      // a helper does not see the heuristic's parameters
+      {"fn f() -> int {\n    return k\n}\nruin p(k: int = 1) {\n    let y = f()\n}\n", "E301"},
+      // a helper calls only those above it
+      {"fn f() {\n    g()\n}\nfn g() {\n    select(random_customer())\n}\nruin p() {\n    f()\n}\n", "E312"},
+      // arrays are declared in the ruin block only
+      {"fn f() {\n    let a = array(0)\n}\nruin p() {\n    f()\n}\n", "E401"},
+      // a helper is not named like a built-in
+      {"fn dist() {\n    return\n}\nruin p() {\n    dist()\n}\n", "E308"},
   };
   for (const auto& [text, code] : refused) {
     std::string errors;
