@@ -6,6 +6,7 @@
 #include "dsl/Diagnostics.h"
 #include "dsl/Frontend.h"
 #include "evolve/Prompts.h"
+#include "tests/dsl/DslTestSupport.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -84,6 +85,50 @@ TEST(RecordedAnswers, EachAnswerChecksAsWhenItWasRecorded) {
     checked += checks;
   }
   EXPECT_GT(checked, 0);
+}
+
+// Lines of code: not blank, not a comment.
+int codeLines(const std::string& text) {
+  std::istringstream lines(text);
+  int count = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const auto first = line.find_first_not_of(" \t");
+    count += first != std::string::npos && line[first] != '#';
+  }
+  return count;
+}
+
+// g0-s6-O1's rewrite draws its fallback with random_unselected(), which draws
+// differently from the loop it replaces; the fallback is taken only when every
+// neighbour of the chosen base is selected, which these states never reach.
+const char* const kRewrites[] = {"g0-s8-O1", "g1-s2-O2", "g0-s6-O1"};
+
+// Three recorded answers rewritten with the built-ins and helper functions added
+// since (rewritten/): shorter, and selecting what the LLM's code selects where the meaning is the same.
+TEST(RecordedAnswers, RewrittenWithTheNewBuiltinsAndHelpersTheyAreShorterAndSelectTheSame) {
+  const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
+  for (const std::string name : kRewrites) {
+    const std::string original = evolve::parseAnswer(readFile(kFolder + name + ".answer.md")).code;
+    const std::string rewritten = readFile(kFolder + "rewritten/" + name + ".rh");
+    EXPECT_LT(codeLines(rewritten), codeLines(original)) << name;
+    std::string errors;
+    const auto before = compileText(original, &errors);
+    const auto after = compileText(rewritten, &errors);
+    ASSERT_TRUE(before && after) << name << errors;
+    EXPECT_FALSE(after->program.helpers.empty()) << name;
+    for (const auto backend : {loader::Backend::Interpreter, loader::Backend::Jit}) {
+      if (backend == loader::Backend::Jit && !loader::jitAvailable()) continue;
+      for (int omega : {5, 15, 30, 60})
+        for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+          const RunRecord a = runOn(before, backend, state, omega, seed, dsl::kDefaultFuel);
+          const RunRecord b = runOn(after, backend, state, omega, seed, dsl::kDefaultFuel);
+          ASSERT_EQ(b.status, dsl::RuntimeStatus::Ok) << name << " " << describe(b);
+          EXPECT_EQ(static_cast<int>(b.selection.size()), omega) << name;
+          EXPECT_EQ(a.selection, b.selection) << name << " omega " << omega << " seed " << seed;
+          EXPECT_EQ(a.randomAfter, b.randomAfter) << name;
+        }
+    }
+  }
 }
 
 }  // namespace
