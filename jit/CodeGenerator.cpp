@@ -1,5 +1,6 @@
 #include "jit/CodeGenerator.h"
 
+#include "jit/LlvmError.h"
 #include "jit/Lowering.h"
 #include "jit/TieredOptimiser.h"
 
@@ -11,16 +12,6 @@
 #include <stdexcept>
 
 namespace ails::jit {
-namespace {
-
-std::string describe(llvm::Error error) {
-  std::string text;
-  llvm::raw_string_ostream out(text);
-  out << error;
-  return text;
-}
-
-}  // namespace
 
 // A target machine for the length of one compile.
 class CodeGenerator::Lease {

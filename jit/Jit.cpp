@@ -2,6 +2,7 @@
 
 #include "dsl/Interpreter.h"
 #include "jit/CodeGenerator.h"
+#include "jit/LlvmError.h"
 #include "jit/ObjectCache.h"
 #include "jit/TieredOptimiser.h"
 
@@ -23,13 +24,6 @@
 
 namespace ails::jit {
 namespace {
-
-std::string describe(llvm::Error error) {
-  std::string text;
-  llvm::raw_string_ostream out(text);
-  out << error;
-  return text;
-}
 
 template <class T>
 T orThrow(llvm::Expected<T> value, const char* what) {
