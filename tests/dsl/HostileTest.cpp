@@ -2,6 +2,8 @@
 // crash, a hang or an exception.
 
 #include "dsl/Builtins.h"
+#include "dsl/Parser.h"
+#include "dsl/Verifier.h"
 #include "solver/Random.h"
 #include "tests/dsl/DslTestSupport.h"
 
@@ -94,6 +96,27 @@ TEST(HostileTest, DeepNestingIsADiagnosticNotAStackOverflow) {
   std::string calls = "ruin x() { let y = ";
   for (int i = 0; i < 30000; ++i) calls += "abs(";
   expectError(calls + "1" + std::string(30000, ')') + " }", "E202");
+}
+
+// The deepest recursion both back ends can be asked for: helpers called as
+// deep as the limit allows, each with blocks nested almost as deep as allowed.
+TEST(HostileTest, HelpersAtTheirDepthLimitWithDeepBlocksRun) {
+  static const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
+  std::string text;
+  for (int h = 0; h < kMaxHelperDepth; ++h) {
+    text += "fn h" + std::to_string(h) + "(c: customer) -> int {\n";
+    for (int depth = 0; depth < kMaxBlockDepth - 2; ++depth) text += "if not is_depot(c) {\n";
+    text += h == 0 ? "select(c)\n" : "let x = h" + std::to_string(h - 1) + "(next(c))\n";
+    text += std::string(kMaxBlockDepth - 2, '}') + "\nreturn count()\n}\n";
+  }
+  text += "ruin deep() {\n    let n = h" + std::to_string(kMaxHelperDepth - 1) + "(random_customer())\n}\n";
+  std::string errors;
+  const auto program = compileText(text, &errors);
+  ASSERT_TRUE(program) << errors;
+  for (const auto backend : backends()) {
+    const RunRecord r = runOn(program, backend, state, 10, 1, 100'000);
+    EXPECT_EQ(r.status, RuntimeStatus::Ok) << describe(r);
+  }
 }
 
 TEST(HostileTest, SizeLimitsAreDiagnostics) {
