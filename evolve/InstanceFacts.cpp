@@ -39,9 +39,9 @@ std::string describeInstances(const std::vector<InstanceFacts>& facts) {
     out += "| " + f.name + " | " + std::to_string(f.customers) + " | " + std::to_string(f.neighbours) + " | " +
            std::to_string(f.fewestRoutes) + " |\n";
   out += "\nomega is at least 1 and at most n - 2. The solver starts it at " + std::to_string(initialOmega) +
-         " (or n - 2 when smaller) and adapts it while it runs: larger when the ruins change\n"
-         "the solution less than it wants, smaller when they change it more. Do not assume omega is small next to a\n"
-         "route or to num_neighbours().\n";
+         " (or n - 2 when smaller)\nand adapts it while it runs: larger when the ruins change the solution less "
+         "than it wants,\nsmaller when they change it more. Do not assume omega is small next to a route or to "
+         "num_neighbours().\n";
   return out;
 }
 

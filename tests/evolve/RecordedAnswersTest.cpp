@@ -21,6 +21,8 @@ namespace ails::test {
 namespace {
 
 const std::string kFolder = std::string(AILS_SOURCE_DIR) + "/tests/evolve/llm_answers/";
+// The recorded runs: live (before the built-ins and helpers of issue 13), lang13 (after).
+const char* const kSets[] = {"live/", "lang13/"};
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -31,11 +33,11 @@ std::string readFile(const std::string& path) {
 }
 
 struct RecordedAnswer {
-  std::string name, op, result;
+  std::string name, op, result;  // name: the file stem with its set's folder
 };
 
-std::vector<RecordedAnswer> recordedAnswers() {
-  std::istringstream table(readFile(kFolder + "answers.tsv"));
+std::vector<RecordedAnswer> recordedAnswers(const std::string& set) {
+  std::istringstream table(readFile(kFolder + set + "answers.tsv"));
   std::string line;
   std::getline(table, line);  // the header
   std::vector<RecordedAnswer> answers;
@@ -48,42 +50,46 @@ std::vector<RecordedAnswer> recordedAnswers() {
     std::getline(fields, generation, '\t');
     std::getline(fields, slot, '\t');
     std::getline(fields, a.result, '\t');
+    a.name = set + a.name;
     answers.push_back(a);
   }
   return answers;
 }
 
 TEST(RecordedAnswers, AtLeastTwentyPromptsCoverEveryOperator) {
-  const auto answers = recordedAnswers();
-  EXPECT_GE(answers.size(), 20u);
-  std::set<std::string> operators;
-  for (const auto& a : answers) operators.insert(a.op);
-  EXPECT_EQ(operators, (std::set<std::string>{"O1", "O2", "O3", "O4"}));
+  EXPECT_GE(recordedAnswers("live/").size(), 20u);
+  for (const std::string set : kSets) {
+    std::set<std::string> operators;
+    for (const auto& a : recordedAnswers(set)) operators.insert(a.op);
+    EXPECT_EQ(operators, (std::set<std::string>{"O1", "O2", "O3", "O4"})) << set;
+  }
 }
 
 TEST(RecordedAnswers, EachRequestIsAChatRequestWithTheTaskAndThePrompt) {
-  for (const auto& a : recordedAnswers()) {
-    const auto request = nlohmann::json::parse(readFile(kFolder + a.name + ".request.json"));
-    ASSERT_TRUE(request.contains("messages")) << a.name;
-    const auto& messages = request["messages"];
-    ASSERT_EQ(messages.size(), 2u) << a.name;
-    EXPECT_EQ(messages[0]["role"], "system") << a.name;
-    EXPECT_EQ(messages[1]["role"], "user") << a.name;
-  }
+  for (const std::string set : kSets)
+    for (const auto& a : recordedAnswers(set)) {
+      const auto request = nlohmann::json::parse(readFile(kFolder + a.name + ".request.json"));
+      ASSERT_TRUE(request.contains("messages")) << a.name;
+      const auto& messages = request["messages"];
+      ASSERT_EQ(messages.size(), 2u) << a.name;
+      EXPECT_EQ(messages[0]["role"], "system") << a.name;
+      EXPECT_EQ(messages[1]["role"], "user") << a.name;
+    }
 }
 
 TEST(RecordedAnswers, EachAnswerChecksAsWhenItWasRecorded) {
   int checked = 0;
-  for (const auto& a : recordedAnswers()) {
-    const evolve::ParsedAnswer parsed = evolve::parseAnswer(readFile(kFolder + a.name + ".answer.md"));
-    ASSERT_FALSE(parsed.code.empty()) << a.name << ": " << parsed.problem;
-    EXPECT_FALSE(parsed.description.empty()) << a.name;
-    dsl::Diagnostics diagnostics;
-    const dsl::SourceFile file(a.name + ".rh", parsed.code);
-    const bool checks = dsl::compileFrontEnd(file, diagnostics) != nullptr;
-    EXPECT_EQ(checks ? "checks" : "rejected", a.result) << dsl::renderText(file, diagnostics);
-    checked += checks;
-  }
+  for (const std::string set : kSets)
+    for (const auto& a : recordedAnswers(set)) {
+      const evolve::ParsedAnswer parsed = evolve::parseAnswer(readFile(kFolder + a.name + ".answer.md"));
+      ASSERT_FALSE(parsed.code.empty()) << a.name << ": " << parsed.problem;
+      EXPECT_FALSE(parsed.description.empty()) << a.name;
+      dsl::Diagnostics diagnostics;
+      const dsl::SourceFile file(a.name + ".rh", parsed.code);
+      const bool checks = dsl::compileFrontEnd(file, diagnostics) != nullptr;
+      EXPECT_EQ(checks ? "checks" : "rejected", a.result) << dsl::renderText(file, diagnostics);
+      checked += checks;
+    }
   EXPECT_GT(checked, 0);
 }
 
@@ -108,7 +114,7 @@ const char* const kRewrites[] = {"g0-s8-O1", "g1-s2-O2", "g0-s6-O1"};
 TEST(RecordedAnswers, RewrittenWithTheNewBuiltinsAndHelpersTheyAreShorterAndSelectTheSame) {
   const solver::StartingState state(readInstance("X-n101-k25.vrp"), 1, true);
   for (const std::string name : kRewrites) {
-    const std::string original = evolve::parseAnswer(readFile(kFolder + name + ".answer.md")).code;
+    const std::string original = evolve::parseAnswer(readFile(kFolder + "live/" + name + ".answer.md")).code;
     const std::string rewritten = readFile(kFolder + "rewritten/" + name + ".rh");
     EXPECT_LT(codeLines(rewritten), codeLines(original)) << name;
     std::string errors;
