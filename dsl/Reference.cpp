@@ -141,10 +141,12 @@ std::string languageReference() {
       "`route_of`, `next`, `prev`, `route_size` and the loops keep describing the solution as it was when the\n"
       "call began. The routes are `route(0)` .. `route(num_routes() - 1)`, each with at least one customer;\n"
       "their numbering is fixed for the whole call (it may differ from one call to the next). Customer ids\n"
-      "(1..n) and distances never change.\n\n"
+      "(1..n) and distances never change. `dist` is the instance's own distance, the one the solver\n"
+      "minimises: for the X instances the Euclidean distance of `x` and `y` rounded to the nearest integer,\n"
+      "so it can differ from `sqrt` of the coordinates by up to 0.5.\n\n"
       "## The selection\n\n"
       "- `select(c)` adds c once: selecting a selected customer (or the depot) does nothing and returns false.\n"
-      "  `count()` is the number selected so far.\n"
+      "  `count()` is the number selected so far; `selected(depot())` is false.\n"
       "- Select exactly omega. Customers selected beyond the first omega are ignored. When a heuristic returns\n"
       "  (or faults) with fewer than omega, the solver adds customers at random and counts the call as underfilled;\n"
       "  `ails evolve` discards a candidate that underfills or faults on its probe states.\n"
@@ -152,7 +154,7 @@ std::string languageReference() {
       "  included. `select_best(k)` goes through the pool from the highest priority down (equal priorities in\n"
       "  the order offered, NaN last) and selects each customer not selected yet until k were selected: a\n"
       "  customer offered twice is selected once, at its best priority, and counts once. It then empties the\n"
-      "  pool and returns how many it selected (fewer than k when the pool ran out).\n" +
+      "  pool and returns how many it selected (fewer than k when the pool ran out; 0 for k <= 0).\n" +
       helpersSection() + "\n## Loops\n\n";
   for (const auto& l : loopSources()) out += "- `" + std::string(l.signature) + "`: " + std::string(l.doc) + "\n";
   out +=
