@@ -14,7 +14,8 @@ InstanceFacts factsOf(const solver::Instance& instance) {
   InstanceFacts f;
   f.name = instance.name();
   f.customers = instance.numCustomers();
-  f.neighbours = solver::NeighbourLists(instance, std::max(params.knnSize, params.varphi)).k();  // as TrainingSet
+  f.neighbours =
+      solver::NeighbourLists::lengthFor(instance, std::max(params.knnSize, params.varphi));  // as TrainingSet
   f.fewestRoutes = static_cast<int>((demand + instance.capacity() - 1) / std::max(instance.capacity(), 1));
   return f;
 }

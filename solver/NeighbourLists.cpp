@@ -8,8 +8,7 @@
 
 namespace ails::solver {
 
-NeighbourLists::NeighbourLists(const Instance& instance, int k, NeighbourSearch search)
-    : k_(std::max(0, std::min(k, instance.numCustomers() - 1))) {
+NeighbourLists::NeighbourLists(const Instance& instance, int k, NeighbourSearch search) : k_(lengthFor(instance, k)) {
   const bool treeFits = instance.hasCoordinates() && instance.rule() != DistanceRule::Explicit;
   if (search == NeighbourSearch::KdTree && !treeFits)
     throw std::invalid_argument("the k-d tree needs coordinates and a coordinate distance rule");

@@ -5,6 +5,7 @@
 
 #include "solver/Instance.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace ails::solver {
@@ -21,6 +22,10 @@ class NeighbourLists {
   NeighbourLists(const Instance& instance, int k, NeighbourSearch search = NeighbourSearch::Automatic);
 
   int k() const { return k_; }
+  // The length of the lists `NeighbourLists(instance, k)` keeps: k, capped at the other customers.
+  static int lengthFor(const Instance& instance, int k) {
+    return std::max(0, std::min(k, instance.numCustomers() - 1));
+  }
   const int* of(int node) const { return flat_.data() + static_cast<std::size_t>(node) * k_; }
 
   // Where the tree starts to pay (k = 100, measured: 200 nodes 6 ms against the scan's 2 ms, 1,000 nodes 16

@@ -80,7 +80,7 @@ TEST(Reference, WhatItSaysIsAllowedChecks) {
 
 TEST(Reference, WhatItSaysIsAnErrorIsOne) {
   const std::pair<const char*, const char*> refused[] = {
-      {"ruin p() {\n    let x = 1 < 2 < 3\n}\n", ""},
+      {"ruin p() {\n    let x = 1 < 2 < 3\n}\n", "comparisons do not chain"},
       {"ruin p(k: int = 1) {\n    k = 2\n}\n", "E305"},
       {"ruin p() {\n    omega = 2\n}\n", "E305"},
       {"ruin p() {\n    for c in customers() { c = depot() }\n}\n", "E305"},
