@@ -64,21 +64,22 @@ void DslRuin::allocateArrays(std::int64_t stride) {
 
 // Only what changes between calls is passed; bind() set the rest. JIT code
 // gets it in registers (dsl::NativeEntry); the interpreter reads the context.
-// The rare paths are calls of their own, so that the native path saves few
-// registers.
+// Everything rare (a new instance, the stamps' wrap-around, more routes than
+// the arrays hold, a buffer too small, no JIT code) is one test and a call of
+// its own, so that the native path saves few registers.
 int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random& random,
                     solver::SelectionBuffer& selected) {
-  if (view.instance != boundInstance_ || view.neighbours != boundNeighbours_) [[unlikely]]
-    bind(view);
-  // A new stamp unselects everything; on wrap-around the stamps restart.
-  if (++ctx_.stamp == 0) [[unlikely]]
-    restartStamps();
-  if (view.numRoutes > ctx_.arrayStride) [[unlikely]]
-    allocateArrays(view.numRoutes);
-  // select() takes distinct customers only, so the selection never outgrows numCustomers.
-  selected.reserve(view.numCustomers);
-  if (!native_) [[unlikely]]
-    return interpret(view, omega, random, selected);
+  const bool ready = view.instance == boundInstance_ && view.neighbours == boundNeighbours_ &&
+                     ctx_.stamp != kLastStamp && view.numRoutes <= ctx_.arrayStride &&
+                     selected.capacity() >= view.numCustomers && native_;
+  if (!ready) [[unlikely]]
+    return prepareAndSelect(view, omega, random, selected);
+  return runNative(view, omega, random, selected);
+}
+
+inline int DslRuin::runNative(const solver::SolutionView& view, int omega, solver::Random& random,
+                              solver::SelectionBuffer& selected) {
+  ++ctx_.stamp;  // a new stamp unselects everything
   const RhResult result = native_(&ctx_, &view, omega, &random, selected.data());
   selected.setSize(static_cast<int>(result.count));
   status_ = static_cast<std::int32_t>(result.status);
@@ -87,9 +88,21 @@ int DslRuin::select(const solver::SolutionView& view, int omega, solver::Random&
   return status_;
 }
 
+int DslRuin::prepareAndSelect(const solver::SolutionView& view, int omega, solver::Random& random,
+                              solver::SelectionBuffer& selected) {
+  if (view.instance != boundInstance_ || view.neighbours != boundNeighbours_) bind(view);
+  if (ctx_.stamp == kLastStamp) restartStamps();
+  if (view.numRoutes > ctx_.arrayStride) allocateArrays(view.numRoutes);
+  // select() takes distinct customers only, so the selection never outgrows numCustomers.
+  selected.reserve(view.numCustomers);
+  if (native_) return runNative(view, omega, random, selected);
+  ++ctx_.stamp;
+  return interpret(view, omega, random, selected);
+}
+
 void DslRuin::restartStamps() {
   std::fill(stamps_.begin(), stamps_.end(), 0);
-  ctx_.stamp = 1;
+  ctx_.stamp = 0;
   ctx_.centroidStamp = 0;
 }
 

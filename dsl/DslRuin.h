@@ -40,10 +40,18 @@ class DslRuin : public solver::RuinHeuristic {
   std::string lastFault() const override;
 
   RunOutcome lastOutcome() const;
+  // For tests: the selection stamp, as if that many calls had been made.
+  void setStampForTesting(std::uint32_t stamp) { ctx_.stamp = stamp; }
   // "file.rh:3:9: R1 loop budget exhausted ..." for an outcome.
   std::string describe(const RunOutcome& outcome) const;
 
  private:
+  // The stamp after which the stamps restart from 0.
+  static constexpr std::uint32_t kLastStamp = 0xffffffff;
+
+  int runNative(const solver::SolutionView& view, int omega, solver::Random& random, solver::SelectionBuffer& selected);
+  [[gnu::noinline]] int prepareAndSelect(const solver::SolutionView& view, int omega, solver::Random& random,
+                                         solver::SelectionBuffer& selected);
   [[gnu::noinline]] void bind(const solver::SolutionView& view);
   [[gnu::noinline]] void allocateArrays(std::int64_t stride);
   [[gnu::noinline]] void restartStamps();

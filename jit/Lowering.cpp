@@ -91,11 +91,17 @@ class Lowering {
     if (!b_.GetInsertBlock()->getTerminator()) b_.CreateBr(exit_);
 
     b_.SetInsertPoint(exit_);
-    b_.CreateStore(b_.CreateLoad(i64_, fuel_), fieldAddress(offsetof(RhContext, fuel)));
+    // The stream first: with no store in between, EarlyCSE drops a write-back of words never drawn.
     storeRandomState();
+    b_.CreateStore(b_.CreateLoad(i64_, fuel_), fieldAddress(offsetof(RhContext, fuel)));
     llvm::Value* result = b_.CreateInsertValue(llvm::UndefValue::get(result_), b_.CreateLoad(i64_, count_), 0);
     b_.CreateRet(b_.CreateInsertValue(result, b_.CreateLoad(i64_, status_), 1));
     setUpWhatTheRuntimeReads();
+    // No runtime function reaches the stream or the buffer through the
+    // context: the code is their only user, and loads and stores of them can
+    // be folded (in a program that draws nothing, the state is not written back).
+    if (!runtimeReads_.random) function_->addParamAttr(3, llvm::Attribute::NoAlias);
+    if (!runtimeReads_.selection) function_->addParamAttr(4, llvm::Attribute::NoAlias);
 
     std::string problems;
     llvm::raw_string_ostream out(problems);

@@ -9,6 +9,7 @@ add_executable(dsl_tests
   CanonicalFormTest.cpp
   CheckerHintTest.cpp
   DiagnosticsTest.cpp
+  DslRuinTest.cpp
   FormatterTest.cpp
   FuelCostTest.cpp
   GoldenTest.cpp
