@@ -61,6 +61,9 @@ void writeBenchCsv(const std::string& path, const std::vector<BenchRun>& runs) {
         << ',' << r.seconds << ',' << r.secondsToBest << ',' << r.iterations << ',' << (r.feasible ? 1 : 0) << '\n';
 }
 
+// Time on a log axis, from the first solution: the first second holds most of
+// the descent. The gap on a linear axis from 0: a log axis cannot show a run
+// that reaches the best-known cost (gap 0), and gap points read directly.
 void drawBenchCurves(const std::string& dir, const std::vector<BenchRun>& runs) {
   fs::create_directories(dir);
   std::map<std::string, std::vector<Curve>> byInstance;
@@ -68,12 +71,18 @@ void drawBenchCurves(const std::string& dir, const std::vector<BenchRun>& runs) 
   for (const BenchRun& r : runs) {
     Curve c{"seed " + std::to_string(r.seed), {}};
     for (const auto& t : r.trace) c.points.emplace_back(t.seconds, r.bks ? gapPercent(t.bestCost, *r.bks) : t.bestCost);
+    if (!c.points.empty()) {
+      if (r.seconds > c.points.back().first) c.points.emplace_back(r.seconds, c.points.back().second);
+      char last[48];
+      std::snprintf(last, sizeof last, r.bks ? " (final %.3f %%)" : " (final %.0f)", c.points.back().second);
+      c.label += last;
+    }
     byInstance[r.name].push_back(c);
     hasBks[r.name] = r.bks.has_value();
   }
   for (const auto& [name, curves] : byInstance)
-    writeCurves((fs::path(dir) / (name + ".svg")).string(), curves, name + ": best solution over time", "seconds",
-                hasBks[name] ? "gap to BKS (%)" : "cost");
+    writeCurves((fs::path(dir) / (name + ".svg")).string(), curves, name + ": best solution over time",
+                "seconds (log scale)", hasBks[name] ? "gap to BKS (%)" : "cost", CurveAxes{true, hasBks[name]});
 }
 
 }  // namespace ails::app

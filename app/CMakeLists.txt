@@ -20,6 +20,10 @@ add_library(ails_bench_harness STATIC
 )
 target_link_libraries(ails_bench_harness PUBLIC ails_solver ails_stats PRIVATE nlohmann_json::nlohmann_json)
 
+# The pictures (route map, convergence curves, evolution plot): a library, so that the tests can link it.
+add_library(ails_pictures STATIC CurvesSvg.cpp EvolutionSvg.cpp SvgPlot.cpp Svg.cpp)
+target_link_libraries(ails_pictures PUBLIC ails_evolve ails_solver)
+
 # The command lines: `ails` (solve, check-solution, bench, evolve) and `ails-dsl`.
 add_executable(ails
   ArchivedInstances.cpp
@@ -35,10 +39,9 @@ add_executable(ails
   ProgressLine.cpp
   SearchOptions.cpp
   SolveCommand.cpp
-  Svg.cpp
   main.cpp
 )
-target_link_libraries(ails PRIVATE ails_bench_harness ails_evolve ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(ails PRIVATE ails_bench_harness ails_evolve ails_pictures ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 if(AILS_WITH_MPI)
   target_link_libraries(ails PRIVATE ails_evolve_mpi)
 endif()

@@ -1,6 +1,5 @@
 #include "app/EvolveReport.h"
 
-#include "app/Svg.h"
 #include "evolve/EvolveConfig.h"
 
 #include <algorithm>
@@ -210,34 +209,6 @@ std::string evolutionReport(const evolve::Archive& archive) {
         << "; correct decisions: " << percent(tt + ff, known) << "\n";
   }
   return out.str();
-}
-
-void writeEvolutionSvg(const evolve::Archive& archive, const std::string& path) {
-  const RunFigures f = gather(archive);
-  // x: samples (candidates in the order they were made); y: fitness.
-  Curve best{"best so far", {}}, each{"evaluated candidate", {}, true};
-  double bestSoFar = std::numeric_limits<double>::infinity();
-  int sample = 0;
-  for (const auto& c : f.candidates) {
-    ++sample;
-    if (!c.fitness) continue;
-    each.points.push_back({static_cast<double>(sample), *c.fitness});
-    if (*c.fitness < bestSoFar) {
-      bestSoFar = *c.fitness;
-      best.points.push_back({static_cast<double>(sample), bestSoFar});
-    }
-  }
-  if (!best.points.empty()) best.points.push_back({static_cast<double>(sample), bestSoFar});
-  const evolve::EvolveConfig config = evolve::configFromJson(archive.config());
-  Curve worst{"worst in population", {}};
-  int made = 0;
-  for (int g = 0; g <= config.generations; ++g) {
-    const auto members = archive.population(g);
-    if (!members) break;
-    for (const auto& c : f.candidates) made += c.generation == g;
-    worst.points.push_back({static_cast<double>(made), *f.byId.at(members->back())->fitness});
-  }
-  writeCurves(path, {best, worst, each}, "Evolution of ruin heuristics", "samples", "mean gap %");
 }
 
 }  // namespace ails::app

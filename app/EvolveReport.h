@@ -11,6 +11,9 @@ namespace ails::app {
 
 std::string summarizeEvolution(const evolve::Archive& archive);
 std::string evolutionReport(const evolve::Archive& archive);
+// Every candidate at its value, by kind, with the generations, the best so far
+// and the population's worst (app/EvolutionSvg.cpp); as SVG text or to a file.
+std::string evolutionSvg(const evolve::Archive& archive);
 void writeEvolutionSvg(const evolve::Archive& archive, const std::string& path);
 
 }  // namespace ails::app

@@ -1,139 +1,193 @@
 #include "app/Svg.h"
 
+#include "app/SvgPlot.h"
 #include "solver/InputError.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <limits>
-#include <sstream>
+#include <numeric>
+#include <set>
 
 namespace ails::app {
 namespace {
 
-std::string colour(int index) {
-  std::ostringstream out;
-  out << "hsl(" << (index * 137) % 360 << ",70%,42%)";
-  return out.str();
-}
+struct RouteShape {
+  int number = 0;  // as in the .sol file: the non-empty routes counted from 1
+  const std::vector<int>* stops = nullptr;
+  int load = 0;
+  double cx = 0, cy = 0;  // centroid of the customers
+};
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
+// Each route's palette index: routes whose centroids are near (the nearest few,
+// and the next one around the depot) get different colours, and a colour is
+// reused as late as the palette allows.
+std::vector<int> colourRoutes(const std::vector<RouteShape>& routes, const solver::Instance& instance, int colours) {
+  const int n = static_cast<int>(routes.size());
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  auto angle = [&](int r) { return std::atan2(routes[r].cy - instance.y(0), routes[r].cx - instance.x(0)); };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return angle(a) < angle(b); });
+  std::vector<std::set<int>> near(n);
+  const int nearest = std::min(n - 1, 6);
+  for (int r = 0; r < n; ++r) {
+    std::vector<std::pair<double, int>> byDistance;
+    for (int s = 0; s < n; ++s)
+      if (s != r) byDistance.emplace_back(std::hypot(routes[r].cx - routes[s].cx, routes[r].cy - routes[s].cy), s);
+    std::partial_sort(byDistance.begin(), byDistance.begin() + nearest, byDistance.end());
+    for (int k = 0; k < nearest; ++k) near[r].insert(byDistance[k].second), near[byDistance[k].second].insert(r);
   }
-  return out;
+  for (int k = 0; n > 1 && k < n; ++k) {
+    const int a = order[k], b = order[(k + 1) % n];
+    near[a].insert(b), near[b].insert(a);
+  }
+  std::vector<int> colour(n, -1);
+  int next = 0;
+  for (int r : order) {
+    std::vector<int> usedBy(colours, 0);
+    for (int s : near[r])
+      if (colour[s] >= 0) ++usedBy[colour[s]];
+    int pick = -1;
+    for (int k = 0; k < colours && pick < 0; ++k)
+      if (usedBy[(next + k) % colours] == 0) pick = (next + k) % colours;
+    if (pick < 0) pick = static_cast<int>(std::min_element(usedBy.begin(), usedBy.end()) - usedBy.begin());
+    colour[r] = pick;
+    next = (pick + 1) % colours;
+  }
+  return colour;
 }
 
-std::string tick(double value) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", value);
-  return buf;
+// The star of the depot, centred on (x, y).
+std::string star(double x, double y, double radius) {
+  std::string d = "M";
+  for (int k = 0; k < 10; ++k) {
+    const double r = k % 2 ? radius * 0.45 : radius, a = -M_PI / 2 + k * M_PI / 5;
+    d += coord(x + r * std::cos(a)) + ',' + coord(y + r * std::sin(a)) + (k < 9 ? " L" : "Z");
+  }
+  return d;
 }
 
-void save(const std::string& path, const std::string& body) {
-  std::ofstream out(path);
-  if (!out) throw solver::InputError(path + ": cannot open for writing");
-  out << body;
+void drawLegend(std::ostringstream& svg, const std::vector<RouteShape>& routes, const std::vector<int>& colour,
+                const solver::Instance& instance, double left, double top, double height) {
+  const auto& palette = tableau9();
+  const double row = 14, columnWidth = 76;
+  const int columns = 3, rowsPerColumn = static_cast<int>((height - 110) / row);
+  const int n = static_cast<int>(routes.size());
+  const int room = columns * rowsPerColumn, shown = n <= room ? n : room - columns;
+  svg << "<g class='legend' font-size='11'>\n<text x='" << coord(left) << "' y='" << coord(top + 4)
+      << "' font-weight='bold'>route, load (capacity " << instance.capacity() << ")</text>\n";
+  for (int i = 0; i < shown; ++i) {
+    const double x = left + (i / rowsPerColumn) * columnWidth, y = top + 22 + (i % rowsPerColumn) * row;
+    svg << "<g class='legend-route'><line x1='" << coord(x) << "' y1='" << coord(y - 4) << "' x2='" << coord(x + 14)
+        << "' y2='" << coord(y - 4) << "' stroke='" << palette[colour[i]] << "' stroke-width='3'/><text x='"
+        << coord(x + 18) << "' y='" << coord(y) << "'>" << routes[i].number << "</text><text x='" << coord(x + 64)
+        << "' y='" << coord(y) << "' text-anchor='end'>" << routes[i].load << "</text></g>\n";
+  }
+  double y = top + 22 + std::min(shown, rowsPerColumn) * row + 8;
+  if (shown < n) {
+    int lo = std::numeric_limits<int>::max(), hi = 0;
+    for (int i = shown; i < n; ++i) lo = std::min(lo, routes[i].load), hi = std::max(hi, routes[i].load);
+    svg << "<text class='legend-more' x='" << coord(left) << "' y='" << coord(y) << "'>... " << n - shown
+        << " more routes, loads " << lo << "-" << hi << "</text>\n";
+    y += row;
+  }
+  long long total = 0;
+  int lo = std::numeric_limits<int>::max(), hi = 0;
+  for (const auto& r : routes) total += r.load, lo = std::min(lo, r.load), hi = std::max(hi, r.load);
+  char text[160];
+  std::snprintf(text, sizeof text, "%d routes, %d customers", n, instance.numCustomers());
+  svg << "<text x='" << coord(left) << "' y='" << coord(y + 6) << "'>" << text << "</text>\n";
+  std::snprintf(text, sizeof text, "loads %d-%d, mean %.1f", n ? lo : 0, hi, n ? static_cast<double>(total) / n : 0.0);
+  svg << "<text x='" << coord(left) << "' y='" << coord(y + 6 + row) << "'>" << text << "</text>\n";
+  y += 24 + row;
+  svg << "<path d='" << star(left + 7, y - 4, 7) << "' fill='black' stroke='white' stroke-width='1'/><text x='"
+      << coord(left + 18) << "' y='" << coord(y) << "'>depot</text>\n";
+  y += row + 2;
+  svg << "<line x1='" << coord(left) << "' y1='" << coord(y - 4) << "' x2='" << coord(left + 14) << "' y2='"
+      << coord(y - 4) << "' stroke='#8a8a8a' stroke-dasharray='3 2'/><text x='" << coord(left + 18) << "' y='"
+      << coord(y) << "'>to and from the depot</text>\n</g>\n";
 }
 
 }  // namespace
 
-void writeRouteMap(const std::string& path, const solver::Instance& instance, const solver::Solution& solution,
-                   const std::string& title) {
-  if (!instance.hasCoordinates()) throw solver::InputError(path + ": the instance has no coordinates to draw");
+std::string routeMapSvg(const solver::Instance& instance, const solver::Solution& solution, const std::string& title) {
+  if (!instance.hasCoordinates()) throw solver::InputError("the instance has no coordinates to draw");
+  std::vector<RouteShape> routes;
+  for (const auto& route : solution.routes) {
+    if (route.empty()) continue;
+    RouteShape r{static_cast<int>(routes.size()) + 1, &route};
+    for (int c : route) r.load += instance.demand(c), r.cx += instance.x(c), r.cy += instance.y(c);
+    r.cx /= static_cast<double>(route.size()), r.cy /= static_cast<double>(route.size());
+    routes.push_back(r);
+  }
+  const std::vector<int> colour = colourRoutes(routes, instance, static_cast<int>(tableau9().size()));
+
   double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
   for (int i = 0; i < instance.numNodes(); ++i) {
     minX = std::min(minX, instance.x(i)), maxX = std::max(maxX, instance.x(i));
     minY = std::min(minY, instance.y(i)), maxY = std::max(maxY, instance.y(i));
   }
-  const double size = 900, margin = 30;
-  const double scale = (size - 2 * margin) / std::max({maxX - minX, maxY - minY, 1e-9});
-  auto px = [&](int i) { return margin + (instance.x(i) - minX) * scale; };
-  auto py = [&](int i) { return size - margin - (instance.y(i) - minY) * scale; };  // y up
-  const double radius = std::clamp(600.0 / std::sqrt(instance.numNodes()), 0.6, 4.0);
+  // Equal scales on both axes, the data centred in a square.
+  const double side = 760, left = 70, top = 44, width = 1110, height = top + side + 50;
+  const double span = std::max({maxX - minX, maxY - minY, 1e-9}) * 1.04;
+  const double midX = (minX + maxX) / 2, midY = (minY + maxY) / 2;
+  const double x0 = midX - span / 2, x1 = midX + span / 2, y0 = midY - span / 2, y1 = midY + span / 2;
+  const Frame frame{left,
+                    top,
+                    side,
+                    side,
+                    {x0, x1, left, left + side, false, niceTicks(x0, x1, 6)},
+                    {y0, y1, top + side, top, false, niceTicks(y0, y1, 6)}};
+  auto px = [&](int i) { return coord(frame.x.at(instance.x(i))); };
+  auto py = [&](int i) { return coord(frame.y.at(instance.y(i))); };
+  const double n = instance.numCustomers();
+  const double radius = std::clamp(80 / std::sqrt(n), 0.7, 3.5), lineWidth = std::clamp(40 / std::sqrt(n), 0.5, 2.0);
 
   std::ostringstream svg;
-  svg << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 " << size << ' ' << size + 30 << "' width='" << size
-      << "' height='" << size + 30 << "'>\n<rect width='100%' height='100%' fill='white'/>\n"
-      << "<text x='" << margin << "' y='20' font-family='sans-serif' font-size='16'>" << escape(title)
-      << "</text>\n<g transform='translate(0,30)'>\n";
-  int r = 0;
-  for (const auto& route : solution.routes) {
-    if (route.empty()) continue;
-    svg << "<polyline fill='none' stroke='" << colour(r) << "' stroke-width='" << radius / 2 << "' points='" << px(0)
-        << ',' << py(0);
-    for (int c : route) svg << ' ' << px(c) << ',' << py(c);
-    svg << ' ' << px(0) << ',' << py(0) << "'/>\n";
-    for (int c : route)
-      svg << "<circle cx='" << px(c) << "' cy='" << py(c) << "' r='" << radius << "' fill='" << colour(r) << "'/>\n";
-    ++r;
+  svg << svgHeader(width, height) << "<text x='" << left << "' y='26' font-size='16' xml:space='preserve'>"
+      << escapeXml(title) << "</text>\n";
+  drawFrame(svg, frame, "x", "y");
+  const auto& palette = tableau9();
+  // Thinner the more legs meet at the depot, so that they do not hide the routes there.
+  const double legWidth = std::clamp(6 / std::sqrt(static_cast<double>(routes.size())), 0.3, 0.7);
+  svg << "<g class='depot-legs' fill='none' stroke='#8a8a8a' stroke-width='" << legWidth
+      << "' stroke-dasharray='3 2'>\n";
+  for (const auto& r : routes)
+    svg << "<path d='M" << px(0) << ',' << py(0) << " L" << px(r.stops->front()) << ',' << py(r.stops->front()) << " M"
+        << px(r.stops->back()) << ',' << py(r.stops->back()) << " L" << px(0) << ',' << py(0) << "'/>\n";
+  svg << "</g>\n<g class='routes' fill='none' stroke-linejoin='round' stroke-width='" << coord(lineWidth) << "'>\n";
+  for (std::size_t i = 0; i < routes.size(); ++i) {
+    svg << "<polyline class='route' stroke='" << palette[colour[i]] << "' points='";
+    for (int c : *routes[i].stops) svg << px(c) << ',' << py(c) << ' ';
+    svg << "'/>\n";
   }
-  svg << "<rect x='" << px(0) - 6 << "' y='" << py(0) - 6 << "' width='12' height='12' fill='black'/>\n</g>\n</svg>\n";
-  save(path, svg.str());
+  svg << "</g>\n<g class='customers'>\n";
+  for (std::size_t i = 0; i < routes.size(); ++i) {
+    svg << "<g fill='" << palette[colour[i]] << "'>";
+    for (int c : *routes[i].stops)
+      svg << "<circle cx='" << px(c) << "' cy='" << py(c) << "' r='" << coord(radius) << "'/>";
+    svg << "</g>\n";
+  }
+  svg << "</g>\n";
+  if (routes.size() <= 60) {
+    svg << "<g class='route-numbers' font-size='10' font-weight='bold' text-anchor='middle' stroke='white' "
+           "stroke-width='3' paint-order='stroke'>\n";
+    for (const auto& r : routes)
+      svg << "<text x='" << coord(frame.x.at(r.cx)) << "' y='" << coord(frame.y.at(r.cy) + 3) << "'>" << r.number
+          << "</text>\n";
+    svg << "</g>\n";
+  }
+  svg << "<path class='depot' d='" << star(frame.x.at(instance.x(0)), frame.y.at(instance.y(0)), 9)
+      << "' fill='black' stroke='white' stroke-width='1.2'/>\n";
+  drawLegend(svg, routes, colour, instance, left + side + 28, top, side);
+  svg << "</svg>\n";
+  return svg.str();
 }
 
-void writeCurves(const std::string& path, const std::vector<Curve>& curves, const std::string& title,
-                 const std::string& xLabel, const std::string& yLabel) {
-  double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
-  for (const auto& c : curves)
-    for (auto [x, y] : c.points) {
-      minX = std::min(minX, x), maxX = std::max(maxX, x);
-      minY = std::min(minY, y), maxY = std::max(maxY, y);
-    }
-  if (!std::isfinite(minX)) minX = 0, maxX = 1, minY = 0, maxY = 1;
-  if (maxY - minY < 1e-12) maxY = minY + 1;
-  if (maxX - minX < 1e-12) maxX = minX + 1;
-  const double width = 900, height = 520, left = 80, right = 200, top = 40, bottom = 50;
-  auto px = [&](double x) { return left + (x - minX) / (maxX - minX) * (width - left - right); };
-  auto py = [&](double y) { return height - bottom - (y - minY) / (maxY - minY) * (height - top - bottom); };
-
-  std::ostringstream svg;
-  svg << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 " << width << ' ' << height << "' width='" << width
-      << "' height='" << height << "' font-family='sans-serif' font-size='12'>\n"
-      << "<rect width='100%' height='100%' fill='white'/>\n<text x='" << left << "' y='22' font-size='16'>"
-      << escape(title) << "</text>\n";
-  svg << "<line x1='" << left << "' y1='" << height - bottom << "' x2='" << width - right << "' y2='" << height - bottom
-      << "' stroke='black'/>\n<line x1='" << left << "' y1='" << top << "' x2='" << left << "' y2='" << height - bottom
-      << "' stroke='black'/>\n";
-  for (int t = 0; t <= 4; ++t) {
-    const double x = minX + (maxX - minX) * t / 4, y = minY + (maxY - minY) * t / 4;
-    svg << "<text x='" << px(x) << "' y='" << height - bottom + 16 << "' text-anchor='middle'>" << tick(x)
-        << "</text>\n<text x='" << left - 6 << "' y='" << py(y) + 4 << "' text-anchor='end'>" << tick(y) << "</text>\n"
-        << "<line x1='" << left << "' y1='" << py(y) << "' x2='" << width - right << "' y2='" << py(y)
-        << "' stroke='#ddd'/>\n";
-  }
-  svg << "<text x='" << (left + width - right) / 2 << "' y='" << height - 12 << "' text-anchor='middle'>"
-      << escape(xLabel) << "</text>\n<text x='16' y='" << (top + height - bottom) / 2 << "' transform='rotate(-90 16 "
-      << (top + height - bottom) / 2 << ")' text-anchor='middle'>" << escape(yLabel) << "</text>\n";
-  for (std::size_t i = 0; i < curves.size(); ++i) {
-    const auto& c = curves[i];
-    if (c.points.empty()) continue;
-    if (c.dots) {
-      for (auto [x, y] : c.points)
-        svg << "<circle cx='" << px(x) << "' cy='" << py(y) << "' r='2.5' fill='" << colour(static_cast<int>(i))
-            << "'/>\n";
-    } else {
-      svg << "<polyline fill='none' stroke-width='1.6' stroke='" << colour(static_cast<int>(i)) << "' points='";
-      for (std::size_t k = 0; k < c.points.size(); ++k) {
-        if (k) svg << px(c.points[k].first) << ',' << py(c.points[k - 1].second) << ' ';
-        svg << px(c.points[k].first) << ',' << py(c.points[k].second) << ' ';
-      }
-      svg << px(maxX) << ',' << py(c.points.back().second) << "'/>\n";
-    }
-    svg << "<text x='" << width - right + 10 << "' y='" << top + 16 * (i + 1) << "' fill='"
-        << colour(static_cast<int>(i)) << "'>" << escape(c.label) << "</text>\n";
-  }
-  svg << "</svg>\n";
-  save(path, svg.str());
+void writeRouteMap(const std::string& path, const solver::Instance& instance, const solver::Solution& solution,
+                   const std::string& title) {
+  if (!instance.hasCoordinates()) throw solver::InputError(path + ": the instance has no coordinates to draw");
+  saveSvg(path, routeMapSvg(instance, solution, title));
 }
 
 }  // namespace ails::app

@@ -52,3 +52,16 @@ add_executable(bench_harness_tests
 target_link_libraries(bench_harness_tests PRIVATE ails_bench_harness GTest::gtest GTest::gtest_main)
 target_compile_definitions(bench_harness_tests PRIVATE AILS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(bench_harness_tests DISCOVERY_TIMEOUT 60)
+
+# The pictures: route map, convergence curves, evolution plot (app/Svg.h, app/EvolveReport.h).
+add_executable(picture_tests
+  CurvesSvgTest.cpp
+  EvolutionSvgTest.cpp
+  PictureChecks.cpp
+  RouteMapTest.cpp
+  SvgPlotTest.cpp
+  XmlTree.cpp
+)
+target_link_libraries(picture_tests PRIVATE ails_pictures ails_solver_test_support GTest::gtest GTest::gtest_main)
+target_compile_definitions(picture_tests PRIVATE AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(picture_tests DISCOVERY_TIMEOUT 60)

@@ -39,8 +39,16 @@ foreach(part "## Population per generation" "\\| 1 \\| [1-4] \\|" "## Operators"
   endif()
 endforeach()
 file(READ ${WORK}/evolution.svg svg)
-if(NOT svg MATCHES "<svg" OR NOT svg MATCHES "best so far")
+if(NOT svg MATCHES "<svg" OR NOT svg MATCHES "best evaluated so far")
   message(FATAL_ERROR "no convergence plot")
+endif()
+# One marker per candidate, whatever became of it.
+string(REGEX MATCH "([0-9]+) candidates:" made "${out}")
+set(made ${CMAKE_MATCH_1})
+string(REGEX MATCHALL "class='candidate " markers "${svg}")
+list(LENGTH markers drawn)
+if(NOT made OR NOT drawn EQUAL made)
+  message(FATAL_ERROR "the plot draws ${drawn} candidates, the report counts '${made}'")
 endif()
 
 # The validation stage on the instance the run did not train on, and what report and export make of it.
