@@ -153,7 +153,7 @@ std::string evolutionSvg(const evolve::Archive& archive) {
   for (auto [x, y] : worst) lo = std::min(lo, y), hi = std::max(hi, y);
   if (!std::isfinite(lo)) lo = 0, hi = 1;
 
-  const double width = 1000, height = 620, left = 84, legendWidth = 250, row = 13;
+  const double width = 1040, height = 620, left = 84, legendWidth = 290, row = 13;
   const double stripTop = 40, bandTop = stripTop + 20, bandHeight = row * static_cast<double>(bandRows.size());
   const double frameTop = bandTop + bandHeight + (bandRows.empty() ? 0 : 10);
   Frame frame{left, frameTop, width - left - legendWidth, height - frameTop - 56, {}, {}};
