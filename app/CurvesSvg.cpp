@@ -70,8 +70,8 @@ std::string curvesSvg(const std::vector<Curve>& curves, const std::string& title
         << "</text></g>\n";
   }
   if (shown < static_cast<int>(curves.size()))
-    svg << "<text x='" << coord(lx) << "' y='" << coord(top + 12 + 16 * shown) << "'>... "
-        << curves.size() - shown << " more</text>\n";
+    svg << "<text x='" << coord(lx) << "' y='" << coord(top + 12 + 16 * shown) << "'>... " << curves.size() - shown
+        << " more</text>\n";
   svg << "</g>\n</svg>\n";
   return svg.str();
 }

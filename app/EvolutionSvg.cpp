@@ -162,8 +162,8 @@ std::string evolutionSvg(const evolve::Archive& archive) {
   const double right = left + frame.width, bottom = frameTop + frame.height;
 
   std::ostringstream svg;
-  svg << svgHeader(width, height) << "<text x='" << left << "' y='24' font-size='16'>Evolution of ruin heuristics: "
-      << total << " candidates</text>\n";
+  svg << svgHeader(width, height) << "<text x='" << left
+      << "' y='24' font-size='16'>Evolution of ruin heuristics: " << total << " candidates</text>\n";
 
   // Generations: alternate columns shaded, a boundary line and the number of every k-th.
   std::vector<std::pair<int, int>> spans;  // generation, first sample
@@ -239,9 +239,8 @@ std::string evolutionSvg(const evolve::Archive& archive) {
   double ly = frameTop + 4;
   svg << "<g class='legend' font-size='11'>\n";
   for (const Look& l : looks()) {
-    const int count = static_cast<int>(std::count_if(candidates.begin(), candidates.end(), [&](const auto& c) {
-      return lookOf(c.status).status == l.status;
-    }));
+    const int count = static_cast<int>(std::count_if(
+        candidates.begin(), candidates.end(), [&](const auto& c) { return lookOf(c.status).status == l.status; }));
     if (count == 0 && l.status != CandidateStatus::Invalid && l.status != CandidateStatus::Faulty) continue;
     const std::string text = std::string(l.legend) + " (" + std::to_string(count) + ")";
     std::string m = marker(l, lx + 6, ly - 4, text);

@@ -127,16 +127,16 @@ void drawFrame(std::ostringstream& svg, const Frame& f, const std::string& xLabe
   for (double t : f.y.ticks)
     svg << "<line x1='" << coord(f.left) << "' y1='" << coord(f.y.at(t)) << "' x2='" << coord(right) << "' y2='"
         << coord(f.y.at(t)) << "'/>\n";
-  svg << "</g>\n<rect x='" << coord(f.left) << "' y='" << coord(f.top) << "' width='" << coord(f.width)
-      << "' height='" << coord(f.height) << "' fill='none' stroke='#555'/>\n";
+  svg << "</g>\n<rect x='" << coord(f.left) << "' y='" << coord(f.top) << "' width='" << coord(f.width) << "' height='"
+      << coord(f.height) << "' fill='none' stroke='#555'/>\n";
   svg << "<g class='x-ticks' text-anchor='middle'>\n";
   for (double t : f.x.ticks)
     svg << "<text x='" << coord(f.x.at(t)) << "' y='" << coord(bottom + 16) << "'>" << f.x.label(t) << "</text>\n";
   svg << "</g>\n<g class='y-ticks' text-anchor='end'>\n";
   for (double t : f.y.ticks)
     svg << "<text x='" << coord(f.left - 6) << "' y='" << coord(f.y.at(t) + 4) << "'>" << f.y.label(t) << "</text>\n";
-  svg << "</g>\n<text x='" << coord(f.left + f.width / 2) << "' y='" << coord(bottom + 36)
-      << "' text-anchor='middle'>" << escapeXml(xLabel) << "</text>\n";
+  svg << "</g>\n<text x='" << coord(f.left + f.width / 2) << "' y='" << coord(bottom + 36) << "' text-anchor='middle'>"
+      << escapeXml(xLabel) << "</text>\n";
   const double midY = f.top + f.height / 2, titleX = f.left - 52;
   svg << "<text x='" << coord(titleX) << "' y='" << coord(midY) << "' transform='rotate(-90 " << coord(titleX) << ' '
       << coord(midY) << ")' text-anchor='middle'>" << escapeXml(yLabel) << "</text>\n";

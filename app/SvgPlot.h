@@ -26,8 +26,8 @@ std::string tickLabel(double value, double spacing);
 
 // Maps data values onto pixels, linearly or by their logarithm.
 struct Scale {
-  double lo = 0, hi = 1;         // data range shown
-  double from = 0, to = 1;       // pixels lo and hi land on
+  double lo = 0, hi = 1;    // data range shown
+  double from = 0, to = 1;  // pixels lo and hi land on
   bool log = false;
   std::vector<double> ticks;
   double at(double value) const;

@@ -93,7 +93,8 @@ TEST(EvolutionSvgTest, EveryCandidateHasAMarkerByItsKind) {
   const auto frame = test::findAll(svg, [](auto& e) { return e.name == "rect" && e.attribute("stroke") == "#555"; });
   ASSERT_EQ(frame.size(), 1u);
   const double frameTop = std::stod(frame[0]->attribute("y"));
-  for (const char* s : {"faulty", "invalid", "rejected", "pending"}) EXPECT_LT(markerY(*markers[s][0]) + 3.3, frameTop) << s;
+  for (const char* s : {"faulty", "invalid", "rejected", "pending"})
+    EXPECT_LT(markerY(*markers[s][0]) + 3.3, frameTop) << s;
   for (const auto* m : markers["evaluated"]) EXPECT_GT(markerY(*m), markerY(*markers["early_stopped"][0]));
 
   const auto legend = test::textsUnder(svg, "legend");
@@ -110,6 +111,12 @@ TEST(EvolutionSvgTest, EveryCandidateHasAMarkerByItsKind) {
     const std::string colour = m->attribute(m->attribute("fill") == "none" ? "stroke" : "fill");
     EXPECT_TRUE(std::count(okabeIto().begin(), okabeIto().end(), colour) || colour == "#8c8c8c") << colour;
   }
+}
+
+TEST(EvolutionSvgTest, AnArchiveWithoutCandidatesIsAnEmptyPlot) {
+  const evolve::Archive archive = evolve::Archive::create(scratch("empty.sqlite"), evolve::toJson({}));
+  const test::XmlElement svg = test::parseXml(evolutionSvg(archive));
+  EXPECT_TRUE(test::byClass(svg, "candidate").empty());
 }
 
 TEST(EvolutionSvgTest, TheTrainingRunShowsAllItsCandidates) {
