@@ -41,8 +41,9 @@ const std::vector<std::string>& okabeIto() {
 }
 
 const std::vector<std::string>& tableau9() {
-  static const std::vector<std::string> colours{"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
-                                                "#edc948", "#b07aa1", "#ff9da7", "#9c755f"};
+  // Reordered so that each colour and the next are unlike (no red before pink, purple before pink).
+  static const std::vector<std::string> colours{"#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#76b7b2",
+                                                "#edc948", "#b07aa1", "#9c755f", "#ff9da7"};
   return colours;
 }
 

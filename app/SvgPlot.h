@@ -14,7 +14,7 @@ std::string coord(double value);
 
 // Okabe and Ito's colour-blind-safe palette, most distinct first (yellow, weak on white, last).
 const std::vector<std::string>& okabeIto();
-// Tableau 10 without its grey (the route map draws depot legs in grey).
+// Tableau 10 without its grey (the route map draws depot legs in grey), each colour unlike the next.
 const std::vector<std::string>& tableau9();
 
 // Round tick values within [lo, hi]: multiples of 1, 2 or 5 times a power of ten, about `target` of them.
