@@ -20,6 +20,15 @@ add_library(ails_bench_harness STATIC
 )
 target_link_libraries(ails_bench_harness PUBLIC ails_solver ails_stats PRIVATE nlohmann_json::nlohmann_json)
 
+# The HTML evolution report (`ails evolve report --html`) and its parts.
+add_library(ails_html_report STATIC
+  EvolveHtmlReport.cpp
+  LineDiff.cpp
+  LineageSvg.cpp
+  MarkdownHtml.cpp
+)
+target_link_libraries(ails_html_report PUBLIC ails_evolve)
+
 # The command lines: `ails` (solve, check-solution, bench, evolve) and `ails-dsl`.
 add_executable(ails
   ArchivedInstances.cpp
@@ -38,7 +47,7 @@ add_executable(ails
   Svg.cpp
   main.cpp
 )
-target_link_libraries(ails PRIVATE ails_bench_harness ails_evolve ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(ails PRIVATE ails_bench_harness ails_html_report ails_evolve ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 if(AILS_WITH_MPI)
   target_link_libraries(ails PRIVATE ails_evolve_mpi)
 endif()

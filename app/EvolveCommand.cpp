@@ -4,6 +4,7 @@
 #include "app/BestKnown.h"
 #include "app/EarlyStopReport.h"
 #include "app/EvolveFidelity.h"
+#include "app/EvolveHtmlReport.h"
 #include "app/EvolveReport.h"
 #include "app/EvolveResume.h"
 #include "app/InstancePaths.h"
@@ -30,6 +31,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <thread>
 
@@ -355,6 +357,9 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       cmd->add_subcommand("report", "Per-generation fitness, operator rates, tokens, CPU time, pre-screen precision");
   report->add_option("archive", a.target, "The run's archive")->required();
   report->add_option("--svg", a.svg, "Write the convergence plot (fitness vs samples) here");
+  report->add_option("--html", a.html,
+                     "Write a self-contained HTML page here: the plots, the lineage, the tables, and each candidate's "
+                     "code, diff against its parents and runs");
   report->add_flag("--early-stop-sweep", a.earlyStopSweep,
                    "For a run evaluated in full: the false-stop rate and saving of a grid of early-stop rules");
   CLI::App* exportBest = cmd->add_subcommand("export", "Write the best evaluated heuristics as .rh files");
@@ -495,13 +500,34 @@ int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
   return 0;
 }
 
+namespace {
+
+// writeEvolutionSvg draws the plot into a file: a temporary one, read back.
+std::string evolutionSvgText(const evolve::Archive& archive) {
+  const fs::path path = fs::temp_directory_path() / ("ails-evolution-" + std::to_string(getpid()) + ".svg");
+  writeEvolutionSvg(archive, path.string());
+  std::ifstream in(path, std::ios::binary);
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::error_code ignored;
+  fs::remove(path, ignored);
+  return svg;
+}
+
+}  // namespace
+
 int runEvolveReport(const EvolveArgs& a) {
   const evolve::Archive archive = evolve::Archive::open(a.target);
-  std::cout << evolutionReport(archive) << earlyStopSection(archive, a.earlyStopSweep);
-  if (const auto validation = evolve::storedValidation(archive)) std::cout << validationSection(*validation);
+  std::string text = evolutionReport(archive) + earlyStopSection(archive, a.earlyStopSweep);
+  if (const auto validation = evolve::storedValidation(archive)) text += validationSection(*validation);
+  std::cout << text;
   if (!a.svg.empty()) {
     writeEvolutionSvg(archive, a.svg);
     std::cout << "convergence plot: " << a.svg << '\n';
+  }
+  if (!a.html.empty()) {
+    writeEvolutionHtml(a.html, archive, evolutionSvgText(archive), text);
+    std::cout << "HTML report: " << a.html << '\n';
   }
   return 0;
 }

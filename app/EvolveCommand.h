@@ -36,6 +36,7 @@ struct EvolveArgs {
   // report / export / validate
   std::string target;
   std::string svg;
+  std::string html;
   bool earlyStopSweep = false;
   int top = 3;
   std::string outDir = ".";

@@ -37,6 +37,10 @@ add_test(NAME cli.evolve_report_export_resume
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
           -DDIR=${PROJECT_SOURCE_DIR}/instances -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)
+add_test(NAME cli.evolve_report_html_in_chromium
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DARCHIVE=${PROJECT_SOURCE_DIR}/docs/evolve-llm/live.sqlite
+          -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve_html.cmake)
+set_tests_properties(cli.evolve_report_html_in_chromium PROPERTIES TIMEOUT 400 SKIP_REGULAR_EXPRESSION "SKIPPED: no chromium")
 
 # The side-by-side harness (app/ArmBench.h and its parts).
 add_executable(bench_harness_tests
@@ -52,3 +56,8 @@ add_executable(bench_harness_tests
 target_link_libraries(bench_harness_tests PRIVATE ails_bench_harness GTest::gtest GTest::gtest_main)
 target_compile_definitions(bench_harness_tests PRIVATE AILS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(bench_harness_tests DISCOVERY_TIMEOUT 60)
+
+# The HTML evolution report (app/EvolveHtmlReport.h and its parts).
+add_executable(html_report_tests EvolveHtmlReportTest.cpp LineDiffTest.cpp MarkdownHtmlTest.cpp)
+target_link_libraries(html_report_tests PRIVATE ails_html_report ails_evolve_test_support GTest::gtest_main)
+gtest_discover_tests(html_report_tests DISCOVERY_TIMEOUT 60)
