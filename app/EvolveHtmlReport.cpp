@@ -215,7 +215,8 @@ std::string evolutionHtml(const evolve::Archive& archive, const std::string& plo
 
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-       << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'\">\n"
+       << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; "
+          "base-uri 'none'; form-action 'none'\">\n"
        << "<title>Evolution report: " << name << "</title>\n<style>" << kStyle << "</style></head>\n<body>\n"
        << "<h1>Evolution report <small>" << name << "</small></h1>\n"
        << markdownToHtml(summary)

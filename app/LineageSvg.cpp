@@ -14,6 +14,8 @@ namespace {
 using evolve::CandidateRecord;
 using evolve::CandidateStatus;
 
+constexpr double kMaxBow = 30;  // px: how far a strong edge curves above its ends, at most
+
 std::string number(double value, const char* pattern = "%.1f") {
   char buf[32];
   std::snprintf(buf, sizeof buf, pattern, value);
@@ -70,7 +72,7 @@ std::string lineageSvg(const std::vector<CandidateRecord>& candidates,
   std::size_t rows = 1;
   for (const auto& [g, column] : columns) rows = std::max(rows, column.size());
   const int lastGeneration = columns.empty() ? 0 : columns.rbegin()->first;
-  const double left = 40, top = 44, bottom = 40, right = 20;
+  const double left = 40, top = 44 + kMaxBow / 2, bottom = 40, right = 20;
   const double colWidth = std::clamp(1240.0 / (lastGeneration + 1), 10.0, 80.0);
   const double rowHeight = 14, radius = std::min(4.5, colWidth / 3);
   const double width = left + colWidth * (lastGeneration + 1) + right;
@@ -81,14 +83,22 @@ std::string lineageSvg(const std::vector<CandidateRecord>& candidates,
     for (std::size_t k = 0; k < column.size(); ++k)
       at[column[k]->id] = {left + colWidth * (g + 0.5), top + rowHeight * (static_cast<double>(k) + 0.5)};
 
-  // One path per kind of edge, the strong ones drawn last.
+  // One path per kind of edge, the strong ones drawn last and bowed upwards by the
+  // generations they span, so that those along the top row do not hide behind its nodes.
   std::ostringstream faint, ofFinalEdges, ofBestEdges;
   for (const auto& c : candidates)
     for (long long p : c.parents) {
       if (!at.count(p)) continue;
-      std::ostringstream& path = ofBest.count(c.id) ? ofBestEdges : ofFinal.count(c.id) ? ofFinalEdges : faint;
-      path << 'M' << number(at[p].first) << ' ' << number(at[p].second) << 'L' << number(at[c.id].first) << ' '
-           << number(at[c.id].second);
+      const auto [x0, y0] = at[p];
+      const auto [x1, y1] = at[c.id];
+      if (!ofFinal.count(c.id)) {
+        faint << 'M' << number(x0) << ' ' << number(y0) << 'L' << number(x1) << ' ' << number(y1);
+        continue;
+      }
+      const double bow = std::min(kMaxBow, 4 + 2 * (x1 - x0) / colWidth);
+      (ofBest.count(c.id) ? ofBestEdges : ofFinalEdges)
+          << 'M' << number(x0) << ' ' << number(y0) << 'Q' << number((x0 + x1) / 2) << ' '
+          << number(std::min(y0, y1) - bow) << ' ' << number(x1) << ' ' << number(y1);
     }
 
   std::ostringstream svg;
@@ -106,7 +116,7 @@ std::string lineageSvg(const std::vector<CandidateRecord>& candidates,
         << "' text-anchor='middle'>" << g << "</text>\n";
   svg << "<text x='" << number(left + colWidth * (lastGeneration + 1) / 2) << "' y='" << number(height - 6)
       << "' text-anchor='middle'>generation</text>\n"
-      << "<path fill='none' stroke='#bbb' stroke-opacity='0.25' stroke-width='0.6' d='" << faint.str() << "'/>\n"
+      << "<path fill='none' stroke='#bbb' stroke-opacity='0.18' stroke-width='0.5' d='" << faint.str() << "'/>\n"
       << "<path fill='none' stroke='#2471a3' stroke-opacity='0.6' stroke-width='1.2' d='" << ofFinalEdges.str()
       << "'/>\n<path fill='none' stroke='#c0392b' stroke-width='2' d='" << ofBestEdges.str() << "'/>\n";
   for (const auto& c : candidates) {

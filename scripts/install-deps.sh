@@ -8,4 +8,5 @@ apt-get install -y --no-install-recommends \
     libcli11-dev libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev time \
     llvm-16-dev libzstd-dev clang-14 libclang-rt-14-dev clang-format-14 \
     libsqlite3-dev sqlite3 libcurl4-openssl-dev \
-    libopenmpi-dev openmpi-bin
+    libopenmpi-dev openmpi-bin \
+    chromium fonts-dejavu-core

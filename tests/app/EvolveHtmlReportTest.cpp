@@ -74,7 +74,8 @@ TEST(EvolveHtmlReport, EscapesAllTheArchiveText) {
 TEST(EvolveHtmlReport, ForbidsScriptsAndLoadsAndHasItsParts) {
   SmallRun run;
   const std::string html = app::evolutionHtml(run.archive, "<?xml version='1.0'?>\n<svg id='plot'></svg>", "");
-  EXPECT_NE(html.find("Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'\""),
+  EXPECT_NE(html.find("Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; base-uri "
+                      "'none'; form-action 'none'\""),
             std::string::npos);
   EXPECT_EQ(html.find("<?xml"), std::string::npos);
   EXPECT_NE(html.find("<svg id='plot'></svg>"), std::string::npos);
