@@ -41,7 +41,8 @@ pre.diff > * { display: block; text-decoration: none; font-weight: normal; }
 pre.diff ins { background: #e6ffec; color: #116329; } pre.diff del { background: #ffebe9; color: #82071e; }
 pre.diff b { color: #6f42c1; }
 table.runs td { text-align: right; font-variant-numeric: tabular-nums; padding: 1px 6px; font-size: 12px; }
-table.runs td:nth-child(2), table.runs td:last-child { text-align: left; }
+table.runs td:nth-child(2), table.runs td:last-child, table.val td:first-child { text-align: left; }
+table.val td:nth-child(2) { text-align: right; }
 pre.diag { background: #fff8f0; }
 .note { color: #666; }
 )css";
@@ -111,12 +112,12 @@ std::string runsTable(const std::vector<const evolve::EvaluationRecord*>& runs) 
 
 std::string validationTable(const std::vector<const evolve::ValidationRunRecord*>& runs) {
   std::ostringstream out;
-  out << "<table class=\"runs\"><thead><tr><th>-</th><th>instance</th><th>seed</th><th>cost</th><th>gap %</th>"
-         "<th>iterations</th><th>CPU s</th><th>error</th></tr></thead><tbody>\n";
+  out << "<table class=\"runs val\"><thead><tr><th>instance</th><th>seed</th><th>iterations</th><th>cost</th>"
+         "<th>gap %</th><th>CPU s</th><th>error</th></tr></thead><tbody>\n";
   for (const auto* v : runs)
-    out << "<tr><td><td>" << escapeHtml(v->instance) << "<td>" << v->seed << "<td>" << number(v->cost, "%.0f") << "<td>"
-        << number(v->gap, "%.3f") << "<td>" << v->iterations << "<td>" << number(v->cpuSeconds, "%.2f") << "<td>"
-        << escapeHtml(v->error) << "\n";
+    out << "<tr><td>" << escapeHtml(v->instance) << "<td>" << v->seed << "<td>" << v->iterations << "<td>"
+        << number(v->cost, "%.0f") << "<td>" << number(v->gap, "%.3f") << "<td>" << number(v->cpuSeconds, "%.2f")
+        << "<td>" << escapeHtml(v->error) << "\n";
   return out.str() + "</tbody></table>\n";
 }
 
