@@ -94,14 +94,14 @@ std::string diffHtml(const CandidateRecord& parent, const std::string& after) {
   return out + "</pre>\n";
 }
 
-std::string runsTable(const std::vector<const evolve::EvaluationRecord*>& runs) {
+std::string runsTable(const std::vector<evolve::EvaluationRecord>& runs) {
   std::ostringstream out;
   out << "<table class=\"runs\"><thead><tr><th>job</th><th>instance</th><th>seed</th><th>cost</th><th>gap %</th>"
          "<th>iterations</th><th>best at</th><th>CPU s</th><th>faulted calls</th><th>underfilled</th>"
          "<th>invalid ids</th><th>fault / error</th></tr></thead><tbody>\n";
-  for (const auto* e : runs) {
-    const auto& r = e->result;
-    out << "<tr><td>" << e->job << "<td>" << escapeHtml(e->instance) << "<td>" << e->seed << "<td>"
+  for (const auto& e : runs) {
+    const auto& r = e.result;
+    out << "<tr><td>" << e.job << "<td>" << escapeHtml(e.instance) << "<td>" << e.seed << "<td>"
         << number(r.cost, "%.0f") << "<td>" << number(r.gap, "%.3f") << "<td>" << r.iterations << "<td>"
         << r.iterationOfBest << "<td>" << number(r.cpuSeconds, "%.2f") << "<td>" << r.faults.faultedCalls << "<td>"
         << r.faults.underfilled << "<td>" << r.faults.invalidIds << "<td>"
@@ -110,14 +110,14 @@ std::string runsTable(const std::vector<const evolve::EvaluationRecord*>& runs) 
   return out.str() + "</tbody></table>\n";
 }
 
-std::string validationTable(const std::vector<const evolve::ValidationRunRecord*>& runs) {
+std::string validationTable(const std::vector<evolve::ValidationRunRecord>& runs) {
   std::ostringstream out;
   out << "<table class=\"runs val\"><thead><tr><th>instance</th><th>seed</th><th>iterations</th><th>cost</th>"
          "<th>gap %</th><th>CPU s</th><th>error</th></tr></thead><tbody>\n";
-  for (const auto* v : runs)
-    out << "<tr><td>" << escapeHtml(v->instance) << "<td>" << v->seed << "<td>" << v->iterations << "<td>"
-        << number(v->cost, "%.0f") << "<td>" << number(v->gap, "%.3f") << "<td>" << number(v->cpuSeconds, "%.2f")
-        << "<td>" << escapeHtml(v->error) << "\n";
+  for (const auto& v : runs)
+    out << "<tr><td>" << escapeHtml(v.instance) << "<td>" << v.seed << "<td>" << v.iterations << "<td>"
+        << number(v.cost, "%.0f") << "<td>" << number(v.gap, "%.3f") << "<td>" << number(v.cpuSeconds, "%.2f") << "<td>"
+        << escapeHtml(v.error) << "\n";
   return out.str() + "</tbody></table>\n";
 }
 
@@ -140,7 +140,9 @@ std::string candidateHtml(const CandidateRecord& c, const std::map<long long, co
   out << "</summary>\n<div class=\"body\" id=\"c" << c.id << "\">\n";
   if (!c.description.empty()) out << "<p>" << escapeHtml(c.description) << "</p>\n";
   std::vector<std::string> facts;
-  if (c.attempts > 1) facts.push_back(std::to_string(c.attempts) + " attempts (repair turns)");
+  if (c.attempts > 1)
+    facts.push_back("attempts: " + std::to_string(c.attempts) + " (repair turns: " + std::to_string(c.attempts - 1) +
+                    ")");
   if (c.duplicateOf) facts.push_back("duplicate of " + link(c.duplicateOf));
   if (!facts.empty()) {
     out << "<p class=\"note\">";
@@ -163,16 +165,10 @@ std::string candidateHtml(const CandidateRecord& c, const std::map<long long, co
           << diffHtml(*it->second, c.source);
     }
   }
-  if (const auto it = runs.evaluations.find(c.id); it != runs.evaluations.end()) {
-    std::vector<const evolve::EvaluationRecord*> list;
-    for (const auto& e : it->second) list.push_back(&e);
-    out << "<h4>training runs (" << list.size() << ")</h4>\n" << runsTable(list);
-  }
-  if (const auto it = runs.validations.find(c.id); it != runs.validations.end()) {
-    std::vector<const evolve::ValidationRunRecord*> list;
-    for (const auto& v : it->second) list.push_back(&v);
-    out << "<h4>validation runs (" << list.size() << ")</h4>\n" << validationTable(list);
-  }
+  if (const auto it = runs.evaluations.find(c.id); it != runs.evaluations.end())
+    out << "<h4>training runs (" << it->second.size() << ")</h4>\n" << runsTable(it->second);
+  if (const auto it = runs.validations.find(c.id); it != runs.validations.end())
+    out << "<h4>validation runs (" << it->second.size() << ")</h4>\n" << validationTable(it->second);
   out << "</div></details>\n";
   return out.str();
 }

@@ -91,7 +91,7 @@ TEST(EvolveHtmlReport, ForbidsScriptsAndLoadsAndHasItsParts) {
   EXPECT_NE(html.find("a rewrite: it keeps 1 of its 4 lines from <a href=\"#c" + std::to_string(run.seed) + "\">"),
             std::string::npos);
   EXPECT_EQ(count(html, "<pre class=\"diff\">"), 1u);
-  EXPECT_NE(html.find("2 attempts (repair turns)"), std::string::npos);
+  EXPECT_NE(html.find("attempts: 2 (repair turns: 1)"), std::string::npos);
   EXPECT_NE(html.find("no program: the generator gave nothing that checks"), std::string::npos);
   EXPECT_NE(html.find("<h4>training runs (1)</h4>"), std::string::npos);
   // Generation 1's population: the child (new, bold) then the seed.

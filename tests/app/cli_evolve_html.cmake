@@ -67,9 +67,11 @@ if(NOT size STREQUAL "00000578000007d0")
   message(FATAL_ERROR "the screenshot is not 1400 x 2000 pixels: IHDR ${size}")
 endif()
 
-# Chromium counts the screenshot's pixels itself: a page of the test's own decodes the PNG from
-# a data URL (not tainted, unlike a file:// image) and counts coloured pixels, as the plot's
-# curves draw them, where the plot stands (below the summary of this archive), and dark ones.
+# Chromium reads the screenshot's pixels itself: a page of the test's own decodes the PNG from
+# a data URL (not tainted, unlike a file:// image). The convergence plot is the first picture
+# under the summary: in the top 900 rows it finds the plot's x axis, the longest run of dark
+# pixels in a row (text, links and table borders make no run that long), and counts the coloured
+# pixels (not grey, not the links' blue) the curves draw in the 400 rows above it.
 file(READ ${png} hex HEX)
 file(WRITE ${WORK}/html-report-probe.html "<!DOCTYPE html><html><body><pre id='out'>pending</pre><script>
 const hex = '${hex}';
@@ -79,30 +81,38 @@ const img = document.createElement('img');
 img.src = 'data:image/png;base64,' + btoa(bin);
 document.body.appendChild(img);
 window.addEventListener('load', () => {
-  const canvas = document.createElement('canvas');
-  canvas.width = img.naturalWidth, canvas.height = img.naturalHeight;
+  const w = img.naturalWidth, canvas = document.createElement('canvas');
+  canvas.width = w, canvas.height = img.naturalHeight;
   const g = canvas.getContext('2d');
   g.drawImage(img, 0, 0);
-  const d = g.getImageData(0, 0, canvas.width, canvas.height).data;
-  let coloured = 0, dark = 0;
-  for (let y = 120; y < 720; ++y)
-    for (let x = 0; x < 1000; ++x) {
-      const k = 4 * (y * canvas.width + x), r = d[k], gr = d[k + 1], b = d[k + 2];
-      if (Math.max(r, gr, b) - Math.min(r, gr, b) > 60) ++coloured;
-      if (r + gr + b < 200) ++dark;
+  const d = g.getImageData(0, 0, w, canvas.height).data;
+  const at = (x, y) => d.subarray(4 * (y * w + x), 4 * (y * w + x) + 3);
+  const dark = (x, y) => Math.max(...at(x, y)) < 190;
+  let axis = {length: 0, y: 0, from: 0};
+  for (let y = 0; y < 900; ++y)
+    for (let x = 0, run = 0; x < w; ++x) {
+      run = dark(x, y) ? run + 1 : 0;
+      if (run > axis.length) axis = {length: run, y: y, from: x - run + 1};
     }
-  document.getElementById('out').textContent = 'coloured ' + coloured + ' dark ' + dark;
+  let coloured = 0;
+  for (let y = Math.max(0, axis.y - 400); y < axis.y; ++y)
+    for (let x = axis.from; x < axis.from + axis.length; ++x) {
+      const [r, gr, b] = at(x, y);
+      const linkBlue = b > r + 60 && b > gr + 60 && Math.abs(r - gr) < 40;
+      if (Math.max(r, gr, b) - Math.min(r, gr, b) > 60 && !linkBlue) ++coloured;
+    }
+  document.getElementById('out').textContent = 'axis ' + axis.length + ' at row ' + axis.y + ', coloured ' + coloured;
 });
 </script></body></html>
 ")
 execute_process(COMMAND ${chromium} --dump-dom file://${WORK}/html-report-probe.html TIMEOUT 120
                 RESULT_VARIABLE rc OUTPUT_VARIABLE dom ERROR_VARIABLE err)
-if(NOT dom MATCHES "coloured ([0-9]+) dark ([0-9]+)")
+if(NOT dom MATCHES "axis ([0-9]+) at row ([0-9]+), coloured ([0-9]+)")
   message(FATAL_ERROR "the pixel count did not run (exit ${rc}): ${err}")
 endif()
-if(CMAKE_MATCH_1 LESS 1000 OR CMAKE_MATCH_2 LESS 1000)
-  message(FATAL_ERROR "the plot's area of the screenshot is nearly blank: ${CMAKE_MATCH_1} coloured, "
-                      "${CMAKE_MATCH_2} dark pixels")
+set(probe "x axis of ${CMAKE_MATCH_1} pixels at row ${CMAKE_MATCH_2}, ${CMAKE_MATCH_3} coloured pixels above it")
+if(CMAKE_MATCH_1 LESS 300 OR CMAKE_MATCH_3 LESS 300)
+  message(FATAL_ERROR "the screenshot shows no convergence plot: ${probe}")
 endif()
-message("screenshot: ${CMAKE_MATCH_1} coloured and ${CMAKE_MATCH_2} dark pixels in the plot's area")
+message("screenshot: ${probe}")
 file(REMOVE_RECURSE ${profile})
