@@ -28,7 +28,7 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "HTML report: ")
   message(FATAL_ERROR "evolve report --html exited ${rc}: ${out} ${err}")
 endif()
 file(READ ${html} page)
-foreach(part "<svg" "best so far" "class='lineage'" "<h2 id=\"population\">" "<h3>Operators</h3>"
+foreach(part "<svg" "best evaluated so far" "class='lineage'" "<h2 id=\"population\">" "<h3>Operators</h3>"
         "<h3>Answers per operator</h3>" "<pre class=\"diff\">" "&lt;script&gt;console.error\\(1\\)")
   if(NOT page MATCHES "${part}")
     message(FATAL_ERROR "the HTML report lacks '${part}'")
@@ -68,10 +68,11 @@ if(NOT size STREQUAL "00000578000007d0")
 endif()
 
 # Chromium reads the screenshot's pixels itself: a page of the test's own decodes the PNG from
-# a data URL (not tainted, unlike a file:// image). The convergence plot is the first picture
-# under the summary: in the top 900 rows it finds the plot's x axis, the longest run of dark
-# pixels in a row (text, links and table borders make no run that long), and counts the coloured
-# pixels (not grey, not the links' blue) the curves draw in the 400 rows above it.
+# a data URL (not tainted, unlike a file:// image). The evolution plot is the first picture
+# under the summary: in the top 900 rows it finds the plot's x axis, the lowest of the longest
+# runs of dark pixels in a row (the frame's top edge is as long; text, links and table borders
+# make no run that long), and counts the coloured pixels (not grey, not the links' blue) the
+# markers draw in the 400 rows above it.
 file(READ ${png} hex HEX)
 file(WRITE ${WORK}/html-report-probe.html "<!DOCTYPE html><html><body><pre id='out'>pending</pre><script>
 const hex = '${hex}';
@@ -92,7 +93,7 @@ window.addEventListener('load', () => {
   for (let y = 0; y < 900; ++y)
     for (let x = 0, run = 0; x < w; ++x) {
       run = dark(x, y) ? run + 1 : 0;
-      if (run > axis.length) axis = {length: run, y: y, from: x - run + 1};
+      if (run >= axis.length && run > 0) axis = {length: run, y: y, from: x - run + 1};
     }
   let coloured = 0;
   for (let y = Math.max(0, axis.y - 400); y < axis.y; ++y)
@@ -112,7 +113,7 @@ if(NOT dom MATCHES "axis ([0-9]+) at row ([0-9]+), coloured ([0-9]+)")
 endif()
 set(probe "x axis of ${CMAKE_MATCH_1} pixels at row ${CMAKE_MATCH_2}, ${CMAKE_MATCH_3} coloured pixels above it")
 if(CMAKE_MATCH_1 LESS 300 OR CMAKE_MATCH_3 LESS 300)
-  message(FATAL_ERROR "the screenshot shows no convergence plot: ${probe}")
+  message(FATAL_ERROR "the screenshot shows no evolution plot: ${probe}")
 endif()
 message("screenshot: ${probe}")
 file(REMOVE_RECURSE ${profile})
