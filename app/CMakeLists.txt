@@ -29,6 +29,7 @@ add_executable(ails
   EvolveValidation.cpp
   BenchReport.cpp
   CheckSolutionCommand.cpp
+  ConfigFile.cpp
   EvolveCommand.cpp
   EvolveReport.cpp
   OptionChecks.cpp

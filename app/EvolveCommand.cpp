@@ -2,6 +2,7 @@
 
 #include "app/ArchivedInstances.h"
 #include "app/BestKnown.h"
+#include "app/ConfigFile.h"
 #include "app/EarlyStopReport.h"
 #include "app/EvolveFidelity.h"
 #include "app/EvolveReport.h"
@@ -13,6 +14,7 @@
 #include "evolve/Archive.h"
 #include "evolve/Evolution.h"
 #include "evolve/LlmGenerator.h"
+#include "evolve/LlmServer.h"
 #include "evolve/OfflineGenerator.h"
 #include "evolve/SeedHeuristics.h"
 #include "loader/Backend.h"
@@ -141,10 +143,11 @@ std::vector<evolve::TrainingInstance> trainingSet(const EvolveArgs& a) {
 // budget, other seeds or instances, another early stopping), but what shapes
 // the run and the requests stays as recorded.
 void applyReplayOverrides(evolve::EvolveConfig& c, const EvolveArgs& a, const CLI::App& cmd) {
-  for (const char* fixed : {"--population", "--generations", "--offspring-per-operator", "--operators",
-                            "--parents-shown", "--parent-selection", "--diversity-slots", "--seed-heuristic", "--seed",
-                            "--llm-url", "--llm-model", "--llm-temperature", "--llm-max-tokens", "--llm-grammar",
-                            "--repair-turns", "--prescreen-votes", "--prescreen-audit"})
+  for (const char* fixed :
+       {"--population", "--generations", "--offspring-per-operator", "--operators", "--parents-shown",
+        "--parent-selection", "--diversity-slots", "--seed-heuristic", "--seed", "--llm-url", "--llm-model",
+        "--llm-temperature", "--llm-max-tokens", "--llm-grammar", "--llm-server", "--llm-max-tokens-field",
+        "--repair-turns", "--prescreen-votes", "--prescreen-audit"})
     if (cmd.count(fixed) > 0)
       throw solver::InputError(std::string("--replay keeps the recorded run's ") + fixed +
                                "; only the evaluation can change (--instance, --protocol, --seeds, --iterations, "
@@ -163,9 +166,25 @@ void applyReplayOverrides(evolve::EvolveConfig& c, const EvolveArgs& a, const CL
   if (cmd.count("--early-stop-floor") > 0) c.earlyStopFloor = a.config.earlyStopFloor;
 }
 
+// --llm-url, else $OPENAI_BASE_URL (as OpenAI's clients read it: the base
+// including /v1); then the server's kind and the field that limits an answer.
+void resolveLlm(evolve::LlmSettings& llm, const EvolveArgs& a) {
+  if (llm.baseUrl.empty())
+    if (const char* url = std::getenv("OPENAI_BASE_URL"); url && *url) {
+      llm.baseUrl = url;
+      std::fprintf(stderr, "LLM endpoint from OPENAI_BASE_URL: %s\n", url);
+    }
+  if (llm.baseUrl.empty()) return;
+  const evolve::LlmServer server =
+      a.llmServer == "auto" ? evolve::guessLlmServer(llm.baseUrl, llm.grammar) : *evolve::llmServerNamed(a.llmServer);
+  llm.server = evolve::llmServerName(server);
+  llm.maxTokensField = a.llmMaxTokensField.empty() ? evolve::defaultMaxTokensField(server) : a.llmMaxTokensField;
+}
+
 // Resolves names, budgets and seed heuristics into the configuration the archive stores.
 evolve::EvolveConfig buildConfig(const EvolveArgs& a) {
   evolve::EvolveConfig c = a.config;
+  resolveLlm(c.llm, a);
   c.instances = trainingSet(a);
   setBudget(c, a);
   c.earlyStop = !a.noEarlyStop;
@@ -202,7 +221,9 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   // CLI11 reads configuration files at the top level only; fallthrough lets
   // `ails evolve --config run.toml` reach it.
   app.set_config("--config", "",
-                 "Read options from a TOML file: keys are long option names, in a section per command ([evolve])");
+                 "Read options from a TOML file: keys are long option names, in a section per command ([evolve], "
+                 "[evolve.validate]); an unknown key or section is an error");
+  app.config_formatter(std::make_shared<StrictTomlConfig>(app));
   cmd->fallthrough();
   cmd->add_option("--archive", a.archive, "SQLite archive that records the whole run")->capture_default_str();
   cmd->add_flag("--resume", a.resume,
@@ -297,17 +318,32 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       ->capture_default_str()
       ->check(CLI::Range(1.0, 86400.0));
   cmd->add_option("--llm-url", c.llm.baseUrl,
-                  "OpenAI-compatible endpoint, e.g. http://127.0.0.1:8080/v1 (llama.cpp), http://127.0.0.1:11434/v1 "
-                  "(Ollama), a vLLM server or a hosted API; without it the offline generator is used");
+                  "OpenAI-compatible endpoint, the base with /v1 that requests add /chat/completions to, e.g. "
+                  "http://127.0.0.1:8080/v1 (llama.cpp), http://127.0.0.1:11434/v1 (Ollama), a vLLM server or "
+                  "https://api.openai.com/v1 (default: $OPENAI_BASE_URL; with neither, the offline generator is used)");
+  cmd->add_option("--llm-server", a.llmServer,
+                  "The kind of server behind --llm-url, for the token-limit field and a warning when it ignores the "
+                  "grammar: openai, vllm, llama.cpp, ollama, generic, or auto (api.openai.com by its host, Ollama by "
+                  "port 11434, else the server --llm-grammar names, else generic)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "generic", "openai", "vllm", "llama.cpp", "ollama"}));
   cmd->add_option("--llm-model", c.llm.model, "Model name sent with each request")->capture_default_str();
-  cmd->add_option("--llm-key-env", c.llm.apiKeyEnv, "Environment variable holding the API key (unset: no key sent)")
+  cmd->add_option("--llm-key-env", c.llm.apiKeyEnv,
+                  "Environment variable holding the API key, sent as a Bearer token (unset or empty: no key sent)")
       ->capture_default_str();
   cmd->add_option("--llm-temperature", c.llm.temperature, "Sampling temperature")
       ->capture_default_str()
       ->check(nonNegativeNumber());
-  cmd->add_option("--llm-max-tokens", c.llm.maxTokens, "Completion token limit per request")
+  cmd->add_option("--llm-max-tokens", c.llm.maxTokens,
+                  "Completion token limit per request; an answer cut off there gets a repair turn")
       ->capture_default_str()
       ->check(CLI::Range(1, 10'000'000));
+  cmd->add_option("--llm-max-tokens-field", a.llmMaxTokensField,
+                  "The request field that carries --llm-max-tokens: max_completion_tokens (OpenAI's current models "
+                  "refuse max_tokens; vLLM reads both) or max_tokens (Ollama ignores max_completion_tokens, llama.cpp "
+                  "before February 2026 too). Default: max_tokens for --llm-server ollama and llama.cpp, else "
+                  "max_completion_tokens")
+      ->check(CLI::IsMember({"max_tokens", "max_completion_tokens"}));
   cmd->add_option("--llm-timeout", c.llm.timeoutSeconds, "Seconds per request before it is retried")
       ->capture_default_str()
       ->check(CLI::Range(0.001, 86400.0));
@@ -331,10 +367,11 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
   cmd->add_option("--llm-grammar", c.llm.grammar,
-                  "Grammar-constrained decoding with grammar/rh.gbnf: none, llama (llama.cpp's \"grammar\") or vllm "
-                  "(\"guided_grammar\")")
+                  "Grammar-constrained decoding with grammar/rh.gbnf: none; llama (llama.cpp's \"grammar\"); vllm "
+                  "(\"structured_outputs\": {\"grammar\"}, vLLM 0.12 and later, which ignore guided_grammar); "
+                  "vllm-guided (\"guided_grammar\", vLLM before 0.12). OpenAI and Ollama take none of them")
       ->capture_default_str()
-      ->check(CLI::IsMember({"none", "llama", "vllm"}));
+      ->check(CLI::IsMember({"none", "llama", "vllm", "vllm-guided"}));
   cmd->add_option("--repair-turns", c.llm.repairTurns,
                   "Times an answer that does not check is sent back with its errors")
       ->capture_default_str()
@@ -422,7 +459,7 @@ int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
       archive->replaceConfig(evolve::toJson(forArchive(config, instancesDir)));
     }
   } else if (!a.config.replayFrom.empty()) {
-    const evolve::Archive recorded = evolve::Archive::open(a.config.replayFrom);
+    const evolve::Archive recorded = evolve::Archive::openReadOnly(a.config.replayFrom);
     config = evolve::configFromJson(recorded.config());
     applyReplayOverrides(config, a, cmd);
     resolveInstances(config, instancesDir);
@@ -438,9 +475,14 @@ int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
   std::unique_ptr<evolve::LlmGenerator> llm;
   // An LLM run (live, or replayed from its recorded answers) or an offline one,
   // which a replay repeats by running the same deterministic generator.
-  if (!config.llm.baseUrl.empty())
+  if (!config.llm.baseUrl.empty()) {
+    if (config.replayFrom.empty())
+      if (const std::string warning = evolve::ignoredGrammarWarning(
+              evolve::llmServerNamed(config.llm.server).value_or(evolve::LlmServer::Generic), config.llm.grammar);
+          !warning.empty())
+        std::fprintf(stderr, "warning: %s\n", warning.c_str());
     llm = std::make_unique<evolve::LlmGenerator>(config, *archive, outagePolicy(a));
-  else
+  } else
     generator = std::make_unique<evolve::OfflineGenerator>(config.offlineGeneratorVersion);
   const int workers = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   evolve::RunnerFactory runners;
@@ -496,7 +538,7 @@ int runEvolve(EvolveArgs& a, const CLI::App& cmd) {
 }
 
 int runEvolveReport(const EvolveArgs& a) {
-  const evolve::Archive archive = evolve::Archive::open(a.target);
+  const evolve::Archive archive = evolve::Archive::openReadOnly(a.target);
   std::cout << evolutionReport(archive) << earlyStopSection(archive, a.earlyStopSweep);
   if (const auto validation = evolve::storedValidation(archive)) std::cout << validationSection(*validation);
   if (!a.svg.empty()) {
@@ -507,7 +549,7 @@ int runEvolveReport(const EvolveArgs& a) {
 }
 
 int runEvolveExport(const EvolveArgs& a) {
-  const evolve::Archive archive = evolve::Archive::open(a.target);
+  const evolve::Archive archive = evolve::Archive::openReadOnly(a.target);
   std::map<long long, evolve::CandidateRecord> byId;
   for (auto& c : archive.candidates()) byId[c.id] = c;
   // The validated order first (the seeds left out), then the others by training fitness.
@@ -546,7 +588,7 @@ int runEvolveExport(const EvolveArgs& a) {
 }
 
 int runEvolveFidelity(const EvolveArgs& a) {
-  std::cout << fidelityReport(evolve::Archive::open(a.target), a.others);
+  std::cout << fidelityReport(evolve::Archive::openReadOnly(a.target), a.others);
   return 0;
 }
 

@@ -27,6 +27,8 @@ struct EvolveArgs {
   int jobs = 0;
   double mpiTimeout = 60;
   double llmOutageLimit = 30 * 60;  // seconds; not recorded in the archive, like --jobs
+  std::string llmServer = "auto";   // resolved into config.llm.server
+  std::string llmMaxTokensField;    // empty: the server's default
   bool noEarlyStop = false;
   std::string earlyStopRule = "paired-test";
   std::string backend = "jit";

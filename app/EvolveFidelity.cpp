@@ -51,7 +51,7 @@ std::string fidelityReport(const evolve::Archive& validated, const std::vector<s
   std::vector<std::string> paths{validated.path()};
   paths.insert(paths.end(), others.begin(), others.end());
   for (const auto& path : paths) {
-    const evolve::Archive archive = evolve::Archive::open(path);
+    const evolve::Archive archive = evolve::Archive::openReadOnly(path);
     std::vector<double> training, validation;
     for (const auto& c : archive.candidates()) {
       const auto it = validatedGap.find({c.generation, c.slot, c.source});

@@ -5,6 +5,7 @@
 #include <sqlite3.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -28,7 +29,7 @@ CREATE TABLE IF NOT EXISTS evaluations(
 CREATE TABLE IF NOT EXISTS llm_calls(
   id INTEGER PRIMARY KEY, generation INTEGER NOT NULL, slot INTEGER NOT NULL, purpose TEXT NOT NULL,
   turn INTEGER NOT NULL, request TEXT NOT NULL, answer TEXT NOT NULL, prompt_tokens INTEGER NOT NULL,
-  completion_tokens INTEGER NOT NULL, seconds REAL NOT NULL, error TEXT NOT NULL);
+  completion_tokens INTEGER NOT NULL, seconds REAL NOT NULL, error TEXT NOT NULL, finish_reason TEXT NOT NULL DEFAULT '');
 CREATE TABLE IF NOT EXISTS prescreen(
   candidate INTEGER PRIMARY KEY REFERENCES candidates(id), votes_yes INTEGER NOT NULL, votes INTEGER NOT NULL,
   evaluate INTEGER NOT NULL, audited INTEGER NOT NULL);
@@ -88,15 +89,31 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
-sqlite3* openDatabase(const std::string& path, int flags) {
+// `name`: a path or a file: URI; `path`: the archive's path, for the message.
+sqlite3* openDatabase(const std::string& name, int flags, const std::string& path) {
   sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(name.c_str(), &db, flags, nullptr) != SQLITE_OK) {
     const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
     throw solver::InputError(path + ": cannot open the archive: " + message);
   }
   sqlite3_busy_timeout(db, 10000);
   return db;
+}
+
+// A file: URI for sqlite3_open_v2 (the characters a URI gives a meaning to, escaped).
+std::string fileUri(const std::string& path, const std::string& query) {
+  std::string uri = "file:";
+  for (const unsigned char c : path) {
+    if (c == '%' || c == '?' || c == '#' || c < 0x20 || c >= 0x7f) {
+      char escaped[4];
+      std::snprintf(escaped, sizeof escaped, "%%%02X", c);
+      uri += escaped;
+    } else {
+      uri += static_cast<char>(c);
+    }
+  }
+  return uri + "?" + query;
 }
 
 std::string parentsJson(const std::vector<long long>& parents) { return nlohmann::json(parents).dump(); }
@@ -163,7 +180,13 @@ void writeCandidateUpdate(sqlite3* db, const CandidateRecord& r) {
 
 Archive::Archive(std::string path, sqlite3* db) : path_(std::move(path)), db_(db) {}
 
-Archive::Archive(Archive&& other) noexcept : path_(std::move(other.path_)), db_(other.db_) { other.db_ = nullptr; }
+Archive::Archive(Archive&& other) noexcept
+    : path_(std::move(other.path_)),
+      db_(other.db_),
+      hasFinishReason_(other.hasFinishReason_),
+      hasValidationRuns_(other.hasValidationRuns_) {
+  other.db_ = nullptr;
+}
 
 Archive::~Archive() {
   if (db_) sqlite3_close(db_);
@@ -182,7 +205,7 @@ Archive Archive::create(const std::string& path, const std::string& configJson) 
   if (std::filesystem::exists(path) && std::filesystem::file_size(path) > 0)
     throw solver::InputError(path +
                              ": an archive is already there (use --resume to continue it, or another --archive)");
-  Archive archive(path, openDatabase(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX));
+  Archive archive(path, openDatabase(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX, path));
   archive.exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
   archive.exec(kSchema);
   archive.exec(kValidationSchema);
@@ -193,19 +216,59 @@ Archive Archive::create(const std::string& path, const std::string& configJson) 
 
 Archive Archive::open(const std::string& path) {
   if (!std::filesystem::exists(path)) throw solver::InputError(path + ": no archive there");
-  Archive archive(path, openDatabase(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_FULLMUTEX));
+  Archive archive(path, openDatabase(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_FULLMUTEX, path));
   try {
     archive.exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
-    Statement check(archive.db_, "SELECT count(*) FROM sqlite_master WHERE name IN ('meta', 'candidates')");
-    check.step();
-    if (check.integer(0) == 2) {
+    if (archive.hasTable("meta") && archive.hasTable("candidates")) {
       archive.exec(kValidationSchema);
+      if (!archive.hasColumn("llm_calls", "finish_reason"))
+        archive.exec("ALTER TABLE llm_calls ADD COLUMN finish_reason TEXT NOT NULL DEFAULT ''");
       return archive;
     }
   } catch (const std::runtime_error& e) {
     throw solver::InputError(path + ": not an ails evolve archive (" + e.what() + ")");
   }
   throw solver::InputError(path + ": not an ails evolve archive");
+}
+
+Archive Archive::openReadOnly(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(path)) throw solver::InputError(path + ": no archive there");
+  const bool hasWal = fs::exists(path + "-wal");
+  // Without a -wal file every record is in the file itself: immutable reads it
+  // without locks or side files. With one, the records in it are read too.
+  const std::string uri = fileUri(path, hasWal ? "mode=ro" : "mode=ro&immutable=1");
+  Archive archive(path, openDatabase(uri, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_FULLMUTEX, path));
+  try {
+    if (archive.hasTable("meta") && archive.hasTable("candidates")) {
+      archive.hasValidationRuns_ = archive.hasTable("validation_runs");
+      archive.hasFinishReason_ = archive.hasColumn("llm_calls", "finish_reason");
+      return archive;
+    }
+  } catch (const std::runtime_error& e) {
+    std::string why = e.what();
+    if (hasWal && !fs::exists(path + "-shm"))
+      why += "; " + path + "-wal holds records of a run that is under way or was stopped, and reading them needs " +
+             path + "-shm, which SQLite cannot make here: open the archive once where its folder is writable " +
+             "(any `ails evolve report` there merges the -wal file), or copy the archive with its -wal file to such "
+             "a folder";
+    throw solver::InputError(path + ": cannot read the archive (" + why + ")");
+  }
+  throw solver::InputError(path + ": not an ails evolve archive");
+}
+
+bool Archive::hasTable(const char* name) const {
+  Statement s(db_, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+  s.bind(1, std::string(name));
+  s.step();
+  return s.integer(0) > 0;
+}
+
+bool Archive::hasColumn(const char* table, const char* column) const {
+  Statement s(db_, (std::string("SELECT count(*) FROM pragma_table_info('") + table + "') WHERE name = ?").c_str());
+  s.bind(1, std::string(column));
+  s.step();
+  return s.integer(0) > 0;
 }
 
 std::string Archive::config() const {
@@ -340,6 +403,7 @@ void Archive::insertValidationRun(const ValidationRunRecord& r) {
 
 std::vector<ValidationRunRecord> Archive::validationRuns() const {
   std::lock_guard lock(mutex_);
+  if (!hasValidationRuns_) return {};
   Statement s(db_,
               "SELECT candidate, instance, seed, iterations, cost, gap, seconds, cpu_seconds, error FROM "
               "validation_runs ORDER BY candidate, instance, seed, iterations");
@@ -368,19 +432,20 @@ void Archive::insertLlmCall(const LlmCallRecord& r) {
   Statement s(
       db_,
       "INSERT INTO llm_calls(generation, slot, purpose, turn, request, answer, prompt_tokens, completion_tokens, "
-      "seconds, error) VALUES(?,?,?,?,?,?,?,?,?,?)");
+      "seconds, error, finish_reason) VALUES(?,?,?,?,?,?,?,?,?,?,?)");
   s.bind(1, static_cast<long long>(r.generation)).bind(2, static_cast<long long>(r.slot)).bind(3, r.purpose);
   s.bind(4, static_cast<long long>(r.turn)).bind(5, r.request).bind(6, r.answer).bind(7, r.promptTokens);
-  s.bind(8, r.completionTokens).bind(9, r.seconds).bind(10, r.error);
+  s.bind(8, r.completionTokens).bind(9, r.seconds).bind(10, r.error).bind(11, r.finishReason);
   s.step();
 }
 
 std::vector<LlmCallRecord> Archive::llmCalls() const {
   std::lock_guard lock(mutex_);
-  Statement s(
-      db_,
-      "SELECT generation, slot, purpose, turn, request, answer, prompt_tokens, completion_tokens, seconds, error "
-      "FROM llm_calls ORDER BY id");
+  const std::string finishReason = hasFinishReason_ ? "finish_reason" : "''";
+  Statement s(db_, ("SELECT generation, slot, purpose, turn, request, answer, prompt_tokens, completion_tokens, "
+                    "seconds, error, " +
+                    finishReason + " FROM llm_calls ORDER BY id")
+                       .c_str());
   std::vector<LlmCallRecord> out;
   while (s.step()) {
     LlmCallRecord r;
@@ -394,6 +459,7 @@ std::vector<LlmCallRecord> Archive::llmCalls() const {
     r.completionTokens = s.integer(7);
     r.seconds = s.real(8);
     r.error = s.text(9);
+    r.finishReason = s.text(10);
     out.push_back(std::move(r));
   }
   return out;

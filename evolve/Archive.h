@@ -44,6 +44,7 @@ struct LlmCallRecord {
   long long completionTokens = 0;
   double seconds = 0;
   std::string error;
+  std::string finishReason;  // the server's; "length": cut off at the token limit
 };
 
 // A run of the validation stage (evolve/Validation.h): a candidate on a
@@ -74,6 +75,11 @@ class Archive {
   static Archive create(const std::string& path, const std::string& configJson);
   // Opens an existing archive; throws InputError when there is none.
   static Archive open(const std::string& path);
+  // Opens an existing archive to read it only: nothing is written, no journal
+  // mode is set, and no -wal or -shm file is made (an archive without a -wal
+  // file is opened immutable; one with a -wal file is read through it, which
+  // needs its -shm file, or a folder where SQLite can make it).
+  static Archive openReadOnly(const std::string& path);
   Archive(Archive&& other) noexcept;
   Archive& operator=(Archive&&) = delete;
   ~Archive();
@@ -115,9 +121,13 @@ class Archive {
  private:
   Archive(std::string path, sqlite3* db);
   void exec(const std::string& sql) const;
+  bool hasTable(const char* name) const;
+  bool hasColumn(const char* table, const char* column) const;
 
   std::string path_;
   sqlite3* db_;
+  bool hasFinishReason_ = true;  // archives from before it lack llm_calls.finish_reason
+  bool hasValidationRuns_ = true;
   mutable std::mutex mutex_;
 };
 

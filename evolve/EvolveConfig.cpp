@@ -1,5 +1,6 @@
 #include "evolve/EvolveConfig.h"
 
+#include "evolve/LlmServer.h"
 #include "solver/InputError.h"
 
 #include <nlohmann/json.hpp>
@@ -51,11 +52,13 @@ std::string toJson(const EvolveConfig& c) {
               {"api_key_env", l.apiKeyEnv},
               {"temperature", l.temperature},
               {"max_tokens", l.maxTokens},
+              {"max_tokens_field", l.maxTokensField},
               {"timeout", l.timeoutSeconds},
               {"retries", l.retries},
               {"backoff", l.backoffSeconds},
               {"concurrency", l.concurrency},
               {"grammar", l.grammar},
+              {"server", l.server},
               {"repair_turns", l.repairTurns}}}};
   return j.dump(2);
 }
@@ -96,9 +99,20 @@ EvolveConfig configFromJson(const std::string& text) {
     c.replayFrom = j.at("replay_from");
     c.offlineGeneratorVersion = j.value("offline_generator_version", 1);
     const json& l = j.at("llm");
-    c.llm = {l.at("base_url"),    l.at("model"),   l.at("api_key_env"), l.at("temperature"),
-             l.at("max_tokens"),  l.at("timeout"), l.at("retries"),     l.at("backoff"),
-             l.at("concurrency"), l.at("grammar"), l.at("repair_turns")};
+    c.llm.baseUrl = l.at("base_url");
+    c.llm.model = l.at("model");
+    c.llm.apiKeyEnv = l.at("api_key_env");
+    c.llm.temperature = l.at("temperature");
+    c.llm.maxTokens = l.at("max_tokens");
+    // Archives from before the field could be chosen sent max_tokens.
+    c.llm.maxTokensField = l.value("max_tokens_field", "max_tokens");
+    c.llm.timeoutSeconds = l.at("timeout");
+    c.llm.retries = l.at("retries");
+    c.llm.backoffSeconds = l.at("backoff");
+    c.llm.concurrency = l.at("concurrency");
+    c.llm.grammar = l.at("grammar");
+    c.llm.server = l.value("server", llmServerName(guessLlmServer(c.llm.baseUrl, c.llm.grammar)));
+    c.llm.repairTurns = l.at("repair_turns");
     return c;
   } catch (const json::exception& e) {
     throw solver::InputError(std::string("the archive's configuration is unreadable: ") + e.what());

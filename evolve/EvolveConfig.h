@@ -25,11 +25,15 @@ struct LlmSettings {
   std::string apiKeyEnv = "OPENAI_API_KEY";
   double temperature = 1.0;
   int maxTokens = 2048;
+  std::string maxTokensField = "max_completion_tokens";  // or max_tokens (LlmServer.h says which server takes which)
   double timeoutSeconds = 120;
   int retries = 4;
   double backoffSeconds = 2.0;  // first retry delay when there is no Retry-After; doubles each time
   int concurrency = 4;
-  std::string grammar = "none";  // none | llama (llama.cpp "grammar") | vllm ("guided_grammar")
+  // none | llama (llama.cpp's "grammar") | vllm ("structured_outputs": {"grammar"}, vLLM 0.12 and later)
+  // | vllm-guided ("guided_grammar", vLLM before 0.12)
+  std::string grammar = "none";
+  std::string server = "generic";  // the kind of server (LlmServer.h), resolved when the run starts
   int repairTurns = 2;
 };
 

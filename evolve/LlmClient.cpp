@@ -1,5 +1,7 @@
 #include "evolve/LlmClient.h"
 
+#include "evolve/LlmServer.h"
+
 #include <curl/curl.h>
 
 #include <algorithm>
@@ -99,9 +101,11 @@ nlohmann::json LlmClient::requestBody(const std::vector<ChatMessage>& messages, 
   nlohmann::json body = {{"model", settings_.model},
                          {"messages", list},
                          {"temperature", settings_.temperature},
-                         {"max_tokens", settings_.maxTokens}};
-  if (!grammar.empty() && settings_.grammar == "llama") body["grammar"] = grammar;
-  if (!grammar.empty() && settings_.grammar == "vllm") body["guided_grammar"] = grammar;
+                         {settings_.maxTokensField, settings_.maxTokens}};
+  if (grammar.empty()) return body;
+  if (settings_.grammar == "llama") body["grammar"] = grammar;
+  if (settings_.grammar == "vllm") body["structured_outputs"] = {{"grammar", grammar}};
+  if (settings_.grammar == "vllm-guided") body["guided_grammar"] = grammar;
   return body;
 }
 
@@ -123,7 +127,10 @@ ChatReply LlmClient::complete(const nlohmann::json& body) {
       try {
         const auto reply = nlohmann::json::parse(http.body);
         ChatReply out;
-        out.content = reply.at("choices").at(0).at("message").at("content").get<std::string>();
+        const auto& choice = reply.at("choices").at(0);
+        out.content = choice.at("message").at("content").get<std::string>();
+        if (choice.contains("finish_reason") && choice["finish_reason"].is_string())
+          out.finishReason = choice["finish_reason"].get<std::string>();
         if (reply.contains("usage") && reply["usage"].is_object()) {
           out.promptTokens = reply["usage"].value("prompt_tokens", 0LL);
           out.completionTokens = reply["usage"].value("completion_tokens", 0LL);
@@ -141,7 +148,10 @@ ChatReply LlmClient::complete(const nlohmann::json& body) {
     } else {
       lastProblem = url + ": HTTP " + std::to_string(http.status) + ": " + excerpt(http.body);
       // Retrying cannot change the answer to a request the server refuses.
-      if (!isOutageStatus(http.status)) throw LlmError(lastProblem);
+      if (!isOutageStatus(http.status)) {
+        const std::string hint = http.status == 400 ? badRequestHint(http.body, settings_.maxTokensField) : "";
+        throw LlmError(hint.empty() ? lastProblem : lastProblem + "\n" + hint);
+      }
     }
     if (attempt < settings_.retries) {
       double wait = http.retryAfterSeconds >= 0 ? http.retryAfterSeconds

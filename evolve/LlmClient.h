@@ -3,7 +3,7 @@
 // llama.cpp's server, Ollama): POST {base}/chat/completions, the key from an
 // environment variable, a timeout per request, bounded retries with
 // exponential backoff that honour Retry-After, a limit on requests in flight,
-// the token counts of each response's `usage`, and, past the retries, waiting
+// the token counts of each response's `usage`, its finish_reason, and, past the retries, waiting
 // out an outage (LlmOutage.h).
 
 #include "evolve/EvolveConfig.h"
@@ -30,6 +30,7 @@ struct ChatReply {
   long long promptTokens = 0;
   long long completionTokens = 0;
   int attempts = 0;
+  std::string finishReason;  // stop; length: cut off at the token limit
 };
 
 // A request that failed for good: every retry used up (and an outage that
@@ -46,7 +47,8 @@ class LlmClient {
   // empty). The policy's clock also times the retries' backoff.
   explicit LlmClient(LlmSettings settings, OutagePolicy outage = {});
 
-  // The JSON body for `messages` (with the grammar when the settings ask for one).
+  // The JSON body for `messages`: the token limit in settings.maxTokensField,
+  // and the grammar (when given) in the field settings.grammar names.
   nlohmann::json requestBody(const std::vector<ChatMessage>& messages, const std::string& grammar) const;
   ChatReply complete(const nlohmann::json& body);
 

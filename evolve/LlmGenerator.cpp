@@ -17,16 +17,16 @@ LlmGenerator::LlmGenerator(const EvolveConfig& config, Archive& archive, OutageP
       if (c.error.empty()) into[{c.generation, c.slot, c.purpose, c.turn}] = c;
   };
   if (!config_.replayFrom.empty())
-    index(Archive::open(config_.replayFrom).llmCalls(), replay_);
+    index(Archive::openReadOnly(config_.replayFrom).llmCalls(), replay_);
   else
     client_.emplace(config_.llm, std::move(outage));
   index(archive_.llmCalls(), recorded_);
   for (const auto& [key, call] : recorded_) tokens_ += call.promptTokens + call.completionTokens;
 }
 
-std::string LlmGenerator::exchange(const Key& key, const std::vector<ChatMessage>& messages, bool constrained) {
+LlmCallRecord LlmGenerator::exchange(const Key& key, const std::vector<ChatMessage>& messages, bool constrained) {
   const auto& [generation, slot, purpose, turn] = key;
-  if (auto it = recorded_.find(key); it != recorded_.end()) return it->second.answer;
+  if (auto it = recorded_.find(key); it != recorded_.end()) return it->second;
   LlmCallRecord record;
   record.generation = generation;
   record.slot = slot;
@@ -41,6 +41,7 @@ std::string LlmGenerator::exchange(const Key& key, const std::vector<ChatMessage
       record.answer = reply.content;
       record.promptTokens = reply.promptTokens;
       record.completionTokens = reply.completionTokens;
+      record.finishReason = reply.finishReason;
     } catch (const LlmError& e) {
       record.error = e.what();
     }
@@ -57,7 +58,7 @@ std::string LlmGenerator::exchange(const Key& key, const std::vector<ChatMessage
   // A request that failed for good stops the run; --resume continues it.
   if (!record.error.empty()) throw LlmStopped("the LLM request failed: " + record.error);
   tokens_ += record.promptTokens + record.completionTokens;
-  return record.answer;
+  return record;
 }
 
 GeneratedCandidate LlmGenerator::generate(const GenerationRequest& request) {
@@ -65,9 +66,17 @@ GeneratedCandidate LlmGenerator::generate(const GenerationRequest& request) {
   const bool constrained = config_.llm.grammar != "none";
   GeneratedCandidate result;
   for (int turn = 0; turn <= config_.llm.repairTurns; ++turn) {
-    const std::string answer =
+    const LlmCallRecord call =
         exchange({request.generation, request.slot, turn == 0 ? "generate" : "repair", turn}, messages, constrained);
+    const std::string& answer = call.answer;
     ++result.attempts;
+    // Whatever a cut-off answer holds, it is not the answer the model meant to give.
+    if (call.finishReason == "length") {
+      result.diagnostics = cutOffDiagnostic(config_.llm.maxTokens);
+      messages.push_back({"assistant", answer});
+      messages.push_back({"user", cutOffPrompt(config_.llm.maxTokens)});
+      continue;
+    }
     const ParsedAnswer parsed = parseAnswer(answer);
     result.description = parsed.description;
     if (parsed.code.empty()) {
@@ -98,7 +107,7 @@ int LlmGenerator::votesFor(const GenerationRequest& request, const std::string& 
   for (int k = 0; k < votes; ++k)
     judges.emplace_back([&, k] {
       try {
-        answers[k] = exchange({request.generation, request.slot, "vote", k}, messages, false);
+        answers[k] = exchange({request.generation, request.slot, "vote", k}, messages, false).answer;
       } catch (...) {
         std::lock_guard lock(failureMutex);
         if (!failure) failure = std::current_exception();

@@ -1,8 +1,9 @@
 #pragma once
 // Candidates from an LLM: the paper's prompt (task + parents + operator +
 // format) sent to an OpenAI-compatible endpoint, the answer parsed, and an
-// answer that does not check sent back with its diagnostics for a bounded
-// number of repair turns. Also the pre-screen vote (Vote-n). Every exchange
+// answer that does not check, or was cut off at the token limit
+// (finish_reason "length"), sent back with what is wrong for a bounded number
+// of repair turns. Also the pre-screen vote (Vote-n). Every exchange
 // is recorded in the archive under (generation, slot, purpose, turn); a
 // resumed run reuses the answers it already has, and a replay takes every
 // answer from a recorded run, so it needs no LLM and reproduces the run.
@@ -43,7 +44,7 @@ class LlmGenerator : public Generator, public Prescreener {
 
  private:
   using Key = std::tuple<int, int, std::string, int>;  // generation, slot, purpose, turn
-  std::string exchange(const Key& key, const std::vector<ChatMessage>& messages, bool constrained);
+  LlmCallRecord exchange(const Key& key, const std::vector<ChatMessage>& messages, bool constrained);
 
   EvolveConfig config_;
   Archive& archive_;

@@ -60,6 +60,12 @@ std::string repairPrompt(const std::string& diagnostics) {
   return fill(text("repair"), {{"diagnostics", trim(diagnostics)}});
 }
 
+std::string cutOffDiagnostic(int maxTokens) {
+  return "the answer was cut off at the limit of " + std::to_string(maxTokens) + " tokens (finish_reason: length)";
+}
+
+std::string cutOffPrompt(int maxTokens) { return fill(text("cutoff"), {{"max_tokens", std::to_string(maxTokens)}}); }
+
 std::string votePrompt(const std::string& candidate, const ParentInfo& worst) {
   return fill(text("vote"), {{"worst_fitness", fitnessText(worst.fitness)},
                              {"worst", trim(worst.program->canonical)},

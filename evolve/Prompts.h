@@ -18,6 +18,10 @@ const std::map<std::string, std::string>& promptTexts();  // by file stem, plus 
 std::string systemPrompt(const std::string& instances = {});
 std::string generationPrompt(const GenerationRequest& request);
 std::string repairPrompt(const std::string& diagnostics);
+// For an answer cut off at `maxTokens` (finish_reason "length"): what the
+// candidate's diagnostics say, and the repair turn that asks for a shorter, complete answer.
+std::string cutOffDiagnostic(int maxTokens);
+std::string cutOffPrompt(int maxTokens);
 std::string votePrompt(const std::string& candidate, const ParentInfo& worst);
 
 struct ParsedAnswer {

@@ -33,6 +33,12 @@ add_test(NAME cli.bad_values_exit_2
 add_test(NAME cli.evolve_llm_outage
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDIR=${PROJECT_SOURCE_DIR}/instances -DWORK=${WORK}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve_outage.cmake)
+add_test(NAME cli.evolve_config_errors
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve_config.cmake)
+add_test(NAME cli.evolve_reads_a_readonly_archive
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve_readonly.cmake)
 add_test(NAME cli.evolve_report_export_resume
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
           -DDIR=${PROJECT_SOURCE_DIR}/instances -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK}

@@ -10,8 +10,11 @@ add_executable(evolve_tests
   CandidateStatusTest.cpp
   ContentHashTest.cpp
   EvolutionTest.cpp
+  EvolveLlmCommandTest.cpp
   FileAnswererTest.cpp
   LlmClientTest.cpp
+  LlmGeneratorTest.cpp
+  LlmServerTest.cpp
   LlmOutageTest.cpp
   OfflineGeneratorTest.cpp
   ProgramCacheTest.cpp

@@ -123,14 +123,86 @@ TEST(LlmClient, ReportsARefusedConnection) {
   EXPECT_THROW(client.complete(simpleBody(client)), LlmError);
 }
 
-TEST(LlmClient, SendsTheGrammarInTheFieldTheServerExpects) {
+// The body a server of each kind receives, captured on loopback.
+nlohmann::json sentBody(LlmSettings s, const std::string& grammar) {
+  LoopbackServer server;
+  server.enqueue({200, chatReply("ok"), {}, 0});
+  s.baseUrl = server.baseUrl();
+  LlmClient client(s);
+  client.complete(client.requestBody({{"user", "x"}}, grammar));
+  const auto received = server.received();
+  EXPECT_EQ(received.size(), 1u);
+  EXPECT_EQ(received.at(0).target, "/v1/chat/completions");
+  return nlohmann::json::parse(received.at(0).body);
+}
+
+const std::string kGrammar = "root ::= \"a\"";
+
+TEST(LlmClient, SendsVllmItsStructuredOutputsGrammar) {
+  LlmSettings s;
+  s.grammar = "vllm";
+  const auto body = sentBody(s, kGrammar);
+  EXPECT_EQ(body["structured_outputs"], nlohmann::json({{"grammar", kGrammar}})) << body.dump();
+  EXPECT_FALSE(body.contains("guided_grammar"));
+  EXPECT_FALSE(body.contains("grammar"));
+  EXPECT_EQ(body["max_completion_tokens"], 2048);
+  EXPECT_FALSE(body.contains("max_tokens"));
+}
+
+TEST(LlmClient, SendsAVllmBefore012ItsGuidedGrammar) {
+  LlmSettings s;
+  s.grammar = "vllm-guided";
+  const auto body = sentBody(s, kGrammar);
+  EXPECT_EQ(body["guided_grammar"], kGrammar);
+  EXPECT_FALSE(body.contains("structured_outputs"));
+}
+
+TEST(LlmClient, SendsLlamaCppItsGrammarAndMaxTokens) {
   LlmSettings s;
   s.grammar = "llama";
-  EXPECT_EQ(LlmClient(s).requestBody({{"user", "x"}}, "root ::= \"a\"")["grammar"], "root ::= \"a\"");
-  s.grammar = "vllm";
-  EXPECT_TRUE(LlmClient(s).requestBody({{"user", "x"}}, "root ::= \"a\"").contains("guided_grammar"));
-  s.grammar = "none";
-  EXPECT_FALSE(LlmClient(s).requestBody({{"user", "x"}}, "").contains("grammar"));
+  s.maxTokensField = "max_tokens";
+  s.maxTokens = 777;
+  const auto body = sentBody(s, kGrammar);
+  EXPECT_EQ(body["grammar"], kGrammar);
+  EXPECT_EQ(body["max_tokens"], 777);
+  EXPECT_FALSE(body.contains("max_completion_tokens"));
+  EXPECT_FALSE(body.contains("structured_outputs"));
+}
+
+TEST(LlmClient, SendsOpenAiNoGrammarAndMaxCompletionTokens) {
+  LlmSettings s;  // the defaults: no grammar, max_completion_tokens
+  const auto body = sentBody(s, "");
+  EXPECT_EQ(body["max_completion_tokens"], 2048);
+  for (const char* absent : {"max_tokens", "grammar", "structured_outputs", "guided_grammar"})
+    EXPECT_FALSE(body.contains(absent)) << absent << " in " << body.dump();
+}
+
+TEST(LlmClient, ARefusedTokenFieldSaysWhichFieldToUseInstead) {
+  LoopbackServer server;
+  server.enqueue({400,
+                  R"({"error":{"message":"Unsupported parameter: 'max_tokens' is not supported with this model. Use )"
+                  R"('max_completion_tokens' instead.","type":"invalid_request_error","param":"max_tokens"}})",
+                  {},
+                  0});
+  LlmSettings s = settingsFor(server);
+  s.maxTokensField = "max_tokens";
+  LlmClient client(s);
+  try {
+    client.complete(simpleBody(client));
+    FAIL() << "expected LlmError";
+  } catch (const LlmError& e) {
+    EXPECT_NE(std::string(e.what()).find("HTTP 400"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("try --llm-max-tokens-field max_completion_tokens"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(server.requestCount(), 1);
+}
+
+TEST(LlmClient, ReadsTheFinishReason) {
+  LoopbackServer server;
+  server.enqueue({200, chatReply("{Cut", 10, 2048, "length"), {}, 0});
+  LlmClient client(settingsFor(server));
+  EXPECT_EQ(client.complete(simpleBody(client)).finishReason, "length");
 }
 
 }  // namespace

@@ -15,12 +15,13 @@
 
 namespace ails::test {
 
-std::string chatReply(const std::string& content, int promptTokens, int completionTokens) {
+std::string chatReply(const std::string& content, int promptTokens, int completionTokens,
+                      const std::string& finishReason) {
   return nlohmann::json{
       {"id", "test"},
       {"object", "chat.completion"},
       {"choices",
-       {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}, {"finish_reason", "stop"}}}},
+       {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}, {"finish_reason", finishReason}}}},
       {"usage",
        {{"prompt_tokens", promptTokens},
         {"completion_tokens", completionTokens},
@@ -65,6 +66,13 @@ std::string LoopbackServer::baseUrl() const { return "http://127.0.0.1:" + std::
 
 std::vector<std::string> LoopbackServer::requests() const {
   std::lock_guard lock(mutex_);
+  std::vector<std::string> bodies;
+  for (const auto& r : received_) bodies.push_back(r.body);
+  return bodies;
+}
+
+std::vector<ReceivedRequest> LoopbackServer::received() const {
+  std::lock_guard lock(mutex_);
   return received_;
 }
 
@@ -93,6 +101,7 @@ void LoopbackServer::handle(int client) {
   std::string data;
   char buffer[65536];
   std::size_t headEnd = std::string::npos, wanted = 0;
+  std::string head;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   while (std::chrono::steady_clock::now() < deadline && data.size() < (16u << 20)) {
     pollfd p{client, POLLIN, 0};
@@ -101,7 +110,7 @@ void LoopbackServer::handle(int client) {
     if (n <= 0) return;
     data.append(buffer, static_cast<std::size_t>(n));
     if (headEnd == std::string::npos && (headEnd = data.find("\r\n\r\n")) != std::string::npos) {
-      std::string head = data.substr(0, headEnd);
+      head = data.substr(0, headEnd);
       for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
       const std::size_t at = head.find("content-length:");
       wanted = at == std::string::npos ? 0 : std::stoul(head.substr(at + 15));
@@ -114,7 +123,8 @@ void LoopbackServer::handle(int client) {
   std::function<CannedResponse(const std::string&)> responder;
   {
     std::lock_guard lock(mutex_);
-    received_.push_back(body);
+    const std::size_t pathStart = head.find(' ') + 1;
+    received_.push_back({head.substr(pathStart, head.find(' ', pathStart) - pathStart), head, body});
     if (!script_.empty()) {
       response = script_.front();
       script_.pop_front();

@@ -1,7 +1,7 @@
 #pragma once
 // A real HTTP/1.1 server on 127.0.0.1 (an ephemeral port unless given) for
 // the LLM client tests and the file-backed server: it answers each request with the next scripted response (status,
-// headers, body, delay) and records what it received. A thread per
+// headers, body, delay) and records what it received (path, headers, body). A thread per
 // connection, "Connection: close"; it stops when destroyed.
 
 #include <atomic>
@@ -21,8 +21,15 @@ struct CannedResponse {
   int delayMs = 0;
 };
 
-// A chat-completions reply with the given assistant text and token counts.
-std::string chatReply(const std::string& content, int promptTokens = 10, int completionTokens = 20);
+// A chat-completions reply with the given assistant text, token counts and finish_reason.
+std::string chatReply(const std::string& content, int promptTokens = 10, int completionTokens = 20,
+                      const std::string& finishReason = "stop");
+
+struct ReceivedRequest {
+  std::string target;  // the request line's path, e.g. /v1/chat/completions
+  std::string head;    // the request line and headers, lower-cased
+  std::string body;
+};
 
 class LoopbackServer {
  public:
@@ -34,6 +41,7 @@ class LoopbackServer {
   void setResponder(std::function<CannedResponse(const std::string&)> responder);
   std::string baseUrl() const;                // http://127.0.0.1:PORT/v1
   std::vector<std::string> requests() const;  // bodies received, in order
+  std::vector<ReceivedRequest> received() const;
   int requestCount() const;
 
  private:
@@ -45,7 +53,7 @@ class LoopbackServer {
   std::atomic<bool> stopping_{false};
   mutable std::mutex mutex_;
   std::deque<CannedResponse> script_;
-  std::vector<std::string> received_;
+  std::vector<ReceivedRequest> received_;
   std::function<CannedResponse(const std::string&)> responder_;
   std::vector<std::thread> handlers_;  // owned by the serving thread
   std::thread thread_;
