@@ -249,9 +249,10 @@ Archive Archive::openReadOnly(const std::string& path) {
     std::string why = e.what();
     if (hasWal && !fs::exists(path + "-shm"))
       why += "; " + path + "-wal holds records of a run that is under way or was stopped, and reading them needs " +
-             path + "-shm, which SQLite cannot make here: open the archive once where its folder is writable " +
-             "(any `ails evolve report` there merges the -wal file), or copy the archive with its -wal file to such "
-             "a folder";
+             path +
+             "-shm, which SQLite cannot make here: copy the archive with its -wal file to a writable folder "
+             "and read it there, or, where its folder is writable, merge the -wal file into it with `sqlite3 " +
+             path + " 'PRAGMA wal_checkpoint(TRUNCATE)'`";
     throw solver::InputError(path + ": cannot read the archive (" + why + ")");
   }
   throw solver::InputError(path + ": not an ails evolve archive");

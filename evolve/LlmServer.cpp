@@ -56,31 +56,35 @@ std::string ignoredGrammarWarning(LlmServer server, const std::string& grammar) 
   const std::string given = "--llm-grammar " + grammar;
   switch (server) {
     case LlmServer::OpenAi:
-      return given + ": OpenAI's API takes no GBNF grammar (it ignores or refuses the field); the answers are not "
-                     "constrained. Use --llm-grammar none with OpenAI";
+      return given +
+             ": OpenAI's API takes no GBNF grammar (it ignores or refuses the field); the answers are not "
+             "constrained. Use --llm-grammar none with OpenAI";
     case LlmServer::Ollama:
-      return given + ": Ollama's OpenAI-compatible endpoint drops the grammar field; the answers are not "
-                     "constrained. Use --llm-grammar none with Ollama, or serve the model with llama.cpp";
+      return given +
+             ": Ollama's OpenAI-compatible endpoint drops the grammar field; the answers are not "
+             "constrained. Use --llm-grammar none with Ollama, or serve the model with llama.cpp";
     case LlmServer::LlamaCpp:
       if (grammar != "llama")
-        return given + ": llama.cpp's server reads \"grammar\" (--llm-grammar llama), not the vLLM field sent; the "
-                       "answers are not constrained";
+        return given +
+               ": llama.cpp's server reads \"grammar\" (--llm-grammar llama), not the vLLM field sent; the "
+               "answers are not constrained";
       return "";
     case LlmServer::Vllm:
       if (grammar == "llama")
-        return given + ": vLLM ignores \"grammar\"; it reads structured_outputs (--llm-grammar vllm, vLLM 0.12 and "
-                       "later) or guided_grammar (--llm-grammar vllm-guided, before 0.12)";
+        return given +
+               ": vLLM ignores \"grammar\"; it reads structured_outputs (--llm-grammar vllm, vLLM 0.12 and "
+               "later) or guided_grammar (--llm-grammar vllm-guided, before 0.12)";
       return "";
-    case LlmServer::Generic:
-      return "";
+    case LlmServer::Generic: return "";
   }
   return "";
 }
 
 std::string badRequestHint(const std::string& body, const std::string& maxTokensField) {
-  const auto names = [&body](const std::string& field) { return body.find("'" + field + "'") != std::string::npos ||
-                                                                body.find("\"" + field + "\"") != std::string::npos ||
-                                                                body.find("`" + field + "`") != std::string::npos; };
+  const auto names = [&body](const std::string& field) {
+    return body.find("'" + field + "'") != std::string::npos || body.find("\"" + field + "\"") != std::string::npos ||
+           body.find("`" + field + "`") != std::string::npos;
+  };
   const std::string other = maxTokensField == "max_tokens" ? "max_completion_tokens" : "max_tokens";
   if (names(maxTokensField))
     return "the server refuses the field " + maxTokensField + ": try --llm-max-tokens-field " + other;

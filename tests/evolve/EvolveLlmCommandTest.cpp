@@ -52,11 +52,29 @@ Outcome runAils(const std::vector<std::string>& args, const std::map<std::string
 
 // A run that asks the LLM for two O1 candidates.
 std::vector<std::string> evolveArgs(const std::string& archive, std::vector<std::string> more) {
-  std::vector<std::string> args{"evolve",      "--archive",      archive, "--instance", "X-n101-k25",
-                                "--instances-dir", AILS_INSTANCES_DIR, "--population", "2", "--generations",
-                                "1",           "--operators",    "O1",    "--offspring-per-operator", "2",
-                                "--iterations", "10",            "--quiet", "--no-validate", "--llm-retries",
-                                "0",           "--llm-outage-limit", "0"};
+  std::vector<std::string> args{"evolve",
+                                "--archive",
+                                archive,
+                                "--instance",
+                                "X-n101-k25",
+                                "--instances-dir",
+                                AILS_INSTANCES_DIR,
+                                "--population",
+                                "2",
+                                "--generations",
+                                "1",
+                                "--operators",
+                                "O1",
+                                "--offspring-per-operator",
+                                "2",
+                                "--iterations",
+                                "10",
+                                "--quiet",
+                                "--no-validate",
+                                "--llm-retries",
+                                "0",
+                                "--llm-outage-limit",
+                                "0"};
   args.insert(args.end(), more.begin(), more.end());
   return args;
 }
@@ -90,11 +108,11 @@ TEST(EvolveLlmCommand, TakesTheEndpointAndKeyFromTheOpenAiVariables) {
 TEST(EvolveLlmCommand, TheFlagsOverrideTheOpenAiVariables) {
   LoopbackServer server;
   server.setResponder([](const std::string&) { return CannedResponse{401, R"({"error":"no"})", {}, 0}; });
-  const Outcome run = runAils(evolveArgs(freshPath("flags.sqlite"), {"--llm-url", server.baseUrl(), "--llm-key-env",
-                                                                      "AILS_TEST_OTHER_KEY"}),
-                              {{"OPENAI_BASE_URL", "http://127.0.0.1:1/v1"},
-                               {"OPENAI_API_KEY", "not-this-one"},
-                               {"AILS_TEST_OTHER_KEY", "this-one"}});
+  const Outcome run = runAils(
+      evolveArgs(freshPath("flags.sqlite"), {"--llm-url", server.baseUrl(), "--llm-key-env", "AILS_TEST_OTHER_KEY"}),
+      {{"OPENAI_BASE_URL", "http://127.0.0.1:1/v1"},
+       {"OPENAI_API_KEY", "not-this-one"},
+       {"AILS_TEST_OTHER_KEY", "this-one"}});
   EXPECT_EQ(run.exitCode, 2) << run.err;
   EXPECT_EQ(run.err.find("from OPENAI_BASE_URL"), std::string::npos) << run.err;
   const auto received = server.received();
@@ -111,9 +129,8 @@ TEST(EvolveLlmCommand, WithoutUrlOrVariableTheRunIsOffline) {
 TEST(EvolveLlmCommand, SendsVllmStructuredOutputs) {
   LoopbackServer server;
   server.setResponder([](const std::string&) { return CannedResponse{401, R"({"error":"no"})", {}, 0}; });
-  const Outcome run =
-      runAils(evolveArgs(freshPath("vllm.sqlite"), {"--llm-url", server.baseUrl(), "--llm-grammar", "vllm"}),
-              kNoOpenAiEnv);
+  const Outcome run = runAils(
+      evolveArgs(freshPath("vllm.sqlite"), {"--llm-url", server.baseUrl(), "--llm-grammar", "vllm"}), kNoOpenAiEnv);
   EXPECT_EQ(run.exitCode, 2) << run.err;
   EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;
   ASSERT_GE(server.requestCount(), 1) << run.err;

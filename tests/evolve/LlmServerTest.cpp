@@ -19,8 +19,8 @@ TEST(LlmServer, AutoKnowsOpenAiByItsHostAndOllamaByItsPort) {
 }
 
 TEST(LlmServer, NamesRoundTrip) {
-  for (const auto kind : {LlmServer::Generic, LlmServer::OpenAi, LlmServer::Vllm, LlmServer::LlamaCpp,
-                          LlmServer::Ollama})
+  for (const auto kind :
+       {LlmServer::Generic, LlmServer::OpenAi, LlmServer::Vllm, LlmServer::LlamaCpp, LlmServer::Ollama})
     EXPECT_EQ(llmServerNamed(llmServerName(kind)), kind);
   EXPECT_FALSE(llmServerNamed("llama"));
 }
