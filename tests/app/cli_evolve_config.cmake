@@ -2,7 +2,9 @@
 # error (exit 2) with the file:line:col, the key, and the nearest valid name.
 function(expect_config_error toml pattern)
   file(WRITE ${WORK}/config-error.toml "${toml}")
+  # An unknown protocol ends at once a run that the configuration did not stop.
   execute_process(COMMAND ${AILS} evolve --config ${WORK}/config-error.toml --archive ${WORK}/config-error.sqlite
+                          --protocol NO-SUCH-PROTOCOL
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 2 OR NOT err MATCHES "${pattern}")
     message(FATAL_ERROR "${toml}: expected exit 2 and '${pattern}', got ${rc}: ${out} ${err}")
