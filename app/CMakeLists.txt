@@ -41,6 +41,7 @@ add_executable(ails
   EvolveValidation.cpp
   BenchReport.cpp
   CheckSolutionCommand.cpp
+  ConfigFile.cpp
   EvolveCommand.cpp
   EvolveReport.cpp
   OptionChecks.cpp
