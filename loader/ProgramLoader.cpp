@@ -10,10 +10,9 @@ namespace ails::loader {
 dsl::SourceFile readHeuristicSource(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
-    throw solver::InputError(path + ": " +
-                             (std::filesystem::exists(path, error) ? "not a regular file" : "no such file"));
+    throw solver::inputErrorIn(path, std::filesystem::exists(path, error) ? "not a regular file" : "no such file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw solver::InputError(path + ": cannot open the heuristic file");
+  if (!in) throw solver::inputErrorIn(path, "cannot open the heuristic file");
   std::string text;
   text.resize(dsl::kMaxSourceBytes + 1);
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
@@ -25,7 +24,7 @@ dsl::SourceFile readHeuristicSource(const std::string& path) {
 std::string readHeuristicFile(const std::string& path) {
   dsl::SourceFile file = readHeuristicSource(path);
   dsl::Diagnostics diagnostics;
-  if (!dsl::checkSize(file, diagnostics)) throw solver::InputError(path + ": " + diagnostics.list().front().message);
+  if (!dsl::checkSize(file, diagnostics)) throw solver::inputErrorIn(path, diagnostics.list().front().message);
   return file.text();
 }
 
@@ -35,7 +34,9 @@ std::shared_ptr<const dsl::CheckedProgram> checkProgram(const dsl::SourceFile& f
   if (!program) {
     std::string rendered = dsl::renderText(file, diagnostics);
     if (!rendered.empty() && rendered.back() == '\n') rendered.pop_back();
-    throw solver::InputError(std::to_string(diagnostics.size()) + " error(s) in " + file.name() + "\n" + rendered);
+    const int line = diagnostics.list().empty() ? 0 : file.locate(diagnostics.list().front().range.begin).line;
+    throw solver::InputError::withText(
+        std::to_string(diagnostics.size()) + " error(s) in " + file.name() + "\n" + rendered, file.name(), line);
   }
   return program;
 }

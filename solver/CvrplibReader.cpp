@@ -120,6 +120,12 @@ bool looksLikeKeyword(std::string_view token) {
   return true;
 }
 
+// "DEMAND_SECTION", "DEMAND_SECTION :" or "DEMAND_SECTION:" alone on its line.
+bool isSectionHeader(std::string_view line) {
+  const std::string_view rest = trim(line.substr(std::min(line.size(), line.find_first_of(" \t:"))));
+  return rest.empty() || rest == ":";
+}
+
 long long parseInteger(const LineCursor& cur, const Token& t, const std::string& what) {
   if (t.text.empty()) throw cur.error(t.line, "unexpected end of file: expected " + what);
   long long v = 0;
@@ -170,6 +176,9 @@ const std::map<std::string, std::string>& unmodelledKeywords() {
       {"SERVICE_TIME", "service times (SERVICE_TIME)"},
       {"VEHICLES", "a fleet-size limit (VEHICLES)"},
       {"TIME_WINDOW_SECTION", "time windows (TIME_WINDOW_SECTION)"},
+      {"DURATION_SECTION", "travel durations (DURATION_SECTION)"},
+      {"RELEASE_TIME_SECTION", "release times (RELEASE_TIME_SECTION)"},
+      {"PRIZE_SECTION", "prizes for optional customers (PRIZE_SECTION)"},
       {"SERVICE_TIME_SECTION", "service times (SERVICE_TIME_SECTION)"},
       {"PICKUP_SECTION", "pickups (PICKUP_SECTION)"},
       {"BACKHAUL_SECTION", "backhauls (BACKHAUL_SECTION)"},
@@ -194,9 +203,9 @@ class Parser {
       std::size_t colon = line.find(':');
       std::string head = upper(trim(colon == std::string_view::npos ? line : line.substr(0, colon)));
       // A section keyword may be followed by blanks on its line.
-      std::string firstWord = upper(line.substr(0, std::min(line.size(), line.find_first_of(" \t"))));
+      std::string firstWord = upper(line.substr(0, std::min(line.size(), line.find_first_of(" \t:"))));
       if (firstWord == "EOF") break;
-      if (firstWord.size() > 8 && firstWord.ends_with("_SECTION")) {
+      if (firstWord.size() > 8 && firstWord.ends_with("_SECTION") && isSectionHeader(line)) {
         cur_.advance();
         parseSection(firstWord, lineNo);
         sawAnyLine = true;
@@ -228,8 +237,12 @@ class Parser {
     const Token valueToken{value, lineNo};
     if (key == "NAME") {
       name_ = std::string(value);
-    } else if (key == "COMMENT" || key == "NODE_COORD_TYPE" || key == "DISPLAY_DATA_TYPE") {
+    } else if (key == "COMMENT" || key == "DISPLAY_DATA_TYPE") {
       // Informative only.
+    } else if (key == "NODE_COORD_TYPE") {
+      const std::string type = upper(value);
+      if (type != "TWOD_COORDS" && type != "NO_COORDS")
+        throw cur_.error(lineNo, "NODE_COORD_TYPE " + shown(value) + " is not supported (only TWOD_COORDS)");
     } else if (key == "TYPE") {
       std::string type = upper(value);
       if (type != "CVRP") throw cur_.error(lineNo, "TYPE " + shown(value) + " is not supported (only CVRP)");
@@ -259,6 +272,7 @@ class Parser {
           {"UPPER_DIAG_ROW", "UPPER_DIAG_ROW"}, {"UPPER_COL", "LOWER_ROW"},
           {"LOWER_COL", "UPPER_ROW"},           {"UPPER_DIAG_COL", "LOWER_DIAG_ROW"},
           {"LOWER_DIAG_COL", "UPPER_DIAG_ROW"}};
+      if (f == "FUNCTION") return;  // weights computed from coordinates by EDGE_WEIGHT_TYPE
       auto it = aliases.find(f);
       if (it == aliases.end()) throw cur_.error(lineNo, "EDGE_WEIGHT_FORMAT " + shown(value) + " is not supported");
       edgeWeightFormat_ = it->second;
@@ -323,9 +337,10 @@ class Parser {
       }
     } else if (section == "DEPOT_SECTION") {
       requireDimension(section, lineNo);
+      // Ended by -1; the vrplib package writes it without, up to the next keyword or the end.
       for (;;) {
+        if (const Token next = cur_.peekToken(); next.text.empty() || looksLikeKeyword(next.text)) break;
         Token t = cur_.nextToken();
-        if (t.text.empty()) throw cur_.error(t.line, "DEPOT_SECTION is not terminated by -1");
         long long id = parseInteger(cur_, t, "a depot id or -1");
         if (id == -1) break;
         if (id < 1 || id > dimension_)
@@ -335,7 +350,8 @@ class Parser {
       }
     } else if (section == "EDGE_WEIGHT_SECTION") {
       requireDimension(section, lineNo);
-      if (edgeWeightFormat_.empty()) throw cur_.error(lineNo, "EDGE_WEIGHT_SECTION before EDGE_WEIGHT_FORMAT");
+      if (edgeWeightFormat_.empty())
+        throw cur_.error(lineNo, "EDGE_WEIGHT_SECTION without a matrix EDGE_WEIGHT_FORMAT before it");
       const int n = dimension_;
       if (n > kMaxExplicitDimension)
         throw cur_.error(lineNo, "an explicit matrix of " + std::to_string(n) + " nodes is too large (at most " +
@@ -373,7 +389,7 @@ class Parser {
 
   Instance build() {
     const std::string& file = cur_.file();
-    auto fail = [&](const std::string& m) { return InputError(file + ": " + m); };
+    auto fail = [&](const std::string& m) { return inputErrorIn(file, m); };
     if (dimension_ == 0) throw fail("no DIMENSION");
     if (capacity_ == 0) throw fail("no CAPACITY");
     if (edgeWeightType_.empty()) throw fail("no EDGE_WEIGHT_TYPE");
@@ -441,7 +457,7 @@ Instance parseCvrplib(const std::string& text, const std::string& fileName, cons
 
 Instance readCvrplib(const std::string& path, const ReadOptions& options) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
+  if (!in) throw inputErrorIn(path, "cannot open file");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return parseCvrplib(buffer.str(), path, options);

@@ -10,6 +10,7 @@ add_executable(solver_tests
   BuiltinRuinsTest.cpp
   ConstructionTest.cpp
   CvrplibReaderTest.cpp
+  FieldFormatsTest.cpp
   NeighbourListsTest.cpp
   RecreateTest.cpp
   RuinHostTest.cpp

@@ -136,8 +136,11 @@ TEST(Reader, ErrorsNameTheFileAndLine) {
   expectError(std::string(kHeader) + coords + "DEMAND_SECTION\n1 0\n2 3\n3 40\n4 5\nDEPOT_SECTION\n1\n-1\n",
               {"over the capacity"});
   expectError(std::string(kHeader) + coords + "DEMAND_SECTION\n1 0\n2 -3\n", {"bad.vrp:13:", "out of range"});
-  expectError(std::string(kHeader) + coords + "DEMAND_SECTION\n1 0\n2 3\n3 4\n4 5\nDEPOT_SECTION\n1\n",
-              {"not terminated by -1"});
+  expectError(std::string(kHeader) + coords + "DEMAND_SECTION\n1 0\n2 3\n3 4\n4 5\nDEPOT_SECTION\n1\nx\n",
+              {"bad.vrp:18:", "expected a depot id or -1"});
+  expectError(std::string(kHeader) + "VEHICLES : 3\n", {"bad.vrp:5:", "fleet-size limit", "does not model"});
+  expectError(std::string(kHeader) + "NODE_COORD_TYPE : THREED_COORDS\n", {"bad.vrp:5:", "only TWOD_COORDS"});
+  expectError(std::string(kHeader) + coords + "DURATION_SECTION\n", {"bad.vrp:", "travel durations"});
   expectError(std::string(kHeader) + coords + "DEMAND_SECTION\n1 0\n2 3\n3 4\n4 5\nDEPOT_SECTION\n1\n2\n-1\n",
               {"more than one depot"});
   expectError(std::string(kHeader) + coords + "DEMAND_SECTION\n1 0\n2 3\n3 4\n4 5\nDEPOT_SECTION\n1\n-1\n" +
@@ -165,6 +168,19 @@ TEST(Reader, ErrorsNameTheFileAndLine) {
       "EDGE_WEIGHT_FORMAT : FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n",
       {"bad.vrp:6:", "explicit matrix of 20000 nodes is too large"});
   EXPECT_THROW(readCvrplib("/nonexistent/file.vrp"), InputError);
+}
+
+TEST(Reader, ReadsTheVrplibPackagesWaysOfWritingSections) {
+  // A depot section ended by the next keyword or the end of the file, not -1; "SECTION:" headers;
+  // EDGE_WEIGHT_FORMAT FUNCTION beside a coordinate rule.
+  const std::string body =
+      "EDGE_WEIGHT_TYPE: EUC_2D\nEDGE_WEIGHT_FORMAT: FUNCTION\nNODE_COORD_SECTION:\n1 0 0\n2 3 4\n3 0 1.5\n4 -2 0\n"
+      "DEMAND_SECTION :\n1 3\n2 0\n3 4\n4 5\nDEPOT_SECTION\n2\n";
+  for (const std::string& end : {"", "EOF\n"}) {
+    const Instance inst = parseCvrplib(std::string(kHeader) + body + end, "t.vrp");
+    EXPECT_EQ(inst.fileId(0), 2);
+    EXPECT_DOUBLE_EQ(inst.dist(0, 1), 5.0);
+  }
 }
 
 TEST(Reader, RandomGarbageNeverCrashes) {

@@ -20,6 +20,15 @@ TEST(SolutionIo, WritesCvrplibFormatAndReadsItBack) {
   EXPECT_EQ(formatCost(1234.5), "1234.5");
 }
 
+TEST(SolutionIo, ReadsCostWithOrWithoutAColonAndIgnoresOtherKeys) {
+  const SolutionFile file =
+      parseSolution("Route #1: 2 1\n\n  Cost:27591\nTime 3.2\nVehicles: 25\nsolver : x y\n", "t.sol");
+  EXPECT_EQ(*file.cost, 27591);
+  EXPECT_EQ(file.ignoredKeys, (std::vector<std::string>{"Time", "Vehicles", "solver"}));
+  EXPECT_EQ(*parseSolution("Route #1: 1\ncost 12.5\n", "t.sol").cost, 12.5);
+  EXPECT_FALSE(parseSolution("Route #1: 1\n", "t.sol").cost);
+}
+
 TEST(SolutionIo, ReadsCrlfAndRejectsMalformedLinesWithTheirLineNumber) {
   EXPECT_EQ(parseSolution("Route #1: 1 2\r\nCost 7\r\n", "t.sol").solution.routes[0].size(), 2u);
   auto message = [](const std::string& text) {
@@ -32,7 +41,12 @@ TEST(SolutionIo, ReadsCrlfAndRejectsMalformedLinesWithTheirLineNumber) {
   };
   EXPECT_EQ(message("Route #1: 1 x\n"), "t.sol:1: expected a customer number, found 'x'");
   EXPECT_EQ(message("Route #1: 1\nCost abc\n"), "t.sol:2: expected a number after 'Cost', found 'abc'");
-  EXPECT_EQ(message("Route #1: 1\nhello\n"), "t.sol:2: expected 'Route #k: ...' or 'Cost N', found 'hello'");
+  EXPECT_EQ(message("Route #1: 1\nhello\n"),
+            "t.sol:2: expected 'Route #k: ...', 'Cost N' or 'key: value', found 'hello'");
+  EXPECT_EQ(message("Route #1: 1\n2 3\n"), "t.sol:2: expected 'Route #k: ...', 'Cost N' or 'key: value', found '2 3'");
+  EXPECT_EQ(message("Route #1: 1\nCost:\n"),
+            "t.sol:2: expected 'Route #k: ...', 'Cost N' or 'key: value', found 'Cost:'");
+  EXPECT_EQ(message("Route #1: 1\nCost 5\nCost: 6\n"), "t.sol:3: a second Cost line");
   EXPECT_EQ(message("Cost 5\n"), "t.sol: no routes");
   EXPECT_EQ(message("Route 1 2\n"), "t.sol:1: expected 'Route #k: customers...'");
 }
