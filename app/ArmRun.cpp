@@ -91,7 +91,9 @@ void readSolveResult(RunRecord& r, const ArmTask& task) {
   r.status = RunStatus::Ok;
   setCost(r, task, check.cost);
   try {
-    const auto summary = nlohmann::json::parse(readFileText(filePath(task, ".out")));
+    const auto document = nlohmann::json::parse(readFileText(filePath(task, ".out")));
+    // ails-solution/1 has a "summary"; an arm's older `ails` printed the same fields at the top.
+    const auto& summary = document.contains("summary") ? document.at("summary") : document;
     r.iterations = summary.at("iterations").get<long long>();
     r.searchSeconds = summary.at("seconds").get<double>();
   } catch (const std::exception&) {

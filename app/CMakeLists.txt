@@ -1,3 +1,20 @@
+# What `--version` prints (app/Version.h.in), fixed when CMake configures: no network, no git needed.
+execute_process(COMMAND git describe --always --dirty --tags WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE AILS_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(AILS_WITH_JIT)
+  set(AILS_VERSION_JIT "LLVM ${LLVM_PACKAGE_VERSION}")
+else()
+  set(AILS_VERSION_JIT "off (heuristics run in the interpreter)")
+endif()
+if(AILS_WITH_MPI)
+  set(AILS_VERSION_MPI "on")
+else()
+  set(AILS_VERSION_MPI "off")
+endif()
+configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/Version.h @ONLY)
+add_library(ails_version INTERFACE)
+target_include_directories(ails_version INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
 # The side-by-side harness of `ails bench --arm` with the protocol and instance lookup it
 # shares with the commands, and the resume command `ails evolve` prints: a library, so that
 # the tests can link it.
@@ -17,6 +34,7 @@ add_library(ails_bench_harness STATIC
   RunBudget.cpp
   RunRecord.cpp
   Scheduling.cpp
+  SolutionJson.cpp
 )
 target_link_libraries(ails_bench_harness PUBLIC ails_solver ails_stats PRIVATE nlohmann_json::nlohmann_json)
 
@@ -38,10 +56,10 @@ add_executable(ails
   Svg.cpp
   main.cpp
 )
-target_link_libraries(ails PRIVATE ails_bench_harness ails_evolve ails_loader ails_solver CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(ails PRIVATE ails_bench_harness ails_evolve ails_loader ails_solver ails_version CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 if(AILS_WITH_MPI)
   target_link_libraries(ails PRIVATE ails_evolve_mpi)
 endif()
 
 add_executable(ails-dsl DslMain.cpp OptionChecks.cpp)
-target_link_libraries(ails-dsl PRIVATE ails_loader CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ails-dsl PRIVATE ails_loader ails_version CLI11::CLI11 nlohmann_json::nlohmann_json)

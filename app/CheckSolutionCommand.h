@@ -9,7 +9,7 @@ namespace ails::app {
 
 struct CheckSolutionArgs {
   std::string instance, solution;
-  bool noRound = false;
+  bool noRound = false, json = false, verbose = false;
 };
 
 CLI::App* addCheckSolutionCommand(CLI::App& app, CheckSolutionArgs& args);

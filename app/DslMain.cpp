@@ -3,6 +3,7 @@
 
 #include "app/ErrorReporting.h"
 #include "app/OptionChecks.h"
+#include "app/Version.h"
 #include "dsl/Formatter.h"
 #include "dsl/Parser.h"
 #include "dsl/Reference.h"
@@ -46,6 +47,8 @@ int runCheck(const std::vector<std::string>& files, const std::string& format) {
   return clean ? 0 : 1;
 }
 
+constexpr const char* kRunSchema = "ails-dsl-run/1";
+
 struct RunArgs {
   std::string file;
   std::string instance;
@@ -71,6 +74,7 @@ int runOnce(const RunArgs& a) {
   const dsl::RunOutcome& outcome = ruin.lastOutcome();
   if (a.json) {
     nlohmann::json j;
+    j["schema"] = kRunSchema;
     j["heuristic"] = program->program.name;
     j["instance"] = instance.name();
     j["omega"] = a.omega;
@@ -81,7 +85,7 @@ int runOnce(const RunArgs& a) {
     j["status"] = outcome.status == dsl::RuntimeStatus::Ok ? "ok" : dsl::statusCode(outcome.status);
     j["fault"] = outcome.status == dsl::RuntimeStatus::Ok ? "" : ruin.describe(outcome);
     j["fuel_used"] = outcome.fuelUsed;
-    std::cout << j.dump() << '\n';
+    std::cout << app::jsonLine(j) << std::endl;
   } else {
     std::cout << "solution: " << instance.name() << ", cost " << solution.cost() << ", " << solution.numRoutes()
               << " routes (greedy + local search, seed " << a.seed << ")\n";
@@ -119,7 +123,7 @@ int runFormat(const std::string& path, bool write) {
   }
   std::ofstream out(path, std::ios::binary);
   out << canonical;
-  if (!out) throw solver::InputError(path + ": cannot write");
+  if (!out) throw solver::inputErrorIn(path, "cannot write");
   return 0;
 }
 
@@ -128,6 +132,7 @@ int runFormat(const std::string& path, bool write) {
 int main(int argc, char** argv) {
   CLI::App app{"ails-dsl: check, run and inspect ruin heuristics written in the .rh language"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", app::versionText("ails-dsl"));
 
   std::vector<std::string> checkFiles;
   std::string format = "text";
@@ -167,8 +172,10 @@ int main(int argc, char** argv) {
   CLI::App* reference = app.add_subcommand("reference", "Print the language reference (markdown)");
 
   app::checkNumericOptions(app);
-  return app::runReportingErrors([&] {
-    if (const auto end = app::parseCommandLine(app, argc, argv)) return *end;
+  app::ErrorReport errors;
+  errors.jsonCommand(runCommand, kRunSchema);
+  return app::runReportingErrors(errors, [&] {
+    if (const auto end = app::parseCommandLine(app, argc, argv, errors)) return *end;
     if (check->parsed()) return runCheck(checkFiles, format);
     if (runCommand->parsed()) return runOnce(run);
     if (ir->parsed()) return runIr(irFile);

@@ -49,7 +49,7 @@ void ProgressLine::finish() {
 
 void writeTraceCsv(const std::string& path, const std::vector<TracePoint>& trace) {
   std::ofstream out(path);
-  if (!out) throw solver::InputError(path + ": cannot open for writing");
+  if (!out) throw solver::inputErrorIn(path, "cannot open for writing");
   out << "seconds,iteration,best_cost\n";
   for (const auto& t : trace) out << t.seconds << ',' << t.iteration << ',' << solver::formatCost(t.bestCost) << '\n';
 }

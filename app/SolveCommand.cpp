@@ -1,8 +1,10 @@
 #include "app/SolveCommand.h"
 
 #include "app/BestKnown.h"
+#include "app/ErrorReporting.h"
 #include "app/OptionChecks.h"
 #include "app/ProgressLine.h"
+#include "app/SolutionJson.h"
 #include "app/Svg.h"
 #include "solver/Ails.h"
 #include "solver/CvrplibReader.h"
@@ -10,10 +12,9 @@
 #include "solver/SolutionChecker.h"
 #include "solver/SolutionIo.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 namespace ails::app {
 
@@ -43,6 +44,30 @@ CLI::App* addSolveCommand(CLI::App& app, SolveArgs& a) {
   return cmd;
 }
 
+namespace {
+
+// --out, --trace, --svg. If --out cannot be written, the solution goes to stdout rather than being lost.
+void writeOutputFiles(const SolveArgs& a, const solver::Instance& instance, const solver::SearchResult& result,
+                      const solver::CheckReport& check, const ProgressLine& progress) {
+  if (!a.out.empty()) {
+    try {
+      solver::writeSolution(a.out, result.best, check.cost);
+    } catch (const solver::InputError&) {
+      if (!a.json) std::cout << solver::formatSolution(result.best, check.cost) << std::flush;
+      throw;
+    }
+  }
+  if (!a.trace.empty()) writeTraceCsv(a.trace, progress.trace());
+  if (!a.svg.empty()) {
+    char title[160];
+    std::snprintf(title, sizeof title, "%s  cost %s  %d routes", instance.name().c_str(),
+                  solver::formatCost(check.cost).c_str(), check.routes);
+    writeRouteMap(a.svg, instance, result.best, title);
+  }
+}
+
+}  // namespace
+
 int runSolve(const SolveArgs& a) {
   const solver::Instance instance = solver::readCvrplib(a.instance, a.search.readOptions());
   const auto ruins = makeRuins(a.search);
@@ -62,60 +87,11 @@ int runSolve(const SolveArgs& a) {
 
   const solver::CheckReport check = solver::checkSolution(instance, result.best, result.cost);
   if (!check.feasible) {
-    std::cerr << "internal error: the checker rejects the solution found:\n";
-    for (const auto& v : check.violations) std::cerr << "  " << v << '\n';
-    return 3;
+    std::string violations;
+    for (const auto& v : check.violations) violations += "\n  " + v;
+    throw std::logic_error("the checker rejects the solution found:" + violations);
   }
   const double ips = result.seconds > 0 ? result.iterations / result.seconds : 0;
-  if (a.json) {
-    nlohmann::json j;
-    j["instance"] = instance.name();
-    j["cost"] = check.cost;
-    j["feasible"] = check.feasible;
-    j["bks"] = bks ? nlohmann::json(*bks) : nlohmann::json(nullptr);
-    j["gap_percent"] = bks ? nlohmann::json(gapPercent(check.cost, *bks)) : nlohmann::json(nullptr);
-    j["iterations"] = result.iterations;
-    j["seconds"] = result.seconds;
-    j["iterations_per_second"] = ips;
-    j["time_to_best"] = result.secondsToBest;
-    j["iteration_of_best"] = result.iterationOfBest;
-    j["first_solution_seconds"] = result.secondsToFirstSolution;
-    j["initial_cost"] = result.initialCost;
-    j["seed"] = a.seed;
-    j["num_routes"] = check.routes;
-    j["routes"] = result.best.routes;
-    for (const auto& r : result.ruins)
-      j["ruins"].push_back({{"name", r.name},
-                            {"uses", r.uses},
-                            {"improvements", r.improvements},
-                            {"final_omega", r.finalOmega},
-                            {"invalid_ids", r.faults.invalidIds},
-                            {"underfilled_calls", r.faults.underfilled},
-                            {"faulted_calls", r.faults.faultedCalls},
-                            {"last_fault", r.lastFault}});
-    const auto& m = result.moves;
-    j["moves"] = {{"relocate", m.relocate},
-                  {"swap", m.swap},
-                  {"two_opt", m.twoOpt},
-                  {"two_opt_star", m.twoOptStar},
-                  {"swap_star", m.swapStar},
-                  {"or_opt", m.orOpt},
-                  {"feasibility_phase", m.feasibilityPhase}};
-    std::cout << j.dump() << '\n';
-  } else if (a.out.empty()) {
-    std::cout << solver::formatSolution(result.best, check.cost);
-  }
-  std::cout.flush();
-  // The solution is out before anything else that could fail; if --out
-  // cannot be written it goes to stdout rather than being lost.
-  if (!a.out.empty()) {
-    try {
-      solver::writeSolution(a.out, result.best, check.cost);
-    } catch (const solver::InputError&) {
-      if (!a.json) std::cout << solver::formatSolution(result.best, check.cost);
-      throw;
-    }
-  }
   if (!a.quiet) {
     std::fprintf(stderr, "%s: cost %s", instance.name().c_str(), solver::formatCost(check.cost).c_str());
     if (bks)
@@ -123,13 +99,19 @@ int runSolve(const SolveArgs& a) {
     std::fprintf(stderr, "  routes %d  iterations %lld (%.0f/s)  time to best %.2fs of %.2fs  checked feasible\n",
                  check.routes, result.iterations, ips, result.secondsToBest, result.seconds);
   }
-  if (!a.trace.empty()) writeTraceCsv(a.trace, progress.trace());
-  if (!a.svg.empty()) {
-    char title[160];
-    std::snprintf(title, sizeof title, "%s  cost %s  %d routes", instance.name().c_str(),
-                  solver::formatCost(check.cost).c_str(), check.routes);
-    writeRouteMap(a.svg, instance, result.best, title);
+  if (!a.json && a.out.empty()) std::cout << solver::formatSolution(result.best, check.cost) << std::flush;
+  try {
+    writeOutputFiles(a, instance, result, check, progress);
+  } catch (const solver::InputError& e) {
+    if (!a.json) throw;
+    // One document on stdout: the solution, and the error that came after it was found.
+    nlohmann::json document = solutionDocument({instance, result, check, a.seed, bks});
+    document["error"] = errorJson(kExitBadInput, e.what(), e.file(), e.line());
+    std::cout << jsonLine(document) << std::endl;
+    std::cerr << "error: " << e.what() << '\n';
+    return kExitBadInput;
   }
+  if (a.json) std::cout << jsonLine(solutionDocument({instance, result, check, a.seed, bks})) << std::endl;
   return 0;
 }
 

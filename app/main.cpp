@@ -5,7 +5,9 @@
 #include "app/ErrorReporting.h"
 #include "app/EvolveCommand.h"
 #include "app/OptionChecks.h"
+#include "app/SolutionJson.h"
 #include "app/SolveCommand.h"
+#include "app/Version.h"
 #include "solver/InputError.h"
 
 #include <CLI/CLI.hpp>
@@ -25,6 +27,7 @@ int main(int argc, char** argv) {
 #endif
   CLI::App app{"AILS-AHD: a CVRP solver (Adaptive Iterated Local Search) with pluggable ruin heuristics"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", versionText("ails"));
   SolveArgs solve;
   BenchArgs bench;
   CheckSolutionArgs check;
@@ -34,8 +37,11 @@ int main(int argc, char** argv) {
   CLI::App* checkCommand = addCheckSolutionCommand(app, check);
   const EvolveCommands evolveCommands = addEvolveCommands(app, evolve);
   checkNumericOptions(app);
-  const int exitCode = runReportingErrors([&] {
-    if (const auto end = parseCommandLine(app, argc, argv)) return *end;
+  ErrorReport errors;
+  errors.jsonCommand(solveCommand, kSolutionSchema);
+  errors.jsonCommand(checkCommand, kCheckSchema);
+  const int exitCode = runReportingErrors(errors, [&] {
+    if (const auto end = parseCommandLine(app, argc, argv, errors)) return *end;
     if (solveCommand->parsed()) return runSolve(solve);
     if (benchCommand->parsed()) return runBench(bench);
     if (checkCommand->parsed()) return runCheckSolution(check);

@@ -11,7 +11,7 @@ if(AILS_WITH_JIT)
 endif()
 
 add_executable(evolve_scaling_simulation EvolveScalingSimulation.cpp)
-target_link_libraries(evolve_scaling_simulation PRIVATE ails_evolve CLI11::CLI11)
+target_link_libraries(evolve_scaling_simulation PRIVATE ails_evolve ails_version CLI11::CLI11)
 
 add_executable(setup_benchmark SetupBenchmark.cpp)
 target_link_libraries(setup_benchmark PRIVATE ails_solver)

@@ -9,6 +9,8 @@
 //
 //   evolve_scaling_simulation docs/evolve-train10/train.sqlite --slots 2,16,64,256,1024 [--time-scale 3.4]
 
+#include "app/ErrorReporting.h"
+#include "app/Version.h"
 #include "evolve/Archive.h"
 #include "evolve/Evolution.h"
 #include "evolve/OfflineGenerator.h"
@@ -163,11 +165,9 @@ int main(int argc, char** argv) {
   app.add_option("--time-scale", timeScale,
                  "Multiply the recorded run durations (e.g. to stand for a longer iteration budget)")
       ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
-  try {
+  app.set_version_flag("--version", ails::app::versionText("evolve_scaling_simulation"));
+  return ails::app::runReportingErrors([&] {
+    if (const auto end = ails::app::parseCommandLine(app, argc, argv)) return *end;
     return ails::evolve::simulate(recorded, generations, slots, timeScale);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+  });
 }

@@ -37,6 +37,11 @@ add_test(NAME cli.evolve_report_export_resume
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
           -DDIR=${PROJECT_SOURCE_DIR}/instances -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)
+add_test(NAME cli.exit_codes
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
+          -DLLM_SERVER=$<TARGET_FILE:file_llm_server> -DSIMULATION=$<TARGET_FILE:evolve_scaling_simulation>
+          -DVERSION=${PROJECT_VERSION} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.cmake)
 
 # The side-by-side harness (app/ArmBench.h and its parts).
 add_executable(bench_harness_tests
@@ -52,3 +57,11 @@ add_executable(bench_harness_tests
 target_link_libraries(bench_harness_tests PRIVATE ails_bench_harness GTest::gtest GTest::gtest_main)
 target_compile_definitions(bench_harness_tests PRIVATE AILS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(bench_harness_tests DISCOVERY_TIMEOUT 60)
+
+# `--json` of `ails` and `ails-dsl` end to end, parsed (docs/json-schema.md).
+add_executable(json_output_tests JsonOutputTest.cpp)
+target_link_libraries(json_output_tests PRIVATE ails_solver nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(json_output_tests PRIVATE AILS_BIN="$<TARGET_FILE:ails>" AILS_DSL_BIN="$<TARGET_FILE:ails-dsl>"
+                                                     AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(json_output_tests ails ails-dsl)
+gtest_discover_tests(json_output_tests DISCOVERY_TIMEOUT 60)

@@ -29,7 +29,7 @@ gtest_discover_tests(evolve_tests DISCOVERY_TIMEOUT 60)
 
 # An OpenAI-compatible endpoint answered from files: someone outside plays the model (docs/EVOLVE.md).
 add_executable(file_llm_server FileLlmServerMain.cpp)
-target_link_libraries(file_llm_server PRIVATE ails_evolve_test_support CLI11::CLI11)
+target_link_libraries(file_llm_server PRIVATE ails_evolve_test_support ails_version CLI11::CLI11)
 
 if(AILS_WITH_MPI)
   add_subdirectory(mpi)

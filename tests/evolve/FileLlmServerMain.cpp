@@ -4,6 +4,8 @@
 //   file_llm_server --dir DIR [--port P] [--timeout S] [--first K]
 // It prints the base URL to give `ails evolve --llm-url`, and serves until killed.
 
+#include "app/ErrorReporting.h"
+#include "app/Version.h"
 #include "tests/evolve/FileAnswerer.h"
 #include "tests/evolve/LoopbackServer.h"
 
@@ -23,7 +25,8 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", timeout, "Seconds to wait for an answer file before a 504")->check(CLI::PositiveNumber);
   app.add_option("--first", first, "Number of the first request (to go on in a used folder)")
       ->check(CLI::Range(1, 1 << 30));
-  CLI11_PARSE(app, argc, argv);
+  app.set_version_flag("--version", ails::app::versionText("file_llm_server"));
+  if (const auto end = ails::app::parseCommandLine(app, argc, argv)) return *end;
   try {
     ails::test::FileAnswerer answerer(dir, timeout, first);
     ails::test::LoopbackServer server(port);
@@ -32,7 +35,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "file_llm_server: %s\n", e.what());
-    return 1;
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return ails::app::kExitBadInput;
   }
 }
