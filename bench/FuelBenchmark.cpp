@@ -9,6 +9,8 @@
 //
 // DIR holds X/X-n1001-k43.vrp and AGS/Antwerp1.vrp (default ../shared/instances).
 
+#include "app/ErrorReporting.h"
+#include "app/Version.h"
 #include "dsl/DslRuin.h"
 #include "loader/HeuristicLoader.h"
 #include "loader/ProgramLoader.h"
@@ -96,7 +98,9 @@ Measure measure(const std::string& text, loader::Backend backend, const solver::
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   std::string instancesDir = "../shared/instances";
   std::int64_t fuel = 2'000'000;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -139,4 +143,12 @@ int main(int argc, char** argv) {
                   m.msPerCall);
     }
   return 0;
+}
+
+}  // namespace
+
+// --version; an input error (a missing instance) is a message and exit 2, any other exception exit 3, never a crash.
+int main(int argc, char** argv) {
+  if (ails::app::printedVersion(argc, argv, "fuel_benchmark")) return 0;
+  return ails::app::runReportingErrors([&] { return run(argc, argv); });
 }

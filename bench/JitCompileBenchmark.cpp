@@ -5,6 +5,8 @@
 //
 //   ./build/bin/jit_compile_benchmark [ROUNDS]   (default 1000 heuristics)
 
+#include "app/ErrorReporting.h"
+#include "app/Version.h"
 #include "jit/Jit.h"
 #include "loader/ProgramLoader.h"
 
@@ -77,7 +79,9 @@ double secondsToCompileInParallel(int threads, int perThread, int firstVariant, 
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   const int rounds = argc > 1 ? std::stoi(argv[1]) : 1000;
   std::vector<std::string> names;  // every shipped heuristic
   for (const auto& entry : std::filesystem::directory_iterator(std::string(AILS_SOURCE_DIR) + "/heuristics"))
@@ -133,4 +137,12 @@ int main(int argc, char** argv) {
       std::printf("| %d | %.1f | %lld |\n", i, residentMegabytes(), jit::jitCacheStats().live);
   }
   return 0;
+}
+
+}  // namespace
+
+// --version; an input error (a missing instance) is a message and exit 2, any other exception exit 3, never a crash.
+int main(int argc, char** argv) {
+  if (ails::app::printedVersion(argc, argv, "jit_compile_benchmark")) return 0;
+  return ails::app::runReportingErrors([&] { return run(argc, argv); });
 }

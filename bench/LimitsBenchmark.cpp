@@ -7,6 +7,8 @@
 //
 //   ./build/bin/limits_benchmark [--instances-dir DIR]   (DIR holds X/X-n1001-k43.vrp)
 
+#include "app/ErrorReporting.h"
+#include "app/Version.h"
 #include "dsl/DslRuin.h"
 #include "jit/Jit.h"
 #include "loader/HeuristicLoader.h"
@@ -112,7 +114,9 @@ double msPerCall(const std::shared_ptr<const dsl::CheckedProgram>& program, std:
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   std::string instancesDir = "../shared/instances";
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--instances-dir") == 0) instancesDir = argv[i + 1];
@@ -161,4 +165,12 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   return 0;
+}
+
+}  // namespace
+
+// --version; an input error (a missing instance) is a message and exit 2, any other exception exit 3, never a crash.
+int main(int argc, char** argv) {
+  if (ails::app::printedVersion(argc, argv, "limits_benchmark")) return 0;
+  return ails::app::runReportingErrors([&] { return run(argc, argv); });
 }

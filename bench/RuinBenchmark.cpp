@@ -7,6 +7,8 @@
 //
 // DIR holds X/X-n1001-k43.vrp and AGS/Antwerp1.vrp (default ../shared/instances).
 
+#include "app/ErrorReporting.h"
+#include "app/Version.h"
 #include "dsl/Frontend.h"
 #include "loader/HeuristicLoader.h"
 #include "solver/BuiltinRuins.h"
@@ -89,7 +91,9 @@ void registerAll() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--instances-dir") == 0) {
       instancesDir = argv[i + 1];
@@ -102,4 +106,12 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
+}
+
+}  // namespace
+
+// --version; an input error (a missing instance) is a message and exit 2, any other exception exit 3, never a crash.
+int main(int argc, char** argv) {
+  if (ails::app::printedVersion(argc, argv, "ruin_benchmark")) return 0;
+  return ails::app::runReportingErrors([&] { return run(argc, argv); });
 }

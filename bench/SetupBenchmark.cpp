@@ -7,6 +7,8 @@
 //
 //   ./build/bin/setup_benchmark [--scan-up-to NODES] FILE.vrp...   (default 20001 nodes)
 
+#include "app/ErrorReporting.h"
+#include "app/Version.h"
 #include "solver/AilsParams.h"
 #include "solver/Construction.h"
 #include "solver/CvrplibReader.h"
@@ -90,7 +92,9 @@ bool measure(const std::string& path, int scanUpTo) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   int scanUpTo = 20001;
   std::vector<std::string> paths;
   for (int i = 1; i < argc; ++i) {
@@ -131,4 +135,12 @@ int main(int argc, char** argv) {
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failures;
   }
   return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+// --version; an input error (a missing instance) is a message and exit 2, any other exception exit 3, never a crash.
+int main(int argc, char** argv) {
+  if (ails::app::printedVersion(argc, argv, "setup_benchmark")) return 0;
+  return ails::app::runReportingErrors([&] { return run(argc, argv); });
 }

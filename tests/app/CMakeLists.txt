@@ -37,8 +37,13 @@ add_test(NAME cli.evolve_report_export_resume
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
           -DDIR=${PROJECT_SOURCE_DIR}/instances -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve.cmake)
+set(BENCHMARKS $<TARGET_FILE:ruin_benchmark> $<TARGET_FILE:setup_benchmark> $<TARGET_FILE:fuel_benchmark>)
+if(AILS_WITH_JIT)
+  list(APPEND BENCHMARKS $<TARGET_FILE:jit_compile_benchmark> $<TARGET_FILE:limits_benchmark>)
+endif()
+string(REPLACE ";" "," BENCHMARKS "${BENCHMARKS}")
 add_test(NAME cli.exit_codes
-  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl>
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DBENCHMARKS=${BENCHMARKS}
           -DLLM_SERVER=$<TARGET_FILE:file_llm_server> -DSIMULATION=$<TARGET_FILE:evolve_scaling_simulation>
           -DVERSION=${PROJECT_VERSION} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.cmake)

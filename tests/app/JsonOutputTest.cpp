@@ -78,10 +78,25 @@ TEST(JsonOutput, SolveSummaryAndRoutesAgree) {
   EXPECT_FALSE(d.contains("error"));
 
   const json& s = d.at("summary");
-  const std::set<std::string> keys = {"instance", "cost", "distance", "feasible", "routes", "customers", "load",
-                                      "total_demand", "capacity", "bks", "gap_percent", "seed", "iterations",
-                                      "iteration_of_best", "iterations_per_second", "seconds", "seconds_to_best",
-                                      "seconds_to_first_solution", "initial_cost"};
+  const std::set<std::string> keys = {"instance",
+                                      "cost",
+                                      "distance",
+                                      "feasible",
+                                      "routes",
+                                      "customers",
+                                      "load",
+                                      "total_demand",
+                                      "capacity",
+                                      "bks",
+                                      "gap_percent",
+                                      "seed",
+                                      "iterations",
+                                      "iteration_of_best",
+                                      "iterations_per_second",
+                                      "seconds",
+                                      "seconds_to_best",
+                                      "seconds_to_first_solution",
+                                      "initial_cost"};
   std::set<std::string> seen;
   for (const auto& [key, value] : s.items()) seen.insert(key);
   EXPECT_EQ(seen, keys);
@@ -163,7 +178,8 @@ TEST(JsonOutput, AnOutputFileThatCannotBeWrittenKeepsTheSolutionInTheDocument) {
 
 TEST(JsonOutput, CheckSolutionVerdicts) {
   const std::string data = kSource + "/tests/solver/data/";
-  const Outcome valid = run(kAils + " check-solution " + data + "vrplib-style.vrp " + data + "vrplib-cost-colon.sol --json");
+  const Outcome valid =
+      run(kAils + " check-solution " + data + "vrplib-style.vrp " + data + "vrplib-cost-colon.sol --json");
   EXPECT_EQ(valid.exitCode, 0);
   const json& v = valid.document;
   ASSERT_TRUE(v.is_object()) << valid.out;
@@ -187,8 +203,8 @@ TEST(JsonOutput, CheckSolutionVerdicts) {
   EXPECT_EQ(invalid.document.at("violations").size(), 1u);  // load 15 over 10
 
   const std::string malformed = written("malformed.sol", "Route #1: 1 x\n");
-  expectError(run(kAils + " check-solution " + data + "vrplib-style.vrp " + malformed + " --json"), "ails-check/1",
-              2, "expected a customer number", malformed, 1);
+  expectError(run(kAils + " check-solution " + data + "vrplib-style.vrp " + malformed + " --json"), "ails-check/1", 2,
+              "expected a customer number", malformed, 1);
 }
 
 TEST(JsonOutput, DslRunDocumentAndError) {

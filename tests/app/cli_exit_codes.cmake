@@ -89,3 +89,12 @@ expect_exit(2 "error: --dir is required" ${LLM_SERVER})
 expect_exit(2 "error: --port: Value 70000 not in range" ${LLM_SERVER} --dir ${WORK} --port 70000)
 expect_exit(2 "error: archive: File does not exist" ${SIMULATION} ${MISSING}.sqlite)
 expect_exit(2 "error: --time-scale: Value -1 not in range" ${SIMULATION} ${ARCHIVE} --time-scale -1)
+
+# The benchmark programs: --version, and a missing instance is an error, not a crash.
+string(REPLACE "," ";" BENCHMARKS "${BENCHMARKS}")
+foreach(program ${BENCHMARKS})
+  get_filename_component(name ${program} NAME)
+  expect_exit(0 "^${name} ${VERSION}[^\n]*\nJIT: [^\n]+\nMPI: (on|off)\n$" ${program} --version)
+endforeach()
+list(GET BENCHMARKS 2 FUEL)
+expect_exit(2 "error: ${MISSING}/X/X-n1001-k43.vrp: cannot open file" ${FUEL} --instances-dir ${MISSING})
