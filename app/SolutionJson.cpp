@@ -75,21 +75,21 @@ nlohmann::json solutionDocument(const SolveFacts& f) {
                      {"faulted_calls", u.faults.faultedCalls},
                      {"last_fault", u.lastFault}});
   const auto& m = r.moves;
-  nlohmann::json moves = {{"relocate", m.relocate},   {"swap", m.swap},         {"two_opt", m.twoOpt},
-                          {"two_opt_star", m.twoOptStar}, {"swap_star", m.swapStar}, {"or_opt", m.orOpt},
+  nlohmann::json moves = {{"relocate", m.relocate},
+                          {"swap", m.swap},
+                          {"two_opt", m.twoOpt},
+                          {"two_opt_star", m.twoOptStar},
+                          {"swap_star", m.swapStar},
+                          {"or_opt", m.orOpt},
                           {"feasibility_phase", m.feasibilityPhase}};
   return {{"schema", kSolutionSchema}, {"summary", summary}, {"routes", routes}, {"ruins", ruins}, {"moves", moves}};
 }
 
 nlohmann::json checkDocument(const CheckFacts& f) {
-  return {{"schema", kCheckSchema},
-          {"instance", f.instance.name()},
-          {"solution", f.solutionPath},
-          {"valid", f.check.feasible},
-          {"cost", f.check.cost},
-          {"stated_cost", orNull(f.statedCost)},
-          {"routes", f.check.routes},
-          {"violations", f.check.violations},
+  return {{"schema", kCheckSchema},       {"instance", f.instance.name()},
+          {"solution", f.solutionPath},   {"valid", f.check.feasible},
+          {"cost", f.check.cost},         {"stated_cost", orNull(f.statedCost)},
+          {"routes", f.check.routes},     {"violations", f.check.violations},
           {"ignored_keys", f.ignoredKeys}};
 }
 
