@@ -47,6 +47,16 @@ add_test(NAME cli.evolve_report_html_in_chromium
   COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DARCHIVE=${PROJECT_SOURCE_DIR}/docs/evolve-llm/live.sqlite
           -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evolve_html.cmake)
 set_tests_properties(cli.evolve_report_html_in_chromium PROPERTIES TIMEOUT 400 SKIP_REGULAR_EXPRESSION "SKIPPED: no chromium")
+set(BENCHMARKS $<TARGET_FILE:ruin_benchmark> $<TARGET_FILE:setup_benchmark> $<TARGET_FILE:fuel_benchmark>)
+if(AILS_WITH_JIT)
+  list(APPEND BENCHMARKS $<TARGET_FILE:jit_compile_benchmark> $<TARGET_FILE:limits_benchmark>)
+endif()
+string(REPLACE ";" "," BENCHMARKS "${BENCHMARKS}")
+add_test(NAME cli.exit_codes
+  COMMAND ${CMAKE_COMMAND} -DAILS=$<TARGET_FILE:ails> -DDSL=$<TARGET_FILE:ails-dsl> -DBENCHMARKS=${BENCHMARKS}
+          -DLLM_SERVER=$<TARGET_FILE:file_llm_server> -DSIMULATION=$<TARGET_FILE:evolve_scaling_simulation>
+          -DVERSION=${PROJECT_VERSION} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${WORK}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.cmake)
 
 # The side-by-side harness (app/ArmBench.h and its parts).
 add_executable(bench_harness_tests
@@ -80,3 +90,11 @@ gtest_discover_tests(picture_tests DISCOVERY_TIMEOUT 60)
 add_executable(html_report_tests EvolveHtmlReportTest.cpp LineDiffTest.cpp MarkdownHtmlTest.cpp)
 target_link_libraries(html_report_tests PRIVATE ails_html_report ails_evolve_test_support GTest::gtest_main)
 gtest_discover_tests(html_report_tests DISCOVERY_TIMEOUT 60)
+
+# `--json` of `ails` and `ails-dsl` end to end, parsed (docs/json-schema.md).
+add_executable(json_output_tests JsonOutputTest.cpp)
+target_link_libraries(json_output_tests PRIVATE ails_solver nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(json_output_tests PRIVATE AILS_BIN="$<TARGET_FILE:ails>" AILS_DSL_BIN="$<TARGET_FILE:ails-dsl>"
+                                                     AILS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(json_output_tests ails ails-dsl)
+gtest_discover_tests(json_output_tests DISCOVERY_TIMEOUT 60)
