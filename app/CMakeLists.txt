@@ -45,3 +45,7 @@ endif()
 
 add_executable(ails-dsl DslMain.cpp OptionChecks.cpp)
 target_link_libraries(ails-dsl PRIVATE ails_loader CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(AILS_INSTALL)
+  install(TARGETS ails ails-dsl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -17,5 +17,5 @@ add_library(ails_dsl STATIC
   Types.cpp
   Verifier.cpp
 )
-target_include_directories(ails_dsl PUBLIC ${PROJECT_SOURCE_DIR})
+ails_public_library(ails_dsl dsl)
 target_link_libraries(ails_dsl PUBLIC ails_solver PRIVATE nlohmann_json::nlohmann_json)

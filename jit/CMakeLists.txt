@@ -6,7 +6,8 @@ add_library(ails_jit STATIC
   Lowering.cpp
   ObjectCache.cpp
 )
-target_include_directories(ails_jit PUBLIC ${PROJECT_SOURCE_DIR})
+# The headers that include LLVM's stay out of the install: nothing the loader offers needs them.
+ails_public_library(ails_jit jit PRIVATE_HEADERS CodeGenerator.h LlvmError.h Lowering.h TieredOptimiser.h)
 target_include_directories(ails_jit SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 target_compile_definitions(ails_jit PRIVATE ${LLVM_DEFINITIONS_LIST})
 target_link_libraries(ails_jit PUBLIC ails_dsl PRIVATE LLVM)

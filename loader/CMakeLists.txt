@@ -7,7 +7,7 @@ add_library(ails_loader STATIC
   ProgramLoader.cpp
   RuinSpec.cpp
 )
-target_include_directories(ails_loader PUBLIC ${PROJECT_SOURCE_DIR})
+ails_public_library(ails_loader loader)
 target_link_libraries(ails_loader PUBLIC ails_dsl)
 if(AILS_WITH_JIT)
   target_link_libraries(ails_loader PUBLIC ails_jit)

@@ -22,5 +22,5 @@ add_library(ails_solver STATIC
   search/TwoOpt.cpp
   search/TwoOptStar.cpp
 )
-target_include_directories(ails_solver PUBLIC ${PROJECT_SOURCE_DIR})
+ails_public_library(ails_solver solver)
 target_link_libraries(ails_solver PUBLIC Eigen3::Eigen)

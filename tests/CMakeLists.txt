@@ -15,3 +15,5 @@ add_subdirectory(app)
 # The dictionary and generator input tests; the libFuzzer runs themselves
 # (tests/fuzz/run-fuzzer.sh) have a build of their own and are steps of .ci/run, not ctest tests.
 add_subdirectory(fuzz)
+# The install as a CMake package, and the project inside another one.
+add_subdirectory(package)
