@@ -28,8 +28,7 @@ if(PROJECT_IS_TOP_LEVEL)
   endif()
 endif()
 
-list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
-include(AilsPublicLibrary)
+include(${PROJECT_SOURCE_DIR}/cmake/AilsPublicLibrary.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
@@ -70,7 +69,7 @@ add_subdirectory(evolve)
 add_subdirectory(app)
 
 if(AILS_INSTALL)
-  include(AilsPackage)
+  include(${PROJECT_SOURCE_DIR}/cmake/AilsPackage.cmake)
 endif()
 
 if(AILS_BUILD_TESTS)
