@@ -53,7 +53,7 @@ std::string benchTable(const std::vector<BenchRun>& runs, const std::string& tit
 
 void writeBenchCsv(const std::string& path, const std::vector<BenchRun>& runs) {
   std::ofstream csv(path);
-  if (!csv) throw solver::InputError(path + ": cannot open for writing");
+  if (!csv) throw solver::inputErrorIn(path, "cannot open for writing");
   csv << "instance,n,seed,bks,cost,gap_percent,seconds,time_to_best,iterations,feasible\n";
   for (const BenchRun& r : runs)
     csv << r.name << ',' << r.n << ',' << r.seed << ',' << (r.bks ? solver::formatCost(*r.bks) : "") << ','

@@ -12,8 +12,10 @@ else()
   set(AILS_VERSION_MPI "off")
 endif()
 configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/Version.h @ONLY)
+# app/Version.h and app/ErrorReporting.h, for every program with --version (the latter needs CLI11 and JSON).
 add_library(ails_version INTERFACE)
 target_include_directories(ails_version INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(ails_version INTERFACE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The side-by-side harness of `ails bench --arm` with the protocol and instance lookup it
 # shares with the commands, and the resume command `ails evolve` prints: a library, so that

@@ -7,6 +7,29 @@
 namespace ails::app {
 namespace {
 
+// A value's text without its quoted strings and its trailing comment: what is left of it can
+// open or close an array.
+std::string withoutStringsAndComment(const std::string& value) {
+  std::string code;
+  char quote = 0;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const char c = value[i];
+    if (quote) {
+      if (c == '\\' && quote == '"')
+        ++i;  // an escape inside a basic string
+      else if (c == quote)
+        quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      break;
+    } else {
+      code += c;
+    }
+  }
+  return code;
+}
+
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -98,7 +121,8 @@ std::vector<Place> placesIn(const std::string& text) {
     for (auto& part : dottedParts(line.substr(start, equals - start))) place.path.push_back(part);
     const std::string value = line.substr(equals + 1);
     if (countOf("\"\"\"") % 2 == 1) inLongString = true;
-    const auto brackets = std::count(value.begin(), value.end(), '[') - std::count(value.begin(), value.end(), ']');
+    const std::string code = withoutStringsAndComment(value);
+    const auto brackets = std::count(code.begin(), code.end(), '[') - std::count(code.begin(), code.end(), ']');
     openBrackets = static_cast<int>(std::max<long>(0, brackets));
     place.arrayGoesOn = openBrackets > 0;
     places.push_back(std::move(place));

@@ -393,7 +393,7 @@ EvolveCommands addEvolveCommands(CLI::App& app, EvolveArgs& a) {
   CLI::App* report =
       cmd->add_subcommand("report", "Per-generation fitness, operator rates, tokens, CPU time, pre-screen precision");
   report->add_option("archive", a.target, "The run's archive")->required();
-  report->add_option("--svg", a.svg, "Write the convergence plot (fitness vs samples) here");
+  report->add_option("--svg", a.svg, "Write the evolution plot (every candidate's fitness, by kind) here");
   report->add_option("--html", a.html,
                      "Write a self-contained HTML page here: the plots, the lineage, the tables, and each candidate's "
                      "code, diff against its parents and runs");

@@ -57,7 +57,7 @@ std::string link(long long id) { return "<a href=\"#c" + std::to_string(id) + "\
 
 std::string fitnessText(const CandidateRecord& c) { return c.fitness ? number(*c.fitness, "%.4f") + " %" : "-"; }
 
-// The SVG element of a drawn picture, whatever comes before it in the file (an XML declaration).
+// The SVG element of a drawn picture (evolutionSvg writes no XML declaration; one would be skipped).
 std::string svgElement(const std::string& svg) {
   const auto start = svg.find("<svg");
   return start == std::string::npos ? "<p class=\"note\">(no plot)</p>" : svg.substr(start);
@@ -69,10 +69,13 @@ std::string svgElement(const std::string& svg) {
 // the child's code and the parent's entry show already, so a note stands in for it.
 std::string diffHtml(const CandidateRecord& parent, const std::string& after) {
   const auto diff = diffLines(parent.source, after);
-  std::size_t kept = 0, lines = 0;
-  for (const auto& line : diff)
-    kept += line.kind == DiffLine::Kind::Same, lines += line.kind != DiffLine::Kind::Removed;
-  if (kept == lines) return "<p class=\"note\">the same lines</p>\n";
+  std::size_t kept = 0, lines = 0, removed = 0;
+  for (const auto& line : diff) {
+    kept += line.kind == DiffLine::Kind::Same;
+    lines += line.kind != DiffLine::Kind::Removed;
+    removed += line.kind == DiffLine::Kind::Removed;
+  }
+  if (removed == 0 && kept == lines) return "<p class=\"note\">the same lines</p>\n";
   if (2 * kept < lines)
     return "<p class=\"note\">a rewrite: it keeps " + std::to_string(kept) + " of its " + std::to_string(lines) +
            " lines from " + link(parent.id) + " (no diff shown)</p>\n";
@@ -217,10 +220,10 @@ std::string evolutionHtml(const evolve::Archive& archive, const std::string& plo
        << "<title>Evolution report: " << name << "</title>\n<style>" << kStyle << "</style></head>\n<body>\n"
        << "<h1>Evolution report <small>" << name << "</small></h1>\n"
        << markdownToHtml(summary)
-       << "<nav><a href=\"#convergence\">convergence</a><a href=\"#lineage\">lineage</a><a "
+       << "<nav><a href=\"#evolution\">evolution</a><a href=\"#lineage\">lineage</a><a "
           "href=\"#population\">population</a><a href=\"#statistics\">statistics</a><a "
           "href=\"#candidates\">candidates</a></nav>\n"
-       << "<h2 id=\"convergence\">Convergence</h2>\n"
+       << "<h2 id=\"evolution\">Evolution</h2>\n"
        << svgElement(plotSvg) << "<h2 id=\"lineage\">Lineage</h2>\n"
        << lineageSvg(candidates, populations) << "<h2 id=\"population\">Population per generation</h2>\n"
        << populationTable(populations, byId) << "<h2 id=\"statistics\">Statistics</h2>\n"
@@ -234,10 +237,10 @@ std::string evolutionHtml(const evolve::Archive& archive, const std::string& plo
 void writeEvolutionHtml(const std::string& path, const evolve::Archive& archive, const std::string& plotSvg,
                         const std::string& textReport) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw solver::InputError(path + ": cannot open for writing");
+  if (!out) throw solver::inputErrorIn(path, "cannot open for writing");
   out << evolutionHtml(archive, plotSvg, textReport);
   out.close();
-  if (!out) throw solver::InputError(path + ": cannot write the HTML report");
+  if (!out) throw solver::inputErrorIn(path, "cannot write the HTML report");
 }
 
 }  // namespace ails::app

@@ -1,7 +1,7 @@
 #pragma once
 // `ails evolve report ARCHIVE --html F.html`: the run as one self-contained
 // HTML page (inline CSS and SVG, no script, nothing loaded from anywhere):
-// the convergence plot, the lineage graph, each generation's population, the
+// the evolution plot, the lineage graph, each generation's population, the
 // text report's tables, and every candidate's code with its line diff
 // against each parent and its runs, folded in <details>. All text from the
 // archive is escaped, and a Content-Security-Policy forbids scripts and loads
@@ -13,7 +13,7 @@
 
 namespace ails::app {
 
-// `plotSvg`: the convergence plot (writeEvolutionSvg's file); `textReport`:
+// `plotSvg`: the evolution plot (evolutionSvg); `textReport`:
 // what `ails evolve report` prints, markdown.
 std::string evolutionHtml(const evolve::Archive& archive, const std::string& plotSvg, const std::string& textReport);
 

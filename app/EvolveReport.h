@@ -1,7 +1,7 @@
 #pragma once
 // What `ails evolve` prints at the end and `ails evolve report` prints from an
 // archive: per-generation fitness, per-operator rates, cost, pre-screen
-// precision; and the convergence plot (fitness vs samples, the paper's figure).
+// precision; and the evolution plot (every candidate's fitness in the order made).
 
 #include "evolve/Archive.h"
 

@@ -186,7 +186,7 @@ std::string routeMapSvg(const solver::Instance& instance, const solver::Solution
 
 void writeRouteMap(const std::string& path, const solver::Instance& instance, const solver::Solution& solution,
                    const std::string& title) {
-  if (!instance.hasCoordinates()) throw solver::InputError(path + ": the instance has no coordinates to draw");
+  if (!instance.hasCoordinates()) throw solver::inputErrorIn(path, "the instance has no coordinates to draw");
   saveSvg(path, routeMapSvg(instance, solution, title));
 }
 

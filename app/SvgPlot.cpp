@@ -153,9 +153,9 @@ std::string svgHeader(double width, double height) {
 
 void saveSvg(const std::string& path, const std::string& text) {
   std::ofstream out(path);
-  if (!out) throw solver::InputError(path + ": cannot open for writing");
+  if (!out) throw solver::inputErrorIn(path, "cannot open for writing");
   out << text;
-  if (!out.flush()) throw solver::InputError(path + ": cannot write");
+  if (!out.flush()) throw solver::inputErrorIn(path, "cannot write");
 }
 
 }  // namespace ails::app

@@ -99,7 +99,7 @@ class SimulatedRunner final : public JobRunner {
 };
 
 int simulate(const std::string& recordedPath, int generations, const std::vector<int>& slotCounts, double timeScale) {
-  const Archive recordedArchive = Archive::open(recordedPath);
+  const Archive recordedArchive = Archive::openReadOnly(recordedPath);
   const Recorded recorded = load(recordedArchive);
   EvolveConfig config = configFromJson(recordedArchive.config());
   if (generations >= 0) config.generations = std::min(config.generations, generations);

@@ -111,6 +111,8 @@ EvolveConfig configFromJson(const std::string& text) {
     c.llm.backoffSeconds = l.at("backoff");
     c.llm.concurrency = l.at("concurrency");
     c.llm.grammar = l.at("grammar");
+    // Archives from before the server kind was recorded sent vLLM's grammar as guided_grammar.
+    if (!l.contains("server") && c.llm.grammar == "vllm") c.llm.grammar = "vllm-guided";
     c.llm.server = l.value("server", llmServerName(guessLlmServer(c.llm.baseUrl, c.llm.grammar)));
     c.llm.repairTurns = l.at("repair_turns");
     return c;

@@ -73,6 +73,7 @@ GeneratedCandidate LlmGenerator::generate(const GenerationRequest& request) {
     // Whatever a cut-off answer holds, it is not the answer the model meant to give.
     if (call.finishReason == "length") {
       result.diagnostics = cutOffDiagnostic(config_.llm.maxTokens);
+      result.description.clear();  // an earlier turn's, not this answer's
       messages.push_back({"assistant", answer});
       messages.push_back({"user", cutOffPrompt(config_.llm.maxTokens)});
       continue;

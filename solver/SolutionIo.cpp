@@ -95,7 +95,7 @@ SolutionFile parseSolution(const std::string& text, const std::string& fileName)
     std::string value = keyEnd == std::string::npos ? "" : line.substr(keyEnd);
     value = trimmed(value);
     if (!value.empty() && value.front() == ':') value = trimmed(value.substr(1));
-    const bool isWord = std::isalpha(static_cast<unsigned char>(key.front()));
+    const bool isWord = !key.empty() && std::isalpha(static_cast<unsigned char>(key.front()));
     if (!isWord || value.empty())
       throw inputErrorAt(fileName, lineNo, "expected 'Route #k: ...', 'Cost N' or 'key: value', found '" + line + "'");
     if (key == "Cost" || key == "cost") {

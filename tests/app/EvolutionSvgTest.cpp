@@ -120,9 +120,7 @@ TEST(EvolutionSvgTest, AnArchiveWithoutCandidatesIsAnEmptyPlot) {
 }
 
 TEST(EvolutionSvgTest, TheTrainingRunShowsAllItsCandidates) {
-  const std::string copy = scratch("train.sqlite");
-  fs::copy_file(AILS_SOURCE_DIR "/docs/evolve-train10/train.sqlite", copy);
-  const evolve::Archive archive = evolve::Archive::open(copy);
+  const evolve::Archive archive = evolve::Archive::openReadOnly(AILS_SOURCE_DIR "/docs/evolve-train10/train.sqlite");
   const auto candidates = archive.candidates();
   const test::XmlElement svg = test::parseXml(evolutionSvg(archive));
   EXPECT_EQ(test::byClass(svg, "candidate").size(), candidates.size());

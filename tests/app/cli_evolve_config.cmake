@@ -25,6 +25,9 @@ expect_config_error("[evolve]\ninstance = [\"X-n101-k25\"]\n[evolve.validate]\na
 # CLI11's TOML reader takes an array on one line only (it read the lines after as keys).
 expect_config_error("[evolve]\n  instance = [\n  \"X-n101-k25\",\n]\n"
                     "${E}:2:3: the array of `instance` goes on over several lines; write it on one line")
+# A bracket inside a string or a comment opens no array.
+expect_config_error("[evolve]\nllm-model = \"a[1\"  # [todo\npopulaton = 3\n"
+                    "${E}:3:1: \\[evolve\\] has no key `populaton`; did you mean `population`\\?")
 expect_config_error("[evolv]\npopulation = 3\n" "${E}:1:1: no command `evolv` for the section \\[evolv\\]; did you mean \\[evolve\\]\\?")
 expect_config_error("[solve]\niteratoins = 5\n" "${E}:2:1: \\[solve\\] has no key `iteratoins`; did you mean `iterations`\\?")
 expect_config_error("[evolve]\nzzzzzzzzzzzz = 1\n" "${E}:2:1: \\[evolve\\] has no key `zzzzzzzzzzzz`\n")

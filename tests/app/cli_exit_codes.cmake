@@ -10,9 +10,7 @@ endfunction()
 set(X101 ${SRC}/instances/X-n101-k25.vrp)
 set(EN ${SRC}/heuristics/en.rh)
 set(BAD_RH ${SRC}/tests/dsl/golden/e_unknown_name.rh)
-# A copy: opening an archive may write to it, and the committed one must stay as it is.
-file(COPY ${SRC}/docs/evolve-train10/train.sqlite DESTINATION ${WORK}/exit-codes)
-set(ARCHIVE ${WORK}/exit-codes/train.sqlite)
+set(ARCHIVE ${SRC}/docs/evolve-train10/train.sqlite)  # report and export open it read-only
 set(MISSING ${WORK}/exit-codes-missing)
 file(WRITE ${WORK}/exit-codes-invalid.sol "Route #1: 1 2 3\nCost 5\n")
 file(WRITE ${WORK}/exit-codes-malformed.sol "Route #1: 1 2 3\nCost five\n")

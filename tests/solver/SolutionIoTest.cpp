@@ -46,6 +46,7 @@ TEST(SolutionIo, ReadsCrlfAndRejectsMalformedLinesWithTheirLineNumber) {
   EXPECT_EQ(message("Route #1: 1\n2 3\n"), "t.sol:2: expected 'Route #k: ...', 'Cost N' or 'key: value', found '2 3'");
   EXPECT_EQ(message("Route #1: 1\nCost:\n"),
             "t.sol:2: expected 'Route #k: ...', 'Cost N' or 'key: value', found 'Cost:'");
+  EXPECT_EQ(message("Route #1: 1\n: 5\n"), "t.sol:2: expected 'Route #k: ...', 'Cost N' or 'key: value', found ': 5'");
   EXPECT_EQ(message("Route #1: 1\nCost 5\nCost: 6\n"), "t.sol:3: a second Cost line");
   EXPECT_EQ(message("Cost 5\n"), "t.sol: no routes");
   EXPECT_EQ(message("Route 1 2\n"), "t.sol:1: expected 'Route #k: customers...'");

@@ -2,6 +2,9 @@
 // or a .rh file) for ITERATIONS iterations, checks the best solution and prints its cost.
 #include <ails/ails.h>
 
+#include <charconv>
+#include <cstdint>
+#include <cstring>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -11,15 +14,21 @@ int main(int argc, char** argv) {
     std::cerr << "usage: consumer INSTANCE RUIN ITERATIONS SEED\n";
     return 2;
   }
-  ails::solver::StopRule stop;
-  unsigned long long seed = 0;
-  try {
-    stop.iterations = std::stoll(argv[3]);
-    seed = std::stoull(argv[4]);
-  } catch (const std::logic_error&) {
-    std::cerr << "error: ITERATIONS and SEED are numbers, not '" << argv[3] << "' and '" << argv[4] << "'\n";
+  // Whole decimal numbers only: "300abc" and "-1" are errors, as in `ails`.
+  const auto whole = [](const char* text, auto& value) {
+    const char* end = text + std::strlen(text);
+    const auto [stop, error] = std::from_chars(text, end, value);
+    return error == std::errc() && stop == end;
+  };
+  long long iterations = 0;
+  std::uint64_t seed = 0;
+  if (!whole(argv[3], iterations) || iterations <= 0 || !whole(argv[4], seed)) {
+    std::cerr << "error: ITERATIONS (> 0) and SEED are whole numbers, not '" << argv[3] << "' and '" << argv[4]
+              << "'\n";
     return 2;
   }
+  ails::solver::StopRule stop;
+  stop.iterations = iterations;
   try {
     const ails::solver::Instance instance = ails::solver::readCvrplib(argv[1]);
     const auto ruin = ails::makeRuin(argv[2]);
