@@ -30,7 +30,7 @@ std::string curvesSvg(const std::vector<Curve>& curves, const std::string& title
   frame.y = linearScale(minY, maxY, top + frame.height, top, 0.04, 6);
 
   std::ostringstream svg;
-  svg << svgHeader(width, height) << "<text x='" << left << "' y='24' font-size='16'>" << escapeXml(title)
+  svg << svgHeader(width, height) << "<text x='" << left << "' y='24' font-size='16'>" << escapeHtml(title)
       << "</text>\n";
   drawFrame(svg, frame, xLabel, yLabel);
   const auto& palette = okabeIto();
@@ -66,7 +66,7 @@ std::string curvesSvg(const std::vector<Curve>& curves, const std::string& title
     else
       svg << "<line x1='" << coord(lx) << "' y1='" << coord(y - 4) << "' x2='" << coord(lx + 16) << "' y2='"
           << coord(y - 4) << "' stroke='" << colour << "' stroke-width='2.5'/>";
-    svg << "<text x='" << coord(lx + 22) << "' y='" << coord(y) << "'>" << escapeXml(curves[i].label)
+    svg << "<text x='" << coord(lx + 22) << "' y='" << coord(y) << "'>" << escapeHtml(curves[i].label)
         << "</text></g>\n";
   }
   if (shown < static_cast<int>(curves.size()))

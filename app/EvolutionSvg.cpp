@@ -1,5 +1,6 @@
 // The evolution plot: every candidate in the order it was made, at its value
-// (evaluated: its mean gap; stopped early: the mean of the runs it had;
+
+#include "app/NumberText.h"  // (evaluated: its mean gap; stopped early: the mean of the runs it had;
 // duplicate: its original's value), or in a band above the values when it has
 // none (faulty, invalid, rejected, unfinished); generations as shaded columns;
 // the best so far and the population's worst as step lines.
@@ -69,12 +70,6 @@ std::string marker(const Look& look, double x, double y, const std::string& tool
   return out.str();
 }
 
-std::string number(double value, const char* pattern = "%.3f") {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, pattern, value);
-  return buf;
-}
-
 struct Placed {
   const evolve::CandidateRecord* candidate;
   int sample;                   // 1-based, in the order made
@@ -112,8 +107,8 @@ std::string tooltip(const Placed& p) {
   std::ostringstream text;
   text << '#' << c.id << " generation " << c.generation << ' ' << c.op << ": " << evolve::statusName(c.status);
   if (c.status == CandidateStatus::Duplicate) text << " of #" << c.duplicateOf;
-  if (p.value) text << ", " << number(*p.value) << " %";
-  return escapeXml(text.str());
+  if (p.value) text << ", " << formatted(*p.value, "%.3f") << " %";
+  return escapeHtml(text.str());
 }
 
 }  // namespace
@@ -245,7 +240,7 @@ std::string evolutionSvg(const evolve::Archive& archive) {
     const std::string text = std::string(l.legend) + " (" + std::to_string(count) + ")";
     std::string m = marker(l, lx + 6, ly - 4, text);
     m.replace(m.find("class='candidate "), 17, "class='legend-marker ");
-    svg << m << "<text class='legend-kind' x='" << coord(lx + 16) << "' y='" << coord(ly) << "'>" << escapeXml(text)
+    svg << m << "<text class='legend-kind' x='" << coord(lx + 16) << "' y='" << coord(ly) << "'>" << escapeHtml(text)
         << "</text>\n";
     ly += 18;
   }

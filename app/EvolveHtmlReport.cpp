@@ -4,9 +4,9 @@
 #include "app/LineDiff.h"
 #include "app/LineageSvg.h"
 #include "app/MarkdownHtml.h"
+#include "app/NumberText.h"
 #include "solver/InputError.h"
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -47,15 +47,9 @@ pre.diag { background: #fff8f0; }
 .note { color: #666; }
 )css";
 
-std::string number(double value, const char* pattern) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, pattern, value);
-  return buf;
-}
-
 std::string link(long long id) { return "<a href=\"#c" + std::to_string(id) + "\">#" + std::to_string(id) + "</a>"; }
 
-std::string fitnessText(const CandidateRecord& c) { return c.fitness ? number(*c.fitness, "%.4f") + " %" : "-"; }
+std::string fitnessText(const CandidateRecord& c) { return c.fitness ? formatted(*c.fitness, "%.4f") + " %" : "-"; }
 
 // The SVG element of a drawn picture (evolutionSvg writes no XML declaration; one would be skipped).
 std::string svgElement(const std::string& svg) {
@@ -105,8 +99,8 @@ std::string runsTable(const std::vector<evolve::EvaluationRecord>& runs) {
   for (const auto& e : runs) {
     const auto& r = e.result;
     out << "<tr><td>" << e.job << "<td>" << escapeHtml(e.instance) << "<td>" << e.seed << "<td>"
-        << number(r.cost, "%.0f") << "<td>" << number(r.gap, "%.3f") << "<td>" << r.iterations << "<td>"
-        << r.iterationOfBest << "<td>" << number(r.cpuSeconds, "%.2f") << "<td>" << r.faults.faultedCalls << "<td>"
+        << formatted(r.cost, "%.0f") << "<td>" << formatted(r.gap, "%.3f") << "<td>" << r.iterations << "<td>"
+        << r.iterationOfBest << "<td>" << formatted(r.cpuSeconds, "%.2f") << "<td>" << r.faults.faultedCalls << "<td>"
         << r.faults.underfilled << "<td>" << r.faults.invalidIds << "<td>"
         << escapeHtml(r.error.empty() ? r.lastFault : r.error) << "\n";
   }
@@ -119,8 +113,8 @@ std::string validationTable(const std::vector<evolve::ValidationRunRecord>& runs
          "<th>gap %</th><th>CPU s</th><th>error</th></tr></thead><tbody>\n";
   for (const auto& v : runs)
     out << "<tr><td>" << escapeHtml(v.instance) << "<td>" << v.seed << "<td>" << v.iterations << "<td>"
-        << number(v.cost, "%.0f") << "<td>" << number(v.gap, "%.3f") << "<td>" << number(v.cpuSeconds, "%.2f") << "<td>"
-        << escapeHtml(v.error) << "\n";
+        << formatted(v.cost, "%.0f") << "<td>" << formatted(v.gap, "%.3f") << "<td>" << formatted(v.cpuSeconds, "%.2f")
+        << "<td>" << escapeHtml(v.error) << "\n";
   return out.str() + "</tbody></table>\n";
 }
 
@@ -187,7 +181,7 @@ std::string populationTable(const std::vector<std::vector<long long>>& populatio
       const auto it = byId.find(id);
       const bool fresh = it != byId.end() && it->second->generation == static_cast<int>(g);
       out << "<span" << (fresh ? " class=\"new\"" : "") << '>' << link(id) << ' '
-          << (it == byId.end() || !it->second->fitness ? std::string("?") : number(*it->second->fitness, "%.4f"))
+          << (it == byId.end() || !it->second->fitness ? std::string("?") : formatted(*it->second->fitness, "%.4f"))
           << "</span> ";
     }
     out << "</td></tr>\n";

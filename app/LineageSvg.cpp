@@ -1,9 +1,9 @@
 #include "app/LineageSvg.h"
 
 #include "app/HtmlEscape.h"
+#include "app/NumberText.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -16,11 +16,7 @@ using evolve::CandidateStatus;
 
 constexpr double kMaxBow = 30;  // px: how far a strong edge curves above its ends, at most
 
-std::string number(double value, const char* pattern = "%.1f") {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, pattern, value);
-  return buf;
-}
+std::string number(double value) { return formatted(value, "%.1f"); }
 
 // Every candidate `from` descends from, and those themselves.
 std::set<long long> ancestry(const std::vector<long long>& from,
@@ -127,7 +123,7 @@ std::string lineageSvg(const std::vector<CandidateRecord>& candidates,
         << number(best == &c ? radius * 1.5 : radius) << "' fill='" << fill << "' stroke='"
         << (member ? "#000" : "#888") << "' stroke-width='" << (member ? 1.6 : 0.6) << "'><title>#" << c.id
         << " generation " << c.generation << ' ' << escapeHtml(c.op) << ' ' << evolve::statusName(c.status);
-    if (c.fitness) svg << ' ' << number(*c.fitness, "%.4f") << " %";
+    if (c.fitness) svg << ' ' << formatted(*c.fitness, "%.4f") << " %";
     svg << "</title></circle></a>\n";
   }
   svg << "</svg>\n";

@@ -145,7 +145,7 @@ std::string routeMapSvg(const solver::Instance& instance, const solver::Solution
 
   std::ostringstream svg;
   svg << svgHeader(width, height) << "<text x='" << left << "' y='26' font-size='16' xml:space='preserve'>"
-      << escapeXml(title) << "</text>\n";
+      << escapeHtml(title) << "</text>\n";
   drawFrame(svg, frame, "x", "y");
   const auto& palette = tableau9();
   // Thinner the more legs meet at the depot, so that they do not hide the routes there.

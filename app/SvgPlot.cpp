@@ -9,25 +9,6 @@
 
 namespace ails::app {
 
-std::string escapeXml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '\'')
-      out += "&apos;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
-
 std::string coord(double value) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", value);
@@ -137,10 +118,10 @@ void drawFrame(std::ostringstream& svg, const Frame& f, const std::string& xLabe
   for (double t : f.y.ticks)
     svg << "<text x='" << coord(f.left - 6) << "' y='" << coord(f.y.at(t) + 4) << "'>" << f.y.label(t) << "</text>\n";
   svg << "</g>\n<text x='" << coord(f.left + f.width / 2) << "' y='" << coord(bottom + 36) << "' text-anchor='middle'>"
-      << escapeXml(xLabel) << "</text>\n";
+      << escapeHtml(xLabel) << "</text>\n";
   const double midY = f.top + f.height / 2, titleX = f.left - 52;
   svg << "<text x='" << coord(titleX) << "' y='" << coord(midY) << "' transform='rotate(-90 " << coord(titleX) << ' '
-      << coord(midY) << ")' text-anchor='middle'>" << escapeXml(yLabel) << "</text>\n";
+      << coord(midY) << ")' text-anchor='middle'>" << escapeHtml(yLabel) << "</text>\n";
 }
 
 std::string svgHeader(double width, double height) {

@@ -1,6 +1,8 @@
 #pragma once
-// What the pictures share: text escaping, axis scales with round ("nice") tick
+// What the pictures share: text escaping (app/HtmlEscape.h), axis scales with round ("nice") tick
 // values, the frame with its ticks and grid, the palettes, and writing the file.
+
+#include "app/HtmlEscape.h"
 
 #include <sstream>
 #include <string>
@@ -8,7 +10,6 @@
 
 namespace ails::app {
 
-std::string escapeXml(const std::string& text);
 // A coordinate with one decimal, short enough for pictures of thousands of points.
 std::string coord(double value);
 

@@ -50,8 +50,8 @@ TEST(SvgPlotTest, TheRoundTickCheckCatchesUnroundLabels) {
 }
 
 TEST(SvgPlotTest, TextIsEscaped) {
-  EXPECT_EQ(escapeXml("a<b & 'c' \"d\">"), "a&lt;b &amp; &apos;c&apos; &quot;d&quot;&gt;");
-  EXPECT_EQ(test::parseXml("<t a='" + escapeXml("<'&'>") + "'>" + escapeXml("x<y&z") + "</t>").text, "x<y&z");
+  EXPECT_EQ(escapeHtml("a<b & 'c' \"d\">"), "a&lt;b &amp; &#39;c&#39; &quot;d&quot;&gt;");
+  EXPECT_EQ(test::parseXml("<t a='" + escapeHtml("<'&'>") + "'>" + escapeHtml("x<y&z") + "</t>").text, "x<y&z");
 }
 
 TEST(SvgPlotTest, PalettesHaveDistinctColours) {
